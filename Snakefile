@@ -1,0 +1,23 @@
+# granular1d: config scene -> runs -> aggregation and fits -> figures and tables -> report.
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+validate(config, "workflow/schemas/config.schema.yaml")
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/fig1.smk"
+include: "workflow/rules/table1.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        rules.fig1.output,
+        rules.table1.output,

@@ -1,0 +1,36 @@
+# granular1d: one block per scene. A scene is a set of cases (thermostats, parameters)
+# run as independent replicas; `params` are the physics shared by its cases, each case
+# adds its own. `lengths` holds run lengths and replica counts per fidelity: a profile
+# picks the fidelity (profiles/quick sets fidelity=quick) and changes nothing else.
+# Rigid units: L = 1, velocities in sqrt(T_wall), time in L sqrt(m / kB T_wall) (SPEC).
+
+fidelity: paper
+seed: 1998
+
+scenes:
+  fig1:
+    engine: rigid
+    observables: [temperature]
+    params: {N: 100, L: 1.0, e: 0.0, T0: 1.0, T_wall: 1.0, init: random}
+    cases:
+      gaussian: {thermostat: gaussian}
+      constant: {thermostat: constant}
+      frequency: {thermostat: frequency, period: 0.0243}
+      stochastic: {thermostat: stochastic}
+    lengths:
+      paper: {t_end: 1000.0, sample_dt: 0.5, replicas: 1}
+      quick: {t_end: 50.0, sample_dt: 0.1, replicas: 1}
+
+  table1_rigid:
+    engine: rigid
+    observables: [temperature, final_state]
+    params: {N: 100, L: 1.0, e: 0.0, T0: 1.0, T_wall: 1.0, init: random}
+    cases:
+      gaussian: {thermostat: gaussian}
+      stochastic: {thermostat: stochastic}
+      constant: {thermostat: constant}
+      frequency_a: {thermostat: frequency, period: 0.0243}
+      frequency_b: {thermostat: frequency, period: 2.4299}
+    lengths:
+      paper: {t_end: 2000.0, t_eq: 200.0, sample_dt: 0.5, replicas: 16}
+      quick: {t_end: 200.0, t_eq: 20.0, sample_dt: 0.5, replicas: 4}

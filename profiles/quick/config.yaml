@@ -1,0 +1,7 @@
+# Quick profile: every artifact in a few minutes on 2 cores (CI, first try).
+# Shorter runs and fewer replicas only; the physics is the config's.
+cores: 2
+config:
+  - fidelity=quick
+printshellcmds: true
+rerun-incomplete: true

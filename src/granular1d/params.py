@@ -1,0 +1,98 @@
+"""Run parameters of the engines: defaults, allowed ranges, one clear error per bad key.
+
+The pipeline's JSON schema (workflow/schemas/config.schema.yaml) checks the config's
+structure; this module checks every run's parameters the same way for the pipeline,
+the CLI and direct calls, before any work starts.
+"""
+
+import math
+
+from .errors import ConfigError
+from .walls import RIGID_THERMOSTATS, SOFT_THERMOSTATS
+
+INF = math.inf
+
+# name: (default, lower, upper, lower_open, description); None default = required.
+RIGID = {
+    "N": (100, 2, INF, False, "number of particles"),
+    "L": (1.0, 0.0, INF, True, "box length; the box is [-L/2, L/2]"),
+    "e": (0.0, 0.0, 0.5, False, "friction parameter e = (1 - r)/2; 0 elastic, 1/2 inelastic"),
+    "T0": (1.0, 0.0, INF, True, "initial Maxwell-Boltzmann temperature"),
+    "T_wall": (1.0, 0.0, INF, True, "thermostat temperature"),
+    "period": (0.0243, 0.0, INF, True, "frequency thermostat: time between velocity draws"),
+    "t_end": (None, 0.0, INF, True, "simulated time"),
+    "t_eq": (0.0, 0.0, INF, False, "start of the time averages"),
+    "sample_dt": (None, 0.0, INF, True, "time between samples"),
+    "tc": (0.0, 0.0, INF, False, "TC model: collisions within tc of a previous one are elastic"),
+    "hist_bins": (100, 1, INF, False, "bins of the velocity histogram"),
+    "hist_vmax": (4.0, 0.0, INF, True, "histogram range [-vmax, vmax] (units of sqrt(T_wall))"),
+    "wall_record_max": (100000, 0, INF, False, "most wall-emitted speeds recorded"),
+}
+RIGID_CHOICES = {
+    "thermostat": ("stochastic", RIGID_THERMOSTATS),
+    "collapse": ("error", ("error", "tc")),
+    "init": ("random", ("random", "lattice", "lattice_one_moving")),
+}
+RIGID_OBSERVABLES = (
+    "temperature", "com", "particle_ke", "speed_hist", "wall_energy", "final_state",
+    "wall_speeds",
+)
+INTEGER_KEYS = {"N", "hist_bins", "wall_record_max"}
+
+SOFT_THERMOSTAT_NAMES = SOFT_THERMOSTATS
+
+
+def _range_text(lo, hi, lo_open):
+    left = "(" if lo_open else "["
+    hi_text = "inf)" if hi == INF else f"{hi}]"
+    return f"{left}{lo}, {hi_text}"
+
+
+def check(params, numeric, choices, observables=(), allowed_observables=()):
+    """Fill defaults and check every key; return the completed parameter dict.
+
+    Raises ConfigError naming the first bad key and its allowed range.
+    """
+    known = set(numeric) | set(choices)
+    for key in params:
+        if key not in known:
+            raise ConfigError(f"{key}: unknown parameter; allowed: {', '.join(sorted(known))}")
+    out = {}
+    for key, (default, lo, hi, lo_open, _) in numeric.items():
+        value = params.get(key, default)
+        if value is None:
+            raise ConfigError(f"{key}: required, allowed range {_range_text(lo, hi, lo_open)}")
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(f"{key}: must be a number, got {value!r}")
+        if key in INTEGER_KEYS and int(value) != value:
+            raise ConfigError(f"{key}: must be an integer, got {value!r}")
+        bad = value < lo or value > hi or (lo_open and value == lo) or not math.isfinite(value)
+        if bad:
+            raise ConfigError(
+                f"{key} = {value}: outside the allowed range {_range_text(lo, hi, lo_open)}"
+            )
+        out[key] = int(value) if key in INTEGER_KEYS else float(value)
+    for key, (default, allowed) in choices.items():
+        value = params.get(key, default)
+        if value not in allowed:
+            raise ConfigError(f"{key} = {value!r}: allowed values {', '.join(allowed)}")
+        out[key] = value
+    for name in observables:
+        if name not in allowed_observables:
+            raise ConfigError(
+                f"observables: unknown {name!r}; allowed: {', '.join(allowed_observables)}"
+            )
+    return out
+
+
+def check_rigid(params, observables=()):
+    """Completed, checked parameters of a rigid run (see RIGID for keys and ranges)."""
+    p = check(params, RIGID, RIGID_CHOICES, observables, RIGID_OBSERVABLES)
+    if p["sample_dt"] > p["t_end"]:
+        raise ConfigError(
+            f"sample_dt = {p['sample_dt']}: longer than the run; allowed range (0, t_end = "
+            f"{p['t_end']}]"
+        )
+    if p["t_eq"] >= p["t_end"]:
+        raise ConfigError(f"t_eq = {p['t_eq']}: allowed range [0, t_end = {p['t_end']})")
+    return p

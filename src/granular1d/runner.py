@@ -1,0 +1,65 @@
+"""One run of a scene: parameters from the config block, a per-replica rng, the engine,
+and the HDF5 file. Used by the pipeline's simulate rule and by the CLI alike."""
+
+import time
+import zlib
+
+import numpy as np
+
+from . import params as param_checks
+from .store import write_run
+
+ENGINES = ("rigid", "soft")
+
+
+def engine_function(name):
+    """The engine's simulate(params, observables, rng); soft is imported only when used."""
+    if name == "rigid":
+        from .rigid import simulate
+    elif name == "soft":
+        from .soft import simulate
+    else:
+        raise param_checks.ConfigError(f"engine: unknown {name!r}; allowed: {', '.join(ENGINES)}")
+    return simulate
+
+
+def case_params(scene, case):
+    """A case's run parameters: the scene's `params`, then the case's own on top."""
+    if case not in scene["cases"]:
+        raise param_checks.ConfigError(
+            f"case: unknown {case!r}; allowed: {', '.join(scene['cases'])}"
+        )
+    return {**scene["params"], **scene["cases"][case]}
+
+
+def replica_seed(base_seed, scene_name, case, replica):
+    """SeedSequence of one replica: the base seed, spawned by (scene/case, replica).
+
+    Spawn keys make replicas independent streams while the same (seed, scene, case,
+    replica) gives the same stream on any machine.
+    """
+    key = zlib.crc32(f"{scene_name}/{case}".encode())
+    return np.random.SeedSequence(base_seed, spawn_key=(key, int(replica)))
+
+
+def run_case(engine, run_params, observables, base_seed, scene_name, case, replica, out,
+             extra_attrs=None):
+    """Run one replica and write it to `out`; return the engine result."""
+    seed_seq = replica_seed(base_seed, scene_name, case, replica)
+    rng = np.random.default_rng(seed_seq)
+    start = time.perf_counter()
+    result = engine_function(engine)(run_params, observables, rng)
+    wall_s = time.perf_counter() - start
+    attrs = {
+        "engine": engine,
+        "scene": scene_name,
+        "case": case,
+        "replica": int(replica),
+        "base_seed": int(base_seed),
+        "spawn_key": list(seed_seq.spawn_key),
+        "observables": list(observables),
+        "wall_s": wall_s,
+        **(extra_attrs or {}),
+    }
+    write_run(out, result, attrs)
+    return result

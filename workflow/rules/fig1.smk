@@ -1,0 +1,18 @@
+# Fig. 1: T(t) of the elastic rigid gas under the Gaussian, constant, frequency and
+# stochastic walls.
+
+
+rule fig1:
+    input:
+        runs=run_files("fig1"),
+    output:
+        png=report("results/figures/fig1.png", caption="../report/fig1.rst", category="Figures"),
+        pdf="results/figures/fig1.pdf",
+    log:
+        "results/logs/fig1.log",
+    benchmark:
+        "results/benchmarks/fig1.tsv"
+    params:
+        cases=list(scene("fig1")["cases"]),
+    script:
+        "../scripts/plot_fig1.py"

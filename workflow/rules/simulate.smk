@@ -1,0 +1,37 @@
+# One replica of one case of one scene -> one HDF5 file with its provenance.
+
+
+rule compile_engines:
+    # Compile the numba kernels once, before parallel jobs would race to fill the cache.
+    input:
+        SOURCES,
+    output:
+        touch("results/logs/compile_engines.done"),
+    log:
+        "results/logs/compile_engines.log",
+    benchmark:
+        "results/benchmarks/compile_engines.tsv"
+    script:
+        "../scripts/compile_engines.py"
+
+
+rule simulate:
+    input:
+        rules.compile_engines.output,
+    output:
+        "results/runs/{scene}/{case}/seed{seed}.h5",
+    log:
+        "results/logs/simulate/{scene}/{case}/seed{seed}.log",
+    benchmark:
+        "results/benchmarks/simulate/{scene}/{case}/seed{seed}.tsv"
+    params:
+        engine=lambda w: scene(w.scene)["engine"],
+        run=lambda w: run_params(w.scene, w.case),
+        observables=lambda w: scene(w.scene).get("observables", []),
+        base_seed=config["seed"],
+        fidelity=FIDELITY,
+    threads: 1
+    resources:
+        mem_mb=1000,
+    script:
+        "../scripts/simulate.py"

@@ -1,0 +1,18 @@
+# Table I: final temperature per thermostat, ours (replica mean +- s.e.) beside the paper's.
+
+
+rule table1:
+    input:
+        rigid=run_files("table1_rigid"),
+    output:
+        csv="results/tables/table1.csv",
+        meta="results/tables/table1.provenance.json",
+    log:
+        "results/logs/table1.log",
+    benchmark:
+        "results/benchmarks/table1.tsv"
+    params:
+        paper=PAPER["table1"],
+        fidelity=FIDELITY,
+    script:
+        "../scripts/table1.py"

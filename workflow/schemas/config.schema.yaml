@@ -1,0 +1,96 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  granular1d pipeline configuration: one block per scene. Checked by
+  snakemake.utils.validate before any job runs; each run's parameters are checked
+  again by granular1d.params (cross-key rules such as sample_dt <= t_end).
+type: object
+additionalProperties: false
+required: [scenes]
+properties:
+  fidelity:
+    type: string
+    enum: [paper, quick]
+    default: paper
+    description: which `lengths` entry of every scene applies (run lengths and replicas only)
+  seed:
+    type: integer
+    minimum: 0
+    default: 1998
+    description: base seed; replicas get SeedSequence(seed, spawn_key=(crc32(scene/case), replica))
+  scenes:
+    type: object
+    minProperties: 1
+    additionalProperties: {$ref: "#/$defs/scene"}
+
+$defs:
+  scene:
+    type: object
+    additionalProperties: false
+    required: [engine, params, cases, lengths]
+    properties:
+      engine: {type: string, enum: [rigid, soft], description: simulation engine}
+      observables:
+        type: array
+        description: recorders the run keeps (only these are computed)
+        items:
+          type: string
+          enum: [temperature, com, particle_ke, speed_hist, wall_energy, final_state,
+                 wall_speeds, energy, wall_v_hist, boundary_energy, profiles]
+        default: [temperature]
+      params: {$ref: "#/$defs/run_params"}
+      cases:
+        type: object
+        minProperties: 1
+        additionalProperties: {$ref: "#/$defs/run_params"}
+        description: case name -> parameters added to the scene's params
+      lengths:
+        type: object
+        additionalProperties: false
+        required: [paper, quick]
+        properties:
+          paper: {$ref: "#/$defs/lengths"}
+          quick: {$ref: "#/$defs/lengths"}
+      fit:
+        type: object
+        description: fit settings of the scene's aggregation step
+
+  lengths:
+    type: object
+    description: run lengths, sampling and replica counts; never physics
+    additionalProperties: false
+    properties:
+      replicas: {type: integer, minimum: 1, default: 1, description: independent replicas}
+      t_end: {type: number, exclusiveMinimum: 0, description: simulated time (rigid)}
+      t_eq: {type: number, minimum: 0, description: start of the time averages (rigid)}
+      sample_dt: {type: number, exclusiveMinimum: 0, description: time between samples (rigid)}
+      n_steps: {type: integer, minimum: 1, description: time steps (soft)}
+      eq_steps: {type: integer, minimum: 0, description: steps before the averages (soft)}
+      sample_every: {type: integer, minimum: 1, description: steps between samples (soft)}
+
+  run_params:
+    type: object
+    additionalProperties: false
+    properties:
+      N: {type: integer, minimum: 2, description: number of particles}
+      L: {type: number, exclusiveMinimum: 0, description: box length (rigid)}
+      rho: {type: number, exclusiveMinimum: 0, description: density N/L (soft)}
+      e: {type: number, minimum: 0, maximum: 0.5, description: "friction parameter (1-r)/2, [0, 0.5]"}
+      gamma: {type: number, minimum: 0, description: dissipation coefficient (soft)}
+      dis_exponent: {type: number, minimum: 0, description: "exponent of D in F_dis (SPEC: 1/2)"}
+      h: {type: number, exclusiveMinimum: 0, description: time step (soft)}
+      T0: {type: number, exclusiveMinimum: 0, description: initial temperature}
+      T_wall: {type: number, exclusiveMinimum: 0, description: thermostat temperature}
+      thermostat:
+        type: string
+        enum: [reflecting, gaussian, stochastic, constant, frequency, wall_particle_nh]
+        description: left boundary (the right wall always reflects)
+      period: {type: number, exclusiveMinimum: 0, description: frequency thermostat period (rigid, time)}
+      period_steps: {type: integer, minimum: 1, description: frequency thermostat period (soft, steps)}
+      nh_tau: {type: number, exclusiveMinimum: 0, description: Nose-Hoover time constant}
+      tether_k: {type: number, exclusiveMinimum: 0, description: wall-particle tether spring}
+      tc: {type: number, minimum: 0, description: TC-model time (rigid)}
+      collapse: {type: string, enum: [error, tc], description: on inelastic collapse}
+      init: {type: string, enum: [random, lattice, lattice_one_moving], description: initial positions}
+      hist_bins: {type: integer, minimum: 1, description: histogram bins}
+      hist_vmax: {type: number, exclusiveMinimum: 0, description: histogram range}
+      wall_record_max: {type: integer, minimum: 0, description: wall-emitted speeds kept}

@@ -1,0 +1,15 @@
+"""Fill numba's on-disk cache with one tiny run per engine (see rule compile_engines)."""
+import sys
+import time
+
+import numpy as np
+
+sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
+
+from granular1d import rigid  # noqa: E402
+
+start = time.perf_counter()
+rigid.simulate({"N": 4, "t_end": 1.0, "sample_dt": 0.5},
+               ["temperature", "com", "particle_ke", "speed_hist", "wall_energy"],
+               np.random.default_rng(0))
+print(f"rigid engine compiled or loaded from cache in {time.perf_counter() - start:.2f} s")
