@@ -93,6 +93,8 @@ def check_rigid(params, observables=()):
             f"sample_dt = {p['sample_dt']}: longer than the run; allowed range (0, t_end = "
             f"{p['t_end']}]"
         )
+    if p["collapse"] == "tc" and p["tc"] <= 0:
+        raise ConfigError(f"tc = {p['tc']}: collapse: tc needs tc in (0, inf)")
     if p["t_eq"] >= p["t_end"]:
         raise ConfigError(f"t_eq = {p['t_eq']}: allowed range [0, t_end = {p['t_end']})")
     return p

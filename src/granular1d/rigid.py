@@ -17,7 +17,9 @@ pair moves as one: the geometric rattling of collapse; in a gas the chance of th
 ~1e-18 per collision), or a collision rate, checked every 1000 N events, above 1e6
 times the gas estimate N^2 sqrt(T) / L. Either stops the run with CollapseError naming
 e, N and the time. With `collapse: tc` the TC model is applied instead: a collision
-within `tc` of either particle's previous collision is elastic.
+within `tc` of either particle's previous collision is elastic; that bounds the
+sequences of inelastic collisions, so neither check applies (dense clusters with tiny
+relative speeds are then legitimate).
 
 Timed events (samples on a fixed grid, frequency-thermostat draws) are kept outside
 the tree; the loop compares the tree's minimum with the next timed event.
@@ -39,6 +41,14 @@ COLLAPSE_SLOW_APPROACH = 1
 COLLAPSE_RATE = 2
 
 SAMPLED = ("temperature", "com", "particle_ke", "speed_hist", "wall_energy")
+
+
+@numba.njit(cache=True, inline="always")
+def collide(ui, uj, e):
+    """Velocities after a collision (SPEC); e = 0 exchanges them exactly."""
+    if e == 0.0:
+        return uj, ui
+    return e * ui + (1.0 - e) * uj, (1.0 - e) * ui + e * uj
 
 
 @numba.njit(cache=True, inline="always")
@@ -132,7 +142,6 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_dt, n
     t_freq = period if freq else np.inf
     nbins = hist.shape[0]
     sqrtT = math.sqrt(T_wall)
-    one_e = 1.0 - e
 
     window = 1000 * N
     next_check = window
@@ -182,17 +191,13 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_dt, n
                     tlast[j] = t
                 if ee > 0.0:
                     du = ui - uj
-                    if du < 1e-9 * (abs(ui) + abs(uj)):
+                    if not use_tc and du < 1e-9 * (abs(ui) + abs(uj)):
                         return COLLAPSE_SLOW_APPROACH, t
                     sums[0] += ee * (1.0 - ee) * du * du
-                    v[i] = ee * ui + (1.0 - ee) * uj
-                    v[j] = (1.0 - ee) * ui + ee * uj
-                else:
-                    v[i] = uj
-                    v[j] = ui
+                v[i], v[j] = collide(ui, uj, ee)
                 counts[0] += 1
                 _tree_update(tt, ti, P, k - 1, k + 1, x, v, tl, t, N, xl, xr)
-            if n_events >= next_check:
+            if n_events >= next_check and not use_tc:
                 # Backstop against collapse: collision rate far above the gas estimate.
                 T_now = 0.0
                 for m in range(N):

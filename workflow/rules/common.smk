@@ -2,13 +2,16 @@
 # and a check of every run's parameters before any job starts.
 import json
 
+import granular1d
 import yaml
+from snakemake.exceptions import WorkflowError
 from granular1d import params as param_checks
 from granular1d.runner import case_params
 
 FIDELITY = config["fidelity"]
 PAPER = yaml.safe_load(open(workflow.source_path("../../config/paper.yaml")))
-SOURCES = sorted(str(p) for p in Path("src/granular1d").glob("*.py"))
+# The engines' sources: a change recompiles the numba cache before any run.
+SOURCES = sorted(str(p) for p in Path(granular1d.__file__).parent.glob("*.py"))
 
 
 def scene(name):
@@ -43,7 +46,7 @@ def check_all_runs():
             try:
                 param_checks.check_rigid(run_params(name, case), block.get("observables", []))
             except param_checks.ConfigError as err:
-                raise ValueError(f"config: scenes.{name}.cases.{case}: {err}") from None
+                raise WorkflowError(f"config: scenes.{name}.cases.{case}: {err}") from None
 
 
 check_all_runs()

@@ -1,0 +1,109 @@
+"""Physics of the rigid engine: exact conservation laws, wall laws, thermostat temperatures."""
+import numpy as np
+import pytest
+from scipy import stats
+
+from granular1d import rigid
+from granular1d.errors import CollapseError
+
+
+def run(rng, observables=("temperature",), **params):
+    base = {"N": 100, "t_end": 50.0, "sample_dt": 0.5}
+    return rigid.simulate({**base, **params}, list(observables), rng)
+
+
+@pytest.mark.parametrize("e", [0.0, 0.005, 0.1, 0.25, 0.5])
+def test_collision_conserves_momentum_and_dissipates_e_1_minus_e_du2(e, rng):
+    ui, uj = rng.normal(size=1000), rng.normal(size=1000)
+    vi, vj = np.array([rigid.collide(a, b, e) for a, b in zip(ui, uj)]).T
+    np.testing.assert_allclose(vi + vj, ui + uj, rtol=0, atol=1e-14)
+    loss = 0.5 * (ui**2 + uj**2 - vi**2 - vj**2)
+    np.testing.assert_allclose(loss, e * (1 - e) * (ui - uj) ** 2, rtol=0, atol=1e-14)
+
+
+@pytest.mark.parametrize("e", [0.0, 0.005, 0.01])
+def test_run_energy_balance_reflecting_walls(e, rng):
+    """Kinetic energy lost equals the dissipation booked per collision, to round-off."""
+    r = run(rng, e=e, thermostat="reflecting", observables=("temperature",))
+    ke0 = 0.5 * 100 * r["series"]["T"][0]
+    ke1 = 0.5 * 100 * r["attrs"]["T_final"]
+    assert abs(ke0 - ke1 - r["attrs"]["dissipated_energy"]) < 1e-12 * ke0
+    assert r["counts"]["collisions"] > 1000
+
+
+def test_elastic_energy_exact_over_a_million_collisions(rng):
+    r = run(rng, t_end=200.0, thermostat="reflecting")
+    assert r["counts"]["collisions"] > 10**6
+    assert abs(r["attrs"]["T_final"] - 1.0) < 1e-12
+    assert np.all(np.abs(r["series"]["T"] - 1.0) < 1e-12)
+
+
+def test_stochastic_wall_emits_flux_weighted_speeds(rng):
+    """KS test of emitted speeds against P(v) = v/T exp(-v^2/2T), T_wall = 2."""
+    r = run(rng, t_end=200.0, thermostat="stochastic", T_wall=2.0, observables=("wall_speeds",))
+    speeds = r["series"]["wall_speeds"]
+    assert speeds.size > 2000
+    assert stats.kstest(speeds, stats.rayleigh(scale=np.sqrt(2.0)).cdf).pvalue > 0.01
+    # The Maxwellian (Gaussian wall) law must be rejected for the same sample.
+    assert stats.kstest(speeds, stats.halfnorm(scale=np.sqrt(2.0)).cdf).pvalue < 1e-6
+
+
+def replica_temperatures(thermostat, n=8, **params):
+    means = []
+    for seed in range(n):
+        r = run(np.random.default_rng(seed), t_end=300.0, thermostat=thermostat, **params)
+        means.append(r["series"]["T"][r["series"]["t"] >= 30.0].mean())
+    return np.mean(means), np.std(means, ddof=1) / np.sqrt(n)
+
+
+@pytest.mark.parametrize("thermostat,period", [("stochastic", 0.0243), ("frequency", 0.0243),
+                                               ("frequency", 2.4299)])
+def test_stochastic_and_frequency_walls_hold_T_wall(thermostat, period):
+    """Mean over 8 replicas within 4 standard errors of T_wall = 1 (error below 0.05)."""
+    mean, sem = replica_temperatures(thermostat, period=period)
+    assert sem < 0.05
+    assert abs(mean - 1.0) < 4 * sem
+
+
+def test_gaussian_wall_cools_the_gas():
+    mean, sem = replica_temperatures("gaussian", n=4)
+    assert mean < 0.5 and sem < 0.05
+
+
+def test_constant_wall_makes_every_speed_exactly_sqrt_T_wall(rng):
+    r = run(rng, t_end=2000.0, sample_dt=10.0, thermostat="constant", T_wall=1.0,
+            observables=("final_state",))
+    assert np.all(np.abs(r["series"]["v_final"]) == 1.0)
+    assert r["attrs"]["T_final"] == 1.0
+
+
+@pytest.mark.parametrize("thermostat,e", [("stochastic", 0.0), ("stochastic", 0.005),
+                                          ("frequency", 0.0), ("reflecting", 0.01)])
+def test_particles_keep_their_order_and_stay_in_the_box(thermostat, e):
+    for seed, t_end in enumerate(np.linspace(1.0, 40.0, 12)):
+        r = run(np.random.default_rng(seed), t_end=float(t_end), thermostat=thermostat, e=e,
+                observables=("final_state",))
+        x = r["series"]["x_final"]
+        assert np.all(np.diff(x) >= -1e-12)
+        assert x[0] >= -0.5 - 1e-12 and x[-1] <= 0.5 + 1e-12
+
+
+def test_collapse_stops_with_a_clear_error(rng):
+    with pytest.raises(CollapseError, match=r"e = 0.1, N = 100"):
+        run(rng, e=0.1, thermostat="reflecting", t_end=100.0)
+
+
+def test_tc_model_runs_through_collapse(rng):
+    r = run(rng, e=0.1, thermostat="reflecting", t_end=20.0, collapse="tc", tc=1e-6)
+    assert np.all(np.isfinite(r["series"]["T"]))
+    assert r["series"]["T"][-1] < 1e-3  # it cooled
+
+
+def test_frequency_thermostat_draw_count(rng):
+    r = run(rng, thermostat="frequency", period=0.5, t_end=50.0)
+    assert r["counts"]["thermostat_draws"] == 100  # at t = 0.5, 1.0, ..., 50.0
+
+
+def test_records_only_what_is_asked(rng):
+    r = run(rng, observables=("com",))
+    assert set(r["series"]) == {"t", "com"}
