@@ -37,9 +37,33 @@ RIGID_OBSERVABLES = (
     "temperature", "com", "particle_ke", "speed_hist", "wall_energy", "final_state",
     "wall_speeds",
 )
-INTEGER_KEYS = {"N", "hist_bins", "wall_record_max"}
-
-SOFT_THERMOSTAT_NAMES = SOFT_THERMOSTATS
+SOFT = {
+    "N": (None, 2, 10_000_000, False, "number of particles"),
+    "rho": (None, 0.0, INF, True, "density N / L; the box is [0, L]"),
+    "gamma": (None, 0.0, INF, False, "dissipation coefficient"),
+    "dis_exponent": (0.5, 0.0, 4.0, False, "exponent p of F_dis = -gamma D^p dD/dt (SPEC: 1/2)"),
+    "h": (0.002, 0.0, 0.1, True, "leap-frog time step"),
+    "T0": (None, 0.0, INF, False, "initial Maxwell-Boltzmann temperature"),
+    "T_wall": (1.0, 0.0, INF, True, "thermostat temperature"),
+    "period_steps": (100, 1, INF, False, "frequency thermostat: steps between velocity draws"),
+    "nh_tau": (0.15, 0.0, INF, True, "Nose-Hoover time constant of the wall particle"),
+    "tether_k": (100.0, 0.0, INF, True, "spring constant tethering the wall particle"),
+    "n_steps": (None, 1, INF, False, "time steps"),
+    "sample_every": (100, 1, INF, False, "steps between samples"),
+    "eq_steps": (0, 0, INF, False, "steps before the time averages start"),
+    "hist_bins": (50, 1, 100_000, False, "bins of histograms and profiles"),
+    "hist_vmax": (5.0, 0.0, INF, True, "histogram range [-vmax, vmax]"),
+}
+SOFT_CHOICES = {
+    "thermostat": (None, SOFT_THERMOSTATS),
+    "wall_reflection": ("located", ("located", "plain")),
+}
+SOFT_OBSERVABLES = (
+    "temperature", "com", "energy", "particle_ke", "speed_hist", "wall_v_hist",
+    "boundary_energy", "profiles",
+)
+INTEGER_KEYS = {"N", "hist_bins", "wall_record_max", "period_steps", "n_steps",
+                "sample_every", "eq_steps"}
 
 
 def _range_text(lo, hi, lo_open):
@@ -74,6 +98,8 @@ def check(params, numeric, choices, observables=(), allowed_observables=()):
         out[key] = int(value) if key in INTEGER_KEYS else float(value)
     for key, (default, allowed) in choices.items():
         value = params.get(key, default)
+        if value is None:
+            raise ConfigError(f"{key}: required, allowed values {', '.join(allowed)}")
         if value not in allowed:
             raise ConfigError(f"{key} = {value!r}: allowed values {', '.join(allowed)}")
         out[key] = value
@@ -98,3 +124,18 @@ def check_rigid(params, observables=()):
     if p["t_eq"] >= p["t_end"]:
         raise ConfigError(f"t_eq = {p['t_eq']}: allowed range [0, t_end = {p['t_end']})")
     return p
+
+
+def check_soft(params, observables=()):
+    """Completed, checked parameters of a soft run (see SOFT for keys and ranges)."""
+    p = check(params, SOFT, SOFT_CHOICES, observables, SOFT_OBSERVABLES)
+    if p["eq_steps"] >= p["n_steps"]:
+        raise ConfigError(f"eq_steps = {p['eq_steps']}: allowed range [0, n_steps = "
+                          f"{p['n_steps']})")
+    if p["sample_every"] > p["n_steps"]:
+        raise ConfigError(f"sample_every = {p['sample_every']}: longer than the run; allowed "
+                          f"range [1, n_steps = {p['n_steps']}]")
+    return p
+
+
+CHECKS = {"rigid": check_rigid, "soft": check_soft}

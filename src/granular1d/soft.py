@@ -1,0 +1,817 @@
+"""Soft particles: WCA disks on a line, leap-frog with implicit dissipation (SPEC "Soft particles").
+
+Model (m = sigma = epsilon = kB = 1)
+-----------------------------------
+N disks at positions x_0 < x_1 < ... < x_{N-1} in the box [0, L], L = N / rho. Neighbours
+interact through the WCA potential U(r) = 4 (r^-12 - r^-6) + 1 for r < rc = 2^(1/6); order is
+kept (a pass-through is an error). During a contact the pair feels the dissipative force
+F_dis = -gamma D^p (v_i - v_j) on i from j, D = rc - r, p = `dis_exponent` (default 1/2).
+The right wall (x = L) reflects; the left boundary is one of `walls.SOFT_THERMOSTATS`.
+
+Time step (paper's Appendix)
+----------------------------
+State: x(t), v(t - h/2). One step:
+  v(t + h/2) = v(t - h/2) + h a_WCA(t) + h a_dis,
+with a_dis built from v(t) = [v(t-h/2) + v(t+h/2)] / 2,
+which for g_ij = gamma D_ij^p(t), hg = (h/2) g, is the tridiagonal system
+  (1 + hg_{i-1,i} + hg_{i,i+1}) v_i' - hg_{i-1,i} v_{i-1}' - hg_{i,i+1} v_{i+1}'
+      = (1 - hg_{i-1,i} - hg_{i,i+1}) v_i + hg_{i-1,i} v_{i-1} + hg_{i,i+1} v_{i+1} + h a_i,
+solved by the Thomas algorithm fused with the force loop (one forward and one backward pass,
+O(N)); then x(t + h) = x(t) + h v(t + h/2). With a = 0 the velocity map is the Cayley transform
+(1 + hG/2)^-1 (1 - hG/2) of the weighted graph Laplacian G: it conserves momentum and never
+raises the kinetic energy. Observables at time t use v(t) = [v(t-h/2) + v(t+h/2)] / 2 and x(t).
+Start: v(-h/2) = v(0) - (h/2) a(0).
+
+Hard walls: reflection located within the step (default, `wall_reflection="located"`)
+-----------------------------------------------------------------------------------
+Within a step the leap-frog moves each particle on the parabola x(t) + v(t) s + a s^2 / 2 with
+a = [v(t+h/2) - v(t-h/2)] / h (so s = h gives exactly x(t) + h v(t+h/2)). If an end particle's
+parabola leaves the box, the crossing time tau is solved for (stable quadratic root), the
+impact velocity v_c = v(t) + a tau is replaced by the outgoing velocity u (reflecting:
+u = -v_c; thermostat walls: `walls.outgoing_speed`), and the particle continues on the
+post-collision parabola: x(t+h) = x_w + u (h - tau) + a (h - tau)^2 / 2 and
+v(t+h/2) = u + a (h/2 - tau), the half-step value of that smooth trajectory, so the next
+leap-frog steps continue it exactly for constant a. The local error per collision is O(h^2),
+collisions are O(1) per unit time, so the energy error stays O(h^2).
+`wall_reflection="plain"` mirrors x(t+h) and v(t+h/2) at the wall: local error O(h) per
+collision (the kick before the reflection is reversed with it), global energy error O(h).
+Measured (tests/test_soft.py): plain ~ h^1, located ~ h^2, bulk without walls ~ h^2.
+
+Thermostats (left boundary)
+---------------------------
+- reflecting, gaussian, stochastic, constant: the left wall at x = 0 acts as above, with the
+  outgoing speed from `walls.outgoing_speed`.
+- frequency: the left wall reflects; after every `period_steps`-th step (steps k, 2k, ...) the
+  left-most particle's v(t + h/2) is replaced by a Maxwell-Boltzmann draw at T_wall.
+- wall_particle_nh: no hard left wall. A wall particle (mass 1) tethered at x0 = -2^(1/6) by
+  (k/2)(x_w - x0)^2, WCA with particle 0 (no dissipation), Nose-Hoover coupled. The tether is
+  one WCA cut-off left of the box edge, so at rest it touches nothing with x > 0 and particle 0
+  meets it near x = 0, like a wall at the box edge. Leap-frog with the same implicit midpoint
+  friction as the dissipation, zeta at integer times:
+      p(t+h/2) = [p(t-h/2) (1 - h zeta(t)/2) + h f_w(t)] / (1 + h zeta(t)/2),
+      zeta(t+h) = zeta(t) + (h / tau^2) (p(t+h/2)^2 / T_wall - 1),
+      x_w(t+h) = x_w(t) + h p(t+h/2),
+  time-reversible and second order (p(t) = [p(t-h/2) + p(t+h/2)]/2 in the friction). The wall
+  particle starts at x0 with a Maxwell-Boltzmann velocity at T_wall, zeta = 0.
+
+Initial state: lattice x_i = (i + 1/2) L / N (spacing 1/rho, half a spacing from each wall),
+Maxwell-Boltzmann velocities at T0, total momentum zero, rescaled so (1/N) sum v^2 = T0
+exactly. A lattice closer than sigma = 1 (rho > 1) is an overlapping start.
+
+Measured with this module (fixed seeds, T_wall = 1)
+---------------------------------------------------
+- Energy error, gamma = 0: free cluster without wall contact ~ h^2.00; an end particle pressed
+  into the wall by its neighbour (12 scenes, h = 0.004 .. 0.0005): plain reflection ~ h^1.05,
+  located reflection ~ h^2.03 (29 times smaller at h = 0.002, 105 times at h = 0.0005).
+- N = 20, rho = 0.83, gamma = 0, 4e6 steps: stochastic 0.988 +- 0.013, wall particle + NH
+  0.995 +- 0.013, Gaussian 0.518 +- 0.011, constant 0.773, frequency every step 0.495 +- 0.017.
+- N = 1000, rho = 0.2, gamma = 0.01, stochastic wall, steps 6e6..1.2e7: T = 0.428 +- 0.002
+  (paper 0.427(6)); wall particle + NH still cooling at 0.30 (paper 0.28(1)).
+- Wall particle + NH, N = 100, rho = 0.83, gamma = 0: the wall particle's velocity histogram is
+  Maxwellian within 3 % per bin (<v^2> = 1.002, kurtosis 2.98); with dissipation (N = 1000,
+  rho = 0.2, gamma = 0.01) it is not (<v^2> = 1.09, kurtosis 2.6, flattened top).
+
+Performance: ~4.3 ns per particle-step at rho = 0.2 and ~6.2 ns at rho = 0.83 (N = 100 and
+1000, gamma = 0.001, stochastic wall, one core; benchmarks/bench_soft.py). The Thomas forward
+sweep skips the dependency on the previous pivot when a pair is out of contact (bit-identical
+result), which breaks the division chain. numba's on-disk cache holds the compiled loop; call
+`warmup()` once before starting parallel jobs so they load it instead of racing to write it.
+
+Stability: the run stops with `InstabilityError` (cause and a smaller h) when a gap r falls
+below r_crit(h), where h * sqrt(2 U''(r)) = 1.5 (the collision is resolved by < ~4 steps
+per oscillation period; leap-frog diverges at 2), when particles pass through each other or
+leave the box, or when anything becomes non-finite. Nothing NaN is ever returned.
+"""
+
+import math
+import time
+
+import numba
+import numpy as np
+
+from . import walls
+from .errors import ConfigError, InstabilityError
+from .params import SOFT_OBSERVABLES, check_soft
+
+RC = 2.0 ** (1.0 / 6.0)
+OMEGA_H_MAX = 1.5  # stop when h * omega(closest gap) exceeds this
+
+OBSERVABLES = SOFT_OBSERVABLES
+
+# flag bits of the kernel
+F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF = (1 << k for k in range(8))
+_FLAG_OF = dict(zip(OBSERVABLES, (F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF)))
+
+# status codes of the kernel
+OK, ERR_GAP, ERR_BOX, ERR_NAN = 0, 1, 2, 3
+
+
+# --------------------------------------------------------------------------- physics helpers
+def wca_potential(r):
+    r = np.asarray(r, dtype=float)
+    ir6 = r**-6.0
+    return np.where(r < RC, 4.0 * (ir6 * ir6 - ir6) + 1.0, 0.0)
+
+
+def wca_curvature(r):
+    """U''(r) of the WCA core."""
+    return 24.0 * (26.0 * r**-14.0 - 7.0 * r**-8.0)
+
+
+def gap_for_omega(omega):
+    """Gap r < rc at which the pair frequency sqrt(2 U''(r)) equals omega (bisection)."""
+    lo, hi = 0.05, RC
+    if math.sqrt(2.0 * wca_curvature(hi)) >= omega:
+        return hi
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if math.sqrt(2.0 * wca_curvature(mid)) > omega:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def r_crit(h):
+    """Smallest gap tolerated at step h: h sqrt(2 U''(r_crit)) = OMEGA_H_MAX."""
+    return gap_for_omega(OMEGA_H_MAX / h)
+
+
+def suggest_h(h, gap=None, T=None):
+    """A step that resolves a collision at `gap` (or a rare 12 kT collision at temperature T)."""
+    cand = [0.5 * h]
+    if gap is not None and gap > 0.05:
+        cand.append(1.0 / math.sqrt(2.0 * wca_curvature(gap)))
+    if T is not None and np.isfinite(T) and T > 0:
+        r = (4.0 / (12.0 * T)) ** (1.0 / 12.0) if 12.0 * T > 1.0 else 1.0
+        cand.append(1.0 / math.sqrt(2.0 * wca_curvature(min(r, 1.0))))
+    return float(f"{min(cand):.2g}")
+
+
+# --------------------------------------------------------------------------- compiled parts
+@numba.njit(cache=True)
+def thomas(lower, diag, upper, rhs):
+    """Solve a tridiagonal system: lower[i] x[i-1] + diag[i] x[i] + upper[i] x[i+1] = rhs[i].
+
+    lower[0] and upper[-1] are ignored. Same algorithm as in the time loop.
+    """
+    n = diag.shape[0]
+    cp = np.empty(n)
+    dp = np.empty(n)
+    m = diag[0]
+    cp[0] = upper[0] / m
+    dp[0] = rhs[0] / m
+    for i in range(1, n):
+        m = diag[i] - lower[i] * cp[i - 1]
+        cp[i] = upper[i] / m
+        dp[i] = (rhs[i] - lower[i] * dp[i - 1]) / m
+    out = np.empty(n)
+    out[n - 1] = dp[n - 1]
+    for i in range(n - 2, -1, -1):
+        out[i] = dp[i] - cp[i] * out[i + 1]
+    return out
+
+
+@numba.njit(cache=True, inline="always")
+def _g_of(D, gamma, pmode, p):
+    if pmode == 0:
+        return gamma * math.sqrt(D)
+    if pmode == 1:
+        return gamma * D * math.sqrt(D)
+    if pmode == 2:
+        return gamma * D
+    return gamma * D**p
+
+
+@numba.njit(cache=True)
+def dissipative_step(x, v, a, h, gamma, p):
+    """One implicit velocity update v(t-h/2) -> v(t+h/2) at positions x with accelerations a."""
+    n = x.shape[0]
+    hg = np.zeros(n + 1)  # hg[i] = (h/2) g between i-1 and i; hg[0] = hg[n] = 0
+    for i in range(n - 1):
+        D = RC - (x[i + 1] - x[i])
+        if D > 0.0:
+            hg[i + 1] = 0.5 * h * gamma * D**p
+    lower = np.empty(n)
+    diag = np.empty(n)
+    upper = np.empty(n)
+    rhs = np.empty(n)
+    for i in range(n):
+        gl = hg[i]
+        gr = hg[i + 1]
+        lower[i] = -gl
+        upper[i] = -gr
+        diag[i] = 1.0 + gl + gr
+        r = v[i] * (1.0 - gl - gr) + h * a[i]
+        if i > 0:
+            r += gl * v[i - 1]
+        if i < n - 1:
+            r += gr * v[i + 1]
+        rhs[i] = r
+    return thomas(lower, diag, upper, rhs)
+
+
+@numba.njit(cache=True, inline="always")
+def _crossing_time(y, w, b, h):
+    """First s in [0, h] with y + w s + b s^2/2 = 0, given y >= 0 and the end point < 0."""
+    if y <= 0.0:
+        return 0.0
+    disc = w * w - 2.0 * b * y
+    disc = max(disc, 0.0)
+    den = -w + math.sqrt(disc)
+    if den <= 0.0:
+        return h
+    s = 2.0 * y / den
+    return min(s, h)
+
+
+@numba.njit(cache=True)
+def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_pe, out_tot,
+            pke, vhist, whist, prof_n, prof_v2, cnt, acc):
+    """The whole time loop. Returns (status, step, index, value) of the first failure.
+
+    ip: n_steps, sample_every, eq_steps, thermostat, period_steps, hist_bins, flags, plain, pmode
+    fp: h, gamma, p, T_wall, L, r_crit, nh_tau, tether_k, x_tether, hist_vmax
+    wst: wall particle x_w, p(t-h/2), zeta
+    cnt: left hits, right hits, thermostat events, nh contact steps, samples, eq samples,
+         speed overflow, wall-v overflow
+    acc: boundary energy net, boundary energy abs, steps counted
+    """
+    N = x.shape[0]
+    n_steps = ip[0]
+    sample_every = ip[1]
+    eq_steps = ip[2]
+    kind = ip[3]
+    period = ip[4]
+    nb = ip[5]
+    flags = ip[6]
+    plain = ip[7] != 0
+    pmode = ip[8]
+    h = fp[0]
+    gamma = fp[1]
+    p = fp[2]
+    T_wall = fp[3]
+    L = fp[4]
+    rcrit = fp[5]
+    nh_tau = fp[6]
+    kt = fp[7]
+    x0 = fp[8]
+    vmax = fp[9]
+    h2 = 0.5 * h
+    dissip = gamma > 0.0
+    nh = kind == walls.WALL_PARTICLE_NH
+    hard_left = not nh
+    freq = kind == walls.FREQUENCY
+    do_T = (flags & 1) != 0
+    do_com = (flags & 2) != 0
+    do_en = (flags & 4) != 0
+    do_pke = (flags & 8) != 0
+    do_vh = (flags & 16) != 0
+    do_wh = (flags & 32) != 0
+    do_be = (flags & 64) != 0
+    do_prof = (flags & 128) != 0
+    do_sample = (flags & (1 | 2 | 4 | 8 | 16 | 32 | 128)) != 0
+    vscale = nb / (2.0 * vmax)
+    xscale = nb / L
+    inv_tau2 = 1.0 / (nh_tau * nh_tau)
+    xw = wst[0]
+    pw = wst[1]
+    zeta = wst[2]
+    isamp = 0
+    for step in range(n_steps):
+        sample = do_sample and (step % sample_every == 0)
+        in_eq = step >= eq_steps
+        # ---- pass 1: forces at x(t), dissipation coefficients, Thomas forward sweep
+        gmin = np.inf
+        imin = -1
+        fw0 = 0.0
+        if nh:
+            r = x[0] - xw
+            if not r > rcrit:
+                return ERR_GAP, step, -1, r
+            if r < RC:
+                ir = 1.0 / r
+                ir2 = ir * ir
+                ir6 = ir2 * ir2 * ir2
+                fw0 = 24.0 * ir * ir6 * (2.0 * ir6 - 1.0)
+                cnt[3] += 1
+        f_left = fw0
+        gl = 0.0
+        cq_prev = 0.0
+        dp_prev = 0.0
+        v_prev = 0.0
+        v_i = v[0]
+        for i in range(N):
+            if i < N - 1:
+                v_next = v[i + 1]
+                r = x[i + 1] - x[i]
+                if r < gmin:
+                    gmin = r
+                    imin = i
+                if r < RC:
+                    ir = 1.0 / r
+                    ir2 = ir * ir
+                    ir6 = ir2 * ir2 * ir2
+                    F = 24.0 * ir * ir6 * (2.0 * ir6 - 1.0)
+                    if dissip:
+                        gr = h2 * _g_of(RC - r, gamma, pmode, p)
+                    else:
+                        gr = 0.0
+                else:
+                    F = 0.0
+                    gr = 0.0
+            else:
+                v_next = 0.0
+                F = 0.0
+                gr = 0.0
+            a = f_left - F
+            rhs = v_i * (1.0 - gl - gr) + gl * v_prev + gr * v_next + h * a
+            if gl == 0.0:
+                inv = 1.0 / (1.0 + gr)
+                cq_prev = gr * inv
+                dp_prev = rhs * inv
+            else:
+                inv = 1.0 / (1.0 + gl + gr - gl * cq_prev)
+                cq_prev = gr * inv
+                dp_prev = (rhs + gl * dp_prev) * inv
+            cq[i] = cq_prev
+            dp[i] = dp_prev
+            f_left = F
+            gl = gr
+            v_prev = v_i
+            v_i = v_next
+        if not gmin > rcrit:
+            return ERR_GAP, step, imin, gmin
+        # ---- pass 2: back substitution, drift, sampling
+        x0_old = x[0]
+        xN_old = x[N - 1]
+        v0_old = v[0]
+        vN_old = v[N - 1]
+        vn = 0.0
+        if not sample:
+            for i in range(N - 1, -1, -1):
+                vn = dp[i] + cq[i] * vn
+                v[i] = vn
+                x[i] += h * vn
+        else:
+            s_v2 = 0.0
+            s_x = 0.0
+            s_pe = 0.0
+            x_next_old = 0.0
+            for i in range(N - 1, -1, -1):
+                vn = dp[i] + cq[i] * vn
+                vt = 0.5 * (v[i] + vn)
+                xi = x[i]
+                v2 = vt * vt
+                s_v2 += v2
+                s_x += xi
+                if do_en and i < N - 1:
+                    r = x_next_old - xi
+                    if r < RC:
+                        ir2 = 1.0 / (r * r)
+                        ir6 = ir2 * ir2 * ir2
+                        s_pe += 4.0 * (ir6 * ir6 - ir6) + 1.0
+                if in_eq:
+                    if do_pke:
+                        pke[i] += 0.5 * v2
+                    if do_vh:
+                        b = math.floor((vt + vmax) * vscale)
+                        if b >= 0 and b < nb:
+                            vhist[b] += 1
+                        else:
+                            cnt[6] += 1
+                    if do_prof:
+                        b = min(max(math.floor(xi * xscale), 0), nb - 1)
+                        prof_n[b] += 1
+                        prof_v2[b] += v2
+                x_next_old = xi
+                v[i] = vn
+                x[i] = xi + h * vn
+            if not math.isfinite(s_v2):
+                return ERR_NAN, step, -1, s_v2
+            out_t[isamp] = step * h
+            if do_T:
+                out_T[isamp] = s_v2 / N
+            if do_com:
+                out_com[isamp] = s_x / N
+            if do_en:
+                ke = 0.5 * s_v2
+                if nh:
+                    pn = (pw * (1.0 - h2 * zeta) + h * (-kt * (xw - x0) - fw0)) / (1.0 + h2 * zeta)
+                    pt = 0.5 * (pw + pn)
+                    ke += 0.5 * pt * pt
+                    s_pe += 0.5 * kt * (xw - x0) * (xw - x0)
+                    r = x0_old - xw
+                    if r < RC:
+                        ir2 = 1.0 / (r * r)
+                        ir6 = ir2 * ir2 * ir2
+                        s_pe += 4.0 * (ir6 * ir6 - ir6) + 1.0
+                out_ke[isamp] = ke
+                out_pe[isamp] = s_pe
+                out_tot[isamp] = ke + s_pe
+            isamp += 1
+            cnt[4] += 1
+            if in_eq:
+                cnt[5] += 1
+        # ---- boundaries
+        # left end
+        if nh:
+            fw = -kt * (xw - x0) - fw0
+            pn = (pw * (1.0 - h2 * zeta) + h * fw) / (1.0 + h2 * zeta)
+            if sample and do_wh and in_eq:
+                pt = 0.5 * (pw + pn)
+                b = math.floor((pt + vmax) * vscale)
+                if b >= 0 and b < nb:
+                    whist[b] += 1
+                else:
+                    cnt[7] += 1
+            if do_be and in_eq:
+                dE = fw0 * 0.5 * (v0_old + v[0]) * h
+                acc[0] += dE
+                acc[1] += abs(dE)
+            zeta += h * inv_tau2 * (pn * pn / T_wall - 1.0)
+            pw = pn
+            xw += h * pn
+        elif x[0] < 0.0:
+            cnt[0] += 1
+            if plain:
+                vin = v[0]
+                u = walls.outgoing_speed(kind, T_wall, rng, vin)
+                x[0] = -x[0]
+                v[0] = u
+                dE = 0.5 * (u * u - vin * vin)
+            else:
+                acc_e = (v[0] - v0_old) / h
+                vt = 0.5 * (v0_old + v[0])
+                tau = _crossing_time(x0_old, vt, acc_e, h)
+                vc = vt + acc_e * tau
+                u = walls.outgoing_speed(kind, T_wall, rng, vc)
+                rest = h - tau
+                xn = u * rest + 0.5 * acc_e * rest * rest
+                if xn < 0.0:
+                    xn = -xn
+                x[0] = xn
+                v[0] = u + acc_e * (h2 - tau)
+                dE = 0.5 * (u * u - vc * vc)
+            if kind != walls.REFLECTING and kind != walls.FREQUENCY:
+                cnt[2] += 1
+            if do_be and in_eq:
+                acc[0] += dE
+                acc[1] += abs(dE)
+        if freq and (step + 1) % period == 0:
+            vin = v[0]
+            u = math.sqrt(T_wall) * rng.standard_normal()
+            v[0] = u
+            cnt[2] += 1
+            if do_be and in_eq:
+                dE = 0.5 * (u * u - vin * vin)
+                acc[0] += dE
+                acc[1] += abs(dE)
+        # right end (reflecting)
+        if x[N - 1] > L:
+            cnt[1] += 1
+            if plain:
+                x[N - 1] = 2.0 * L - x[N - 1]
+                v[N - 1] = -v[N - 1]
+            else:
+                acc_e = -(v[N - 1] - vN_old) / h
+                wt = -0.5 * (vN_old + v[N - 1])
+                tau = _crossing_time(L - xN_old, wt, acc_e, h)
+                wc = wt + acc_e * tau
+                u = -wc
+                rest = h - tau
+                yn = u * rest + 0.5 * acc_e * rest * rest
+                if yn < 0.0:
+                    yn = -yn
+                x[N - 1] = L - yn
+                v[N - 1] = -(u + acc_e * (h2 - tau))
+        if hard_left and not x[0] >= 0.0:
+            return ERR_BOX, step, 0, x[0]
+        if not x[N - 1] <= L:
+            return ERR_BOX, step, N - 1, x[N - 1]
+        if do_be and in_eq:
+            acc[2] += 1.0
+    wst[0] = xw
+    wst[1] = pw
+    wst[2] = zeta
+    return OK, n_steps, -1, 0.0
+
+
+# --------------------------------------------------------------------------- Python side
+def lattice(N, L):
+    """Lattice start: x_i = (i + 1/2) L / N."""
+    return (np.arange(N) + 0.5) * (L / N)
+
+
+def maxwell_boltzmann(N, T, rng):
+    """N velocities, total momentum zero, (1/N) sum v^2 = T exactly."""
+    v = rng.standard_normal(N)
+    v -= v.mean()
+    if T == 0.0:
+        return np.zeros(N)
+    return v * math.sqrt(T / np.mean(v * v))
+
+
+def _forces(x, xw, nh):
+    """WCA accelerations at x (and the wall particle's force on particle 0), vectorised."""
+    r = np.diff(x)
+    F = np.zeros_like(r)
+    m = r < RC
+    ir6 = r[m] ** -6.0
+    F[m] = 24.0 * ir6 * (2.0 * ir6 - 1.0) / r[m]
+    a = np.zeros_like(x)
+    a[:-1] -= F
+    a[1:] += F
+    fw0 = 0.0
+    if nh:
+        rw = x[0] - xw
+        if rw < RC:
+            ir6 = rw**-6.0
+            fw0 = 24.0 * ir6 * (2.0 * ir6 - 1.0) / rw
+        a[0] += fw0
+    return a, fw0
+
+
+def _raise(status, step, index, value, h, T_last):
+    t = step * h
+    if status == ERR_GAP:
+        if index < 0:
+            who = "the wall particle and particle 0"
+        else:
+            who = f"particles {index} and {index + 1}"
+        if not np.isfinite(value):
+            raise InstabilityError(
+                f"non-finite positions at step {step} (t = {t:.6g}): the step h = {h} is too "
+                f"large for the state (T ~ {T_last:.3g}); try h <= {suggest_h(h, T=T_last)}"
+            )
+        if value <= 0.0:
+            raise InstabilityError(
+                f"{who} passed through each other at step {step} (t = {t:.6g}, gap {value:.3g}):"
+                f" the temperature (T ~ {T_last:.3g}) is too high for h = {h}; "
+                f"try h <= {suggest_h(h, T=T_last)}"
+            )
+        oh = h * math.sqrt(2.0 * wca_curvature(value))
+        raise InstabilityError(
+            f"{who} came within {value:.4g} at step {step} (t = {t:.6g}): h*omega = {oh:.3g} > "
+            f"{OMEGA_H_MAX}, the collision is too hard for h = {h} (T ~ {T_last:.3g}); "
+            f"try h <= {suggest_h(h, gap=value, T=T_last)}"
+        )
+    if status == ERR_BOX:
+        raise InstabilityError(
+            f"particle {index} left the box at step {step} (t = {t:.6g}, x = {value:.4g}): the "
+            f"step h = {h} is too large for T ~ {T_last:.3g}; try h <= {suggest_h(h, T=T_last)}"
+        )
+    raise InstabilityError(
+        f"non-finite velocities at step {step} (t = {t:.6g}): the step h = {h} is too large; "
+        f"try h <= {suggest_h(h, T=T_last)}"
+    )
+
+
+def simulate(params, observables, rng, *, x_init=None, v_init=None, state=None,
+             return_state=False):
+    """Run one soft-particle simulation; see the module docstring for the model and scheme.
+
+    params: plain numbers/strings (keys and ranges: `params.SOFT`), observables: names
+    from `OBSERVABLES`, rng: numpy Generator (consumed by the compiled loop).
+    x_init / v_init (optional arrays of length N) replace the lattice / Maxwell-Boltzmann start
+    (tests use them); v_init is taken as v(0). `state` (a dict {"x", "v_half", "wall"} as
+    returned under "state" with return_state=True) continues a run exactly where it stopped:
+    x(t), v(t - h/2), the wall particle's [x_w, p(t - h/2), zeta] and t (sample times and
+    eq_steps count from the segment's start; keep segment lengths multiples of sample_every
+    for one sample grid); with the same rng
+    (pickled alongside) the continuation is bit-identical to one long run of the same steps.
+
+    Returns {"series": {...}, "counts": {...}, "attrs": {...}}. Samples are taken at
+    t = k * sample_every * h, k = 0, 1, ... < n_steps / sample_every, from x(t) and
+    v(t) = [v(t-h/2) + v(t+h/2)]/2. Series by observable:
+      temperature: "t", "T" ((1/N) sum v^2, wall particle excluded)
+      com: "t", "com" (<x>, box [0, L])
+      energy: "t", "kinetic" (particles + wall particle), "potential" (pairs, tether, wall
+              particle WCA), "total"
+      particle_ke: "particle_ke" (per particle, mean of v^2/2 over samples with step >= eq_steps)
+      speed_hist: "speed_hist", "speed_hist_edges" (v in [-hist_vmax, hist_vmax], hist_bins bins,
+              all particles, samples after eq_steps; out of range counted in counts)
+      wall_v_hist: "wall_v_hist", "wall_v_hist_edges" (the wall particle's velocity)
+      boundary_energy: attrs "boundary_energy_per_step" (net kinetic energy handed to the
+              particles by the boundary per step after eq_steps: wall collisions
+              (u^2 - v_c^2)/2, frequency replacements, or the wall particle's work
+              F_w0 v_0(t) h) and "boundary_energy_abs_per_step" (same with |dE|)
+      profiles: "profile_x" (bin centres of X/L), "profile_density" (rho(X)/rho),
+              "profile_T" (mean v^2 in the bin, 0 where empty), "profile_counts"
+    """
+    q = check_soft(params, observables)
+    obs = tuple(dict.fromkeys(observables))
+    if not isinstance(rng, np.random.Generator):
+        raise ConfigError("rng: must be a numpy.random.Generator")
+    N = q["N"]
+    L = N / q["rho"]
+    kind = walls.code(q["thermostat"], walls.SOFT_THERMOSTATS)
+    nh = kind == walls.WALL_PARTICLE_NH
+    x_tether = -RC
+
+    if state is not None:
+        x, v, wst = _check_state(state, N, L, nh, x_tether)
+        t_offset = float(state.get("t", 0.0))
+    else:
+        x, v, wst = _initial_state(q, rng, x_init, v_init, N, L, nh, x_tether)
+        t_offset = 0.0
+    return _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offset)
+
+
+def _check_state(state, N, L, nh, x_tether):
+    try:
+        x = np.array(state["x"], dtype=np.float64)
+        v = np.array(state["v_half"], dtype=np.float64)
+        wst = np.array(state.get("wall", (x_tether, 0.0, 0.0)), dtype=np.float64)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise ConfigError(f"state: needs arrays x, v_half (and wall): {exc}") from None
+    if x.shape != (N,) or v.shape != (N,) or wst.shape != (3,):
+        raise ConfigError(f"state: x and v_half must have length N = {N}, wall length 3")
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(v)) and np.all(np.isfinite(wst))):
+        raise ConfigError("state: values must be finite")
+    if np.any(np.diff(x) <= 0.0) or x[0] < (-np.inf if nh else 0.0) or x[-1] > L:
+        raise ConfigError(f"state: positions must be ordered inside the box [0, {L:.6g}]")
+    return x, v, wst
+
+
+def _initial_state(q, rng, x_init, v_init, N, L, nh, x_tether):
+    h = q["h"]
+    if x_init is None:
+        x = lattice(N, L)
+    else:
+        x = np.array(x_init, dtype=np.float64)
+        if x.shape != (N,) or not np.all(np.isfinite(x)):
+            raise ConfigError(f"x_init: must be {N} finite positions")
+        if np.any(x < 0.0) or np.any(x > L):
+            raise ConfigError(f"x_init: positions must lie in the box [0, {L:.6g}]")
+    if v_init is None:
+        v0 = maxwell_boltzmann(N, q["T0"], rng)
+    else:
+        v0 = np.array(v_init, dtype=np.float64)
+        if v0.shape != (N,) or not np.all(np.isfinite(v0)):
+            raise ConfigError(f"v_init: must be {N} finite velocities")
+    gaps = np.diff(x)
+    if np.any(gaps < 1.0):
+        i = int(np.argmin(gaps))
+        g = float(gaps[i])
+        u = float(wca_potential(max(g, 1e-3)))
+        raise InstabilityError(
+            f"particles {i} and {i + 1} start overlapping (gap {g:.4g} < sigma = 1, U = {u:.3g}):"
+            f" choose a start with spacing >= 1 (lattice: rho <= 1); a smaller step only "
+            f"softens the blow-up (try h <= {suggest_h(h, gap=max(g, 0.06))})"
+        )
+    xw = x_tether
+    pw0 = math.sqrt(q["T_wall"]) * rng.standard_normal() if nh else 0.0
+    if nh and x[0] - xw < RC:
+        raise InstabilityError(
+            f"particle 0 starts overlapping the wall particle (x0 = {x[0]:.4g} < 0)"
+        )
+    a0, fw0 = _forces(x, xw, nh)
+    v = v0 - 0.5 * h * a0
+    pw = pw0 - 0.5 * h * (-q["tether_k"] * (xw - x_tether) - fw0) if nh else 0.0
+    wst = np.array([xw, pw, 0.0])
+    return x, v, wst
+
+
+def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offset):
+    h = q["h"]
+
+    flags = 0
+    for name in obs:
+        flags |= _FLAG_OF[name]
+    sample_every = q["sample_every"]
+    n_steps = q["n_steps"]
+    nsamp = -(-n_steps // sample_every)
+    nb = q["hist_bins"]
+    p = q["dis_exponent"]
+    pmode = {0.5: 0, 1.5: 1, 1.0: 2}.get(p, 3)
+
+    def arr(flag, n, dtype=np.float64):
+        return np.zeros(n if flags & flag else 0, dtype=dtype)
+
+    has_series = flags & (F_T | F_COM | F_EN)
+    out_t = np.zeros(nsamp if has_series else 0)
+    out_T = arr(F_T, nsamp)
+    out_com = arr(F_COM, nsamp)
+    out_ke = arr(F_EN, nsamp)
+    out_pe = arr(F_EN, nsamp)
+    out_tot = arr(F_EN, nsamp)
+    pke = arr(F_PKE, N)
+    vhist = arr(F_VH, nb, np.int64)
+    whist = arr(F_WH, nb, np.int64)
+    prof_n = arr(F_PROF, nb, np.int64)
+    prof_v2 = arr(F_PROF, nb)
+    cnt = np.zeros(8, dtype=np.int64)
+    acc = np.zeros(3)
+    ip = np.array(
+        [n_steps, sample_every, q["eq_steps"], kind, q["period_steps"], nb, flags,
+         q["wall_reflection"] == "plain", pmode],
+        dtype=np.int64,
+    )
+    fp = np.array(
+        [h, q["gamma"], p, q["T_wall"], L, r_crit(h), q["nh_tau"], q["tether_k"], x_tether,
+         q["hist_vmax"]],
+        dtype=np.float64,
+    )
+    cq = np.empty(N)
+    dp = np.empty(N)
+    if not has_series:
+        out_t = np.zeros(max(nsamp, 1))  # the kernel writes sample times whenever it samples
+    t_start = time.perf_counter()
+    status, step, index, value = _kernel(
+        x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_pe, out_tot,
+        pke, vhist, whist, prof_n, prof_v2, cnt, acc,
+    )
+    wall_time = time.perf_counter() - t_start
+    if status != OK:
+        T_last = float(np.mean(v * v)) if np.all(np.isfinite(v)) else float("nan")
+        _raise(status, step, index, value, h, T_last)
+
+    ns = int(cnt[4])
+    ns_eq = int(cnt[5])
+    series = {}
+    if has_series:
+        series["t"] = out_t[:ns] + t_offset
+    if flags & F_T:
+        series["T"] = out_T
+    if flags & F_COM:
+        series["com"] = out_com
+    if flags & F_EN:
+        series["kinetic"] = out_ke
+        series["potential"] = out_pe
+        series["total"] = out_tot
+    if flags & F_PKE:
+        series["particle_ke"] = pke / max(ns_eq, 1)
+    edges = np.linspace(-q["hist_vmax"], q["hist_vmax"], nb + 1)
+    if flags & F_VH:
+        series["speed_hist"] = vhist
+        series["speed_hist_edges"] = edges
+    if flags & F_WH:
+        series["wall_v_hist"] = whist
+        series["wall_v_hist_edges"] = edges
+    if flags & F_PROF:
+        series["profile_x"] = (np.arange(nb) + 0.5) / nb
+        series["profile_counts"] = prof_n
+        series["profile_density"] = prof_n * nb / (N * max(ns_eq, 1))
+        series["profile_T"] = np.divide(
+            prof_v2, prof_n, out=np.zeros(nb), where=prof_n > 0
+        )
+    counts = {
+        "n_steps": n_steps,
+        "n_samples": ns,
+        "n_samples_eq": ns_eq,
+        "wall_hits_left": int(cnt[0]),
+        "wall_hits_right": int(cnt[1]),
+        "thermostat_events": int(cnt[2]),
+        "wall_particle_contact_steps": int(cnt[3]),
+    }
+    if flags & F_VH:
+        counts["speed_hist_overflow"] = int(cnt[6])
+    if flags & F_WH:
+        counts["wall_v_hist_overflow"] = int(cnt[7])
+    attrs = {
+        "engine": "soft",
+        "L": L,
+        "x_left": 0.0,
+        "x_right": L,
+        "x_tether": x_tether if nh else 0.0,
+        "h": h,
+        "gamma": q["gamma"],
+        "dis_exponent": p,
+        "thermostat": q["thermostat"],
+        "T_wall": q["T_wall"],
+        "wall_reflection": q["wall_reflection"],
+        "r_crit": float(fp[5]),
+        "wall_time_s": wall_time,
+        "ns_per_particle_step": wall_time * 1e9 / (n_steps * N),
+    }
+    if nh:
+        attrs["zeta_final"] = float(wst[2])
+    if flags & F_BE:
+        n_be = max(acc[2], 1.0)
+        attrs["boundary_energy_per_step"] = float(acc[0] / n_be)
+        attrs["boundary_energy_abs_per_step"] = float(acc[1] / n_be)
+    for key, val in attrs.items():
+        if isinstance(val, float) and not math.isfinite(val):
+            raise InstabilityError(f"{key} is not finite; try h <= {suggest_h(h)}")
+    for key, val in series.items():
+        if val.dtype.kind == "f" and not np.all(np.isfinite(val)):
+            raise InstabilityError(f"series {key} is not finite; try h <= {suggest_h(h)}")
+    out = {"series": series, "counts": counts, "attrs": attrs, "params": q}
+    if return_state:
+        out["state"] = {"x": x, "v_half": v, "wall": wst, "t": t_offset + n_steps * h}
+    return out
+
+
+def warmup():
+    """Compile (or load from numba's cache) the time loop once, e.g. before parallel jobs start,
+    so they do not race writing the same cache files. Returns the seconds it took."""
+    t = time.perf_counter()
+    simulate(
+        {"N": 4, "rho": 0.5, "gamma": 0.1, "T0": 1.0, "thermostat": "stochastic", "n_steps": 2,
+         "sample_every": 1},
+        list(OBSERVABLES),
+        np.random.default_rng(0),
+    )
+    dissipative_step(np.array([0.0, 1.0]), np.zeros(2), np.zeros(2), 0.002, 0.1, 0.5)
+    return time.perf_counter() - t
