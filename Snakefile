@@ -13,6 +13,7 @@ validate(config, "workflow/schemas/config.schema.yaml")
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/fig1.smk"
+include: "workflow/rules/fig2.smk"
 include: "workflow/rules/table1.smk"
 
 
@@ -20,4 +21,5 @@ rule all:
     default_target: True
     input:
         rules.fig1.output,
+        rules.fig2.output,
         rules.table1.output,

@@ -34,3 +34,30 @@ scenes:
     lengths:
       paper: {t_end: 2000.0, t_eq: 200.0, sample_dt: 0.5, replicas: 16}
       quick: {t_end: 200.0, t_eq: 20.0, sample_dt: 0.5, replicas: 4}
+
+  # Soft WCA particles (units sigma = epsilon = m = 1), elastic (gamma = 0), h = 0.002.
+  # Time averages start where MSER finds the end of the transient (recorded per run).
+  table1_soft:
+    engine: soft
+    observables: [temperature]
+    params: {N: 100, rho: 0.83, gamma: 0.0, h: 0.002, T0: 1.0, T_wall: 1.0}
+    cases:
+      gaussian: {thermostat: gaussian}
+      stochastic: {thermostat: stochastic}
+      constant: {thermostat: constant}
+      frequency_a: {thermostat: frequency, period_steps: 100}
+      frequency_b: {thermostat: frequency, period_steps: 1}
+      wall_particle_nh: {thermostat: wall_particle_nh, nh_tau: 0.15, tether_k: 100.0}
+    lengths:
+      paper: {n_steps: 1200000, sample_every: 100, replicas: 8}
+      quick: {n_steps: 100000, sample_every: 100, replicas: 4}
+
+  fig2:
+    engine: soft
+    observables: [temperature, particle_ke]
+    params: {N: 100, rho: 0.83, gamma: 0.0, h: 0.002, T0: 1.0, T_wall: 1.0}
+    cases:
+      gaussian: {thermostat: gaussian}
+    lengths:
+      paper: {n_steps: 1100000, eq_steps: 100000, sample_every: 100, replicas: 4}
+      quick: {n_steps: 200000, eq_steps: 40000, sample_every: 100, replicas: 2}

@@ -40,16 +40,19 @@ def test_lint_is_clean_but_for_conda(workdir):
 
 
 @pytest.mark.pipeline
-def test_quick_profile_builds_fig1_and_table1(workdir):
-    out = snakemake(workdir, "fig1", "table1")
+def test_quick_profile_builds_fig1_fig2_and_table1(workdir):
+    out = snakemake(workdir, "fig1", "fig2", "table1")
     assert out.returncode == 0, out.stdout[-3000:]
-    for name in ("figures/fig1.png", "figures/fig1.pdf", "tables/table1.csv",
+    for name in ("figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "tables/table1.csv",
                  "tables/table1.provenance.json"):
         assert (workdir / "results" / name).stat().st_size > 0
     table = pd.read_csv(workdir / "results/tables/table1.csv")
     assert list(table.columns[: len(TABLE1_COLUMNS)]) == TABLE1_COLUMNS
-    assert set(table["thermostat"]) == {"gaussian", "stochastic", "constant", "frequency_a",
-                                        "frequency_b"}
+    rigid = table[table.system == "rigid"]
+    soft = table[table.system == "soft"]
+    assert set(rigid.thermostat) == {"gaussian", "stochastic", "constant", "frequency_a",
+                                     "frequency_b"}
+    assert set(soft.thermostat) == set(rigid.thermostat) | {"wall_particle_nh"}
     assert table[["ours", "ours_err", "z"]].notna().all().all()
     meta = json.loads((workdir / "results/tables/table1.provenance.json").read_text())
     assert meta["fidelity"] == "quick" and meta["package_version"] and meta["runs"]

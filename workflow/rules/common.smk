@@ -40,11 +40,10 @@ def run_files(name):
 def check_all_runs():
     """Fail before any job with the first bad parameter, naming scene, case and key."""
     for name, block in config["scenes"].items():
-        if block["engine"] != "rigid":
-            continue  # other engines check their parameters when they land
+        check = param_checks.CHECKS[block["engine"]]
         for case in block["cases"]:
             try:
-                param_checks.check_rigid(run_params(name, case), block.get("observables", []))
+                check(run_params(name, case), block.get("observables", []))
             except param_checks.ConfigError as err:
                 raise WorkflowError(f"config: scenes.{name}.cases.{case}: {err}") from None
 

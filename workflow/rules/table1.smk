@@ -4,6 +4,7 @@
 rule table1:
     input:
         rigid=run_files("table1_rigid"),
+        soft=run_files("table1_soft"),
     output:
         csv="results/tables/table1.csv",
         meta="results/tables/table1.provenance.json",

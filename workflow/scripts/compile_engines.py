@@ -6,10 +6,11 @@ import numpy as np
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 
-from granular1d import rigid  # noqa: E402
+from granular1d import rigid, soft  # noqa: E402
 
 start = time.perf_counter()
 rigid.simulate({"N": 4, "t_end": 1.0, "sample_dt": 0.5},
                ["temperature", "com", "particle_ke", "speed_hist", "wall_energy"],
                np.random.default_rng(0))
 print(f"rigid engine compiled or loaded from cache in {time.perf_counter() - start:.2f} s")
+print(f"soft engine compiled or loaded from cache in {soft.warmup():.2f} s")

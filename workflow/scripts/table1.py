@@ -1,8 +1,11 @@
 """Table I: mean final temperature per thermostat against the paper's (rule table1).
 
-Per replica the time average of T(t) over t >= t_eq; ours = mean over independent
-replicas, ours_err its standard error; z = (ours - paper) / sqrt(ours_err^2 + paper_err^2),
-the paper's +- taken as its stated uncertainty.
+Per replica a time average of T(t): rigid from t >= t_eq (set in the config; the
+Gaussian wall has no steady state, so its number depends on the run length), soft from
+the end of the transient found by MSER-5 (granular1d.analysis.equilibration_index).
+ours = mean over independent replicas, ours_err its standard error; block_err is the
+Flyvbjerg-Petersen error of the same mean from within-replica blocking, a cross-check.
+z = (ours - paper) / sqrt(ours_err^2 + paper_err^2), the paper's +- taken as its error.
 """
 import sys
 
@@ -11,46 +14,83 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.analysis import replica_mean, z_score  # noqa: E402
+from granular1d.analysis import (  # noqa: E402
+    NotEquilibratedError,
+    block_average,
+    equilibration_index,
+    replica_mean,
+    z_score,
+)
 from granular1d.outputs import run_summary, write_table  # noqa: E402
 from granular1d.store import read_run  # noqa: E402
 
 sm = snakemake  # noqa: F821
 
 
-def rigid_rows(paths, paper):
+def by_case(paths):
     runs = {}
     for path in paths:
         series, attrs, params = read_run(path)
         runs.setdefault(attrs["case"], []).append((series, attrs, params))
-    rows = []
+    return runs
+
+
+def rigid_average(series, params):
+    late = series["t"] >= params["t_eq"]
+    T = series["T"][late]
+    speed = np.abs(series["v_final"])
+    unit = np.isclose(speed, np.sqrt(params["T_wall"]), rtol=1e-12, atol=0.0).mean()
+    return {"mean": T.mean(), "block_err": block_average(T)["err"], "avg_from_t": params["t_eq"],
+            "unit_speed_fraction": unit, "equilibrated": True}
+
+
+def soft_average(series, params):
+    T = series["T"]
+    try:
+        start, equilibrated = equilibration_index(T), True
+    except NotEquilibratedError:
+        start, equilibrated = len(T) // 2, False
+    return {"mean": T[start:].mean(), "block_err": block_average(T[start:])["err"],
+            "avg_from_t": series["t"][start], "equilibrated": equilibrated,
+            "avg_steps": params["n_steps"] - start * params["sample_every"]}
+
+
+def rows(system, runs, paper, average):
+    out = []
     for case, reps in runs.items():
-        means, unit_fraction = [], []
-        for series, _, params in reps:
-            late = series["t"] >= params["t_eq"]
-            means.append(series["T"][late].mean())
-            speed = np.abs(series["v_final"])
-            unit = np.isclose(speed, np.sqrt(params["T_wall"]), rtol=1e-12, atol=0.0)
-            unit_fraction.append(unit.mean())
-        ours, ours_err, n = replica_mean(means)
+        stats = [average(series, params) for series, _, params in reps]
+        ours, ours_err, n = replica_mean([s["mean"] for s in stats])
         ref = paper[case]
-        rows.append({
-            "system": "rigid", "thermostat": case,
+        params = reps[0][2]
+        row = {
+            "system": system, "thermostat": case,
             "paper": ref["value"], "paper_err": ref["err"],
             "ours": ours, "ours_err": ours_err,
             "z": z_score(ours, ours_err, ref["value"], ref["err"]),
-            "n_replicas": n, "sim_time": reps[0][2]["t_end"],
+            "n_replicas": n,
+            "sim_time": params["t_end"] if system == "rigid" else params["n_steps"] * params["h"],
             "wall_s": sum(a["wall_s"] for _, a, _ in reps),
-            "avg_from_t": reps[0][2]["t_eq"],
-            "unit_speed_fraction": float(np.mean(unit_fraction)) if case == "constant" else np.nan,
+            "block_err": np.sqrt(np.mean([s["block_err"] ** 2 for s in stats]) / n),
+            "avg_from_t_max": max(s["avg_from_t"] for s in stats),
+            "all_equilibrated": all(s["equilibrated"] for s in stats),
+            "unit_speed_fraction": (np.mean([s["unit_speed_fraction"] for s in stats])
+                                    if case == "constant" and system == "rigid" else np.nan),
             "paper_doubtful": ref.get("doubtful", ""),
-        })
-    return rows, [run_summary(a) for reps in runs.values() for _, a, _ in reps]
+        }
+        if system == "soft":
+            row["avg_steps_min"] = min(s["avg_steps"] for s in stats)
+        out.append(row)
+    return out
 
 
-rows, provenance_runs = rigid_rows(sm.input.rigid, sm.params.paper["rigid"])
-table = pd.DataFrame(rows)
+rigid_runs, soft_runs = by_case(sm.input.rigid), by_case(sm.input.soft)
+table = pd.DataFrame(rows("rigid", rigid_runs, sm.params.paper["rigid"], rigid_average)
+                     + rows("soft", soft_runs, sm.params.paper["soft"], soft_average))
 write_table(table, sm.output.csv, sm.output.meta, artifact="table1",
-            fidelity=sm.params.fidelity, runs=provenance_runs,
-            error_method="standard error of the mean over independent replicas")
+            fidelity=sm.params.fidelity,
+            runs=[run_summary(a) for runs in (rigid_runs, soft_runs)
+                  for reps in runs.values() for _, a, _ in reps],
+            error_method="ours_err: standard error of the mean over independent replicas; "
+                         "block_err: Flyvbjerg-Petersen blocking within replicas",
+            equilibration="rigid: t >= t_eq from the config; soft: MSER-5 truncation")
 print(table.to_string())

@@ -1,0 +1,17 @@
+# Fig. 2: per-particle mean kinetic energy of the soft system under the Gaussian wall.
+
+
+rule fig2:
+    input:
+        runs=run_files("fig2"),
+    output:
+        png=report("results/figures/fig2.png", caption="../report/fig2.rst", category="Figures"),
+        pdf="results/figures/fig2.pdf",
+    log:
+        "results/logs/fig2.log",
+    benchmark:
+        "results/benchmarks/fig2.tsv"
+    params:
+        paper_mean=PAPER["fig2"]["mean_ke_T"],
+    script:
+        "../scripts/plot_fig2.py"
