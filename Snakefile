@@ -15,6 +15,7 @@ include: "workflow/rules/simulate.smk"
 include: "workflow/rules/fig1.smk"
 include: "workflow/rules/fig2.smk"
 include: "workflow/rules/table1.smk"
+include: "workflow/rules/cooling.smk"
 
 
 rule all:
@@ -23,3 +24,7 @@ rule all:
         rules.fig1.output,
         rules.fig2.output,
         rules.table1.output,
+        rules.table2.output,
+        rules.fig3.output,
+        rules.local_slope.output,
+        rules.eq17.output,

@@ -61,3 +61,34 @@ scenes:
     lengths:
       paper: {n_steps: 1100000, eq_steps: 100000, sample_every: 100, replicas: 4}
       quick: {n_steps: 200000, eq_steps: 40000, sample_every: 100, replicas: 2}
+
+  # Cooling (no thermostat: both walls reflect), soft: Table II, Fig. 3, local slopes.
+  cooling_soft:
+    engine: soft
+    observables: [temperature]
+    params: {N: 1000, T0: 1.0, h: 0.002, thermostat: reflecting}
+    cases:
+      rho0.2_gamma0.001: {rho: 0.2, gamma: 0.001}
+      rho0.2_gamma0.01: {rho: 0.2, gamma: 0.01}
+      rho0.2_gamma0.1: {rho: 0.2, gamma: 0.1}
+      rho0.83_gamma0.001: {rho: 0.83, gamma: 0.001}
+      rho0.83_gamma0.01: {rho: 0.83, gamma: 0.01}
+      rho0.83_gamma0.1: {rho: 0.83, gamma: 0.1}
+    lengths:
+      paper: {n_steps: 500000, sample_every: 100, replicas: 4}
+      quick: {n_steps: 20000, sample_every: 20, replicas: 2}
+
+  # Rigid cooling: Eq. (17) and alpha = 2 (N = 100; N = 400 is still below collapse).
+  cooling_rigid:
+    engine: rigid
+    observables: [temperature]
+    params: {L: 1.0, e: 0.005, T0: 1.0, thermostat: reflecting, init: random}
+    cases:
+      N100: {N: 100}
+      N400: {N: 400}
+    # C is fitted while the gas cools homogeneously (t <= haff_window / C_haff); alpha
+    # is the slope of ln T against ln(1 + C t) for C t >= late_window.
+    fit: {haff_window: 1.0, late_window: 30.0}
+    lengths:
+      paper: {t_end: 2000.0, sample_dt: 0.01, replicas: 16}
+      quick: {t_end: 500.0, sample_dt: 0.01, replicas: 4}

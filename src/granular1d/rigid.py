@@ -282,6 +282,7 @@ def simulate(params, observables, rng):
     p = check_rigid(params, observables)
     obs = set(observables)
     x, v = initial_state(p, rng)
+    U0 = float(np.mean(np.abs(v)))  # initial mean speed, enters Eq. (17)
     n_samples = int(math.floor(p["t_end"] / p["sample_dt"] + 1e-9)) + 1
     sampled = obs & set(SAMPLED)
 
@@ -346,6 +347,7 @@ def simulate(params, observables, rng):
             "dissipated_energy": float(sums[0]),
             "wall_energy_total": float(sums[1]),
             "T_final": float(np.mean(v * v)),
+            "U0": U0,
             "sim_time": p["t_end"],
             "loop_wall_s": wall_s,
         },

@@ -1,6 +1,6 @@
 # Helpers shared by the rules: scenes with the chosen fidelity applied, run file lists,
 # and a check of every run's parameters before any job starts.
-import json
+import re
 
 import granular1d
 import yaml
@@ -10,8 +10,10 @@ from granular1d.runner import case_params
 
 FIDELITY = config["fidelity"]
 PAPER = yaml.safe_load(open(workflow.source_path("../../config/paper.yaml")))
-# The engines' sources: a change recompiles the numba cache before any run.
-SOURCES = sorted(str(p) for p in Path(granular1d.__file__).parent.glob("*.py"))
+# What a run's result depends on: a change recompiles the numba cache and reruns the
+# simulations; analysis and plotting modules only rerun the steps that use them.
+ENGINE_MODULES = ("rigid", "soft", "walls", "params", "runner", "store", "errors")
+SOURCES = [str(Path(granular1d.__file__).parent / f"{m}.py") for m in ENGINE_MODULES]
 
 
 def scene(name):
@@ -52,6 +54,6 @@ check_all_runs()
 
 
 wildcard_constraints:
-    scene="|".join(config["scenes"]),
-    case="|".join({c for s in config["scenes"].values() for c in s["cases"]}),
+    scene="|".join(map(re.escape, config["scenes"])),
+    case="|".join(sorted({re.escape(c) for s in config["scenes"].values() for c in s["cases"]})),
     seed=r"\d+",

@@ -9,17 +9,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from granular1d.collect import runs_by_case  # noqa: E402
 from granular1d.outputs import run_summary, save_figure  # noqa: E402
-from granular1d.store import read_run  # noqa: E402
 
 sm = snakemake  # noqa: F821
 TITLES = {"gaussian": "(a) Gaussian wall", "constant": "(b) constant-velocity wall",
           "frequency": "(c) frequency thermostat", "stochastic": "(d) stochastic wall"}
 
-runs = {}
-for path in sm.input.runs:
-    series, attrs, params = read_run(path)
-    runs.setdefault(attrs["case"], []).append((series, attrs, params))
+runs = runs_by_case(sm.input.runs)
 
 fig, axes = plt.subplots(2, 2, figsize=(8, 6), sharex=True, constrained_layout=True)
 for ax, case in zip(axes.flat, sm.params.cases):

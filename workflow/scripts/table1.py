@@ -21,18 +21,10 @@ from granular1d.analysis import (  # noqa: E402
     replica_mean,
     z_score,
 )
+from granular1d.collect import runs_by_case, wall_seconds  # noqa: E402
 from granular1d.outputs import run_summary, write_table  # noqa: E402
-from granular1d.store import read_run  # noqa: E402
 
 sm = snakemake  # noqa: F821
-
-
-def by_case(paths):
-    runs = {}
-    for path in paths:
-        series, attrs, params = read_run(path)
-        runs.setdefault(attrs["case"], []).append((series, attrs, params))
-    return runs
 
 
 def rigid_average(series, params):
@@ -69,7 +61,7 @@ def rows(system, runs, paper, average):
             "z": z_score(ours, ours_err, ref["value"], ref["err"]),
             "n_replicas": n,
             "sim_time": params["t_end"] if system == "rigid" else params["n_steps"] * params["h"],
-            "wall_s": sum(a["wall_s"] for _, a, _ in reps),
+            "wall_s": wall_seconds(reps),
             "block_err": np.sqrt(np.mean([s["block_err"] ** 2 for s in stats]) / n),
             "avg_from_t_max": max(s["avg_from_t"] for s in stats),
             "all_equilibrated": all(s["equilibrated"] for s in stats),
@@ -83,7 +75,7 @@ def rows(system, runs, paper, average):
     return out
 
 
-rigid_runs, soft_runs = by_case(sm.input.rigid), by_case(sm.input.soft)
+rigid_runs, soft_runs = runs_by_case(sm.input.rigid), runs_by_case(sm.input.soft)
 table = pd.DataFrame(rows("rigid", rigid_runs, sm.params.paper["rigid"], rigid_average)
                      + rows("soft", soft_runs, sm.params.paper["soft"], soft_average))
 write_table(table, sm.output.csv, sm.output.meta, artifact="table1",
