@@ -28,3 +28,4 @@ rule all:
         rules.fig3.output,
         rules.local_slope.output,
         rules.eq17.output,
+        rules.velocity_dist.output,

@@ -63,10 +63,13 @@ scenes:
       quick: {n_steps: 200000, eq_steps: 40000, sample_every: 100, replicas: 2}
 
   # Cooling (no thermostat: both walls reflect), soft: Table II, Fig. 3, local slopes.
+  # The step grows as the gas cools (h = min(h_max, h sqrt(T0/T)); validated against
+  # fixed h = 0.002 in tests/test_soft_cooling.py). Curves collapse onto f(gamma t), so
+  # run lengths are given in gamma t.
   cooling_soft:
     engine: soft
-    observables: [temperature]
-    params: {N: 1000, T0: 1.0, h: 0.002, thermostat: reflecting}
+    observables: [temperature, final_state]
+    params: {N: 1000, T0: 1.0, h: 0.002, h_mode: adaptive, h_max: 0.01, thermostat: reflecting}
     cases:
       rho0.2_gamma0.001: {rho: 0.2, gamma: 0.001}
       rho0.2_gamma0.01: {rho: 0.2, gamma: 0.01}
@@ -74,14 +77,32 @@ scenes:
       rho0.83_gamma0.001: {rho: 0.83, gamma: 0.001}
       rho0.83_gamma0.01: {rho: 0.83, gamma: 0.01}
       rho0.83_gamma0.1: {rho: 0.83, gamma: 0.1}
+    # Fit window of alpha: quick fixes it in gamma t (CI compares alphas with `expect`);
+    # paper uses the automatic flat-slope rule, or the run's last decade where none exists.
+    fit:
+      quick: {window_gamma_t: [3.0, 10.0]}
+      paper: {fallback: last_decade}
     lengths:
-      paper: {n_steps: 500000, sample_every: 100, replicas: 4}
-      quick: {n_steps: 20000, sample_every: 20, replicas: 2}
+      paper:
+        replicas: 4
+        gamma_sample_dt: 0.01
+        gamma_t_end: 1000.0
+        per_case:
+          rho0.2_gamma0.001: {gamma_t_end: 100.0}
+          rho0.83_gamma0.001: {gamma_t_end: 100.0}
+          rho0.83_gamma0.01: {gamma_t_end: 300.0}
+      quick:
+        replicas: 2
+        gamma_sample_dt: 0.01
+        gamma_t_end: 30.0
+        per_case:
+          rho0.2_gamma0.001: {gamma_t_end: 10.0}
+          rho0.83_gamma0.001: {gamma_t_end: 10.0}
 
   # Rigid cooling: Eq. (17) and alpha = 2 (N = 100; N = 400 is still below collapse).
   cooling_rigid:
     engine: rigid
-    observables: [temperature]
+    observables: [temperature, final_state]
     params: {L: 1.0, e: 0.005, T0: 1.0, thermostat: reflecting, init: random}
     cases:
       N100: {N: 100}

@@ -53,14 +53,24 @@ SOFT = {
     "eq_steps": (0, 0, INF, False, "steps before the time averages start"),
     "hist_bins": (50, 1, 100_000, False, "bins of histograms and profiles"),
     "hist_vmax": (5.0, 0.0, INF, True, "histogram range [-vmax, vmax]"),
+    # run length / sampling in time units (0 = unset; see soft.simulate "Run length")
+    "t_end": (0.0, 0.0, INF, False, "simulated time instead of n_steps (h_mode adaptive: "
+              "required, n_steps then an optional step budget); fixed h: a multiple of h"),
+    "sample_dt": (0.0, 0.0, INF, False, "time between samples instead of sample_every "
+                  "(h_mode adaptive: required); fixed h: a multiple of h"),
+    "t_eq": (0.0, 0.0, INF, False, "time before the averages start instead of eq_steps"),
+    "h_max": (0.01, 0.0, 0.1, True, "h_mode adaptive: cap of the step, >= h (0.01: validated "
+              "at rho = 0.83, see soft.py)"),
 }
 SOFT_CHOICES = {
     "thermostat": (None, SOFT_THERMOSTATS),
     "wall_reflection": ("located", ("located", "plain")),
+    # adaptive: h = min(h_max, h sqrt(T0 / T)) re-chosen at every sample time (soft.py)
+    "h_mode": ("fixed", ("fixed", "adaptive")),
 }
 SOFT_OBSERVABLES = (
     "temperature", "com", "energy", "particle_ke", "speed_hist", "wall_v_hist",
-    "boundary_energy", "profiles",
+    "boundary_energy", "profiles", "final_state",
 )
 INTEGER_KEYS = {"N", "hist_bins", "wall_record_max", "period_steps", "n_steps",
                 "sample_every", "eq_steps"}
@@ -137,5 +147,3 @@ def check_soft(params, observables=()):
                           f"range [1, n_steps = {p['n_steps']}]")
     return p
 
-
-CHECKS = {"rigid": check_rigid, "soft": check_soft}

@@ -23,6 +23,17 @@ def engine_function(name):
     return simulate
 
 
+def check_params(engine, run_params, observables=()):
+    """Completed, checked parameters of one run; ConfigError naming the bad key."""
+    if engine == "rigid":
+        return param_checks.check_rigid(run_params, observables)
+    if engine == "soft":
+        from .soft import resolve_params
+
+        return resolve_params(run_params, observables)
+    raise param_checks.ConfigError(f"engine: unknown {engine!r}; allowed: {', '.join(ENGINES)}")
+
+
 def case_params(scene, case):
     """A case's run parameters: the scene's `params`, then the case's own on top."""
     if case not in scene["cases"]:

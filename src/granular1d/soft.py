@@ -22,6 +22,37 @@ O(N)); then x(t + h) = x(t) + h v(t + h/2). With a = 0 the velocity map is the C
 raises the kinetic energy. Observables at time t use v(t) = [v(t-h/2) + v(t+h/2)] / 2 and x(t).
 Start: v(-h/2) = v(0) - (h/2) a(0).
 
+Adaptive step (`h_mode="adaptive"`, cooling runs)
+------------------------------------------------
+Run length `t_end` and samples every `sample_dt` (time units, both required; `n_steps` is
+then an optional step budget, ConfigError if it runs out; `t_eq` replaces `eq_steps`). At
+every sample time t_k = k sample_dt the step for the interval [t_k, t_k+1] is re-chosen from
+the sampled T(t_k):
+    h_target = min(h_max, h sqrt(T0 / T(t_k))),   h_k = dt_k / ceil(dt_k / h_target),
+dt_k = t_k+1 - t_k
+(`h` is the step at T0; WCA collisions at temperature T last ~ T^-1/2 in the r^-12 core;
+h_k <= h_target and the samples land exactly on the grid). Between samples the leap-frog runs
+unchanged with h_k. Re-synchronisation at t_k: the sample step computes v(t+h/2) with the old
+h, hence v(t) = [v(t-h/2) + v(t+h/2)]/2 and the implicit increment v(t+h/2) - v(t) =
+(h/2) [a_WCA(t) - G(t) v(t)]; the new half-step velocity is v(t + h_k/2) = v(t) + (h_k/h)
+[v(t+h/2) - v(t)] (velocity-Verlet half kicks with the same force, momentum exact) and
+x(t + h_k) = x(t) + h_k v(t + h_k/2). Series gain "h" (the step of each interval); counts
+"n_steps" is the number of steps taken. Not with the frequency thermostat (period in steps)
+or the wall particle (its own integrator is not re-synchronised). With `h_max` = `h` the run
+is the fixed-h run. A returned state carries "h" so a continuation resumes bit-identically.
+Fixed h also accepts `t_end`, `sample_dt`, `t_eq` (multiples of h) instead of the step keys.
+
+Measured (N = 1000, reflecting walls, 4 replicas, same seeds, to gamma t = 100, against
+fixed h = 0.002; tests/test_soft_cooling.py checks N = 300):
+- the T^-1/2 rule alone over-steps at low T: at rho = 0.83 the collisions become harmonic
+  (U''(rc) = 57, omega = 10.7), and the integrator's energy error acts as heating that competes
+  with the cooling rate ~ gamma. gamma = 0 energy drift per unit time at rho = 0.83,
+  T = 0.01: h = 0.01 -2.6e-7, h = 0.02 +3.1e-5; T = 0.1: h = 0.01 +5.8e-6, 0.02 +5.4e-5.
+  h_max = 0.05 (rho = 0.83, gamma = 0.01): ln T too high by 0.13 at gamma t = 30..100, alpha
+  1.62 vs 1.77; h_max = 0.02: +0.046, alpha 1.728 +- 0.004 vs 1.769 +- 0.001. Hence the
+  default h_max = 0.01 (see the report of the cooling issue for its numbers).
+- rho = 0.2 stays hot (T ~ 0.4 at gamma t = 100): h grows little (1.5x fewer steps).
+
 Hard walls: reflection located within the step (default, `wall_reflection="located"`)
 -----------------------------------------------------------------------------------
 Within a step the leap-frog moves each particle on the parabola x(t) + v(t) s + a s^2 / 2 with
@@ -103,7 +134,7 @@ F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF = (1 << k for k in range(8))
 _FLAG_OF = dict(zip(OBSERVABLES, (F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF)))
 
 # status codes of the kernel
-OK, ERR_GAP, ERR_BOX, ERR_NAN = 0, 1, 2, 3
+OK, ERR_GAP, ERR_BOX, ERR_NAN, ERR_BUDGET = 0, 1, 2, 3, 4
 
 
 # --------------------------------------------------------------------------- physics helpers
@@ -149,6 +180,23 @@ def suggest_h(h, gap=None, T=None):
 
 
 # --------------------------------------------------------------------------- compiled parts
+@numba.njit(cache=True)
+def _r_crit_nb(h):
+    """`r_crit` inside the compiled loop (same bisection), for a step chosen there."""
+    omega = OMEGA_H_MAX / h
+    lo = 0.05
+    hi = RC
+    if math.sqrt(2.0 * 24.0 * (26.0 * hi**-14.0 - 7.0 * hi**-8.0)) >= omega:
+        return hi
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if math.sqrt(2.0 * 24.0 * (26.0 * mid**-14.0 - 7.0 * mid**-8.0)) > omega:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
 @numba.njit(cache=True)
 def thomas(lower, diag, upper, rhs):
     """Solve a tridiagonal system: lower[i] x[i-1] + diag[i] x[i] + upper[i] x[i+1] = rhs[i].
@@ -227,15 +275,20 @@ def _crossing_time(y, w, b, h):
 
 @numba.njit(cache=True)
 def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_pe, out_tot,
-            pke, vhist, whist, prof_n, prof_v2, cnt, acc):
-    """The whole time loop. Returns (status, step, index, value) of the first failure.
+            pke, vhist, whist, prof_n, prof_v2, cnt, acc, out_h, hst):
+    """The whole time loop. Returns (status, step, index, value) of the first failure
+    (status OK: value unused, step = steps taken).
 
-    ip: n_steps, sample_every, eq_steps, thermostat, period_steps, hist_bins, flags, plain, pmode
-    fp: h, gamma, p, T_wall, L, r_crit, nh_tau, tether_k, x_tether, hist_vmax
+    ip: n_steps, sample_every, eq_steps, thermostat, period_steps, hist_bins, flags, plain, pmode,
+        adaptive, n_segments
+    fp: h, gamma, p, T_wall, L, r_crit, nh_tau, tether_k, x_tether, hist_vmax,
+        h_max, h_ref, T_ref, sample_dt, t_end, t_eq   (the last six: adaptive step only)
     wst: wall particle x_w, p(t-h/2), zeta
     cnt: left hits, right hits, thermostat events, nh contact steps, samples, eq samples,
          speed overflow, wall-v overflow
-    acc: boundary energy net, boundary energy abs, steps counted
+    acc: boundary energy net, boundary energy abs, steps counted, time counted
+    out_h: adaptive: the step of each sample interval
+    hst: adaptive, on return: h of the last step, time of the last sample
     """
     N = x.shape[0]
     n_steps = ip[0]
@@ -257,6 +310,17 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
     kt = fp[7]
     x0 = fp[8]
     vmax = fp[9]
+    adaptive = ip[9] != 0
+    n_seg_total = ip[10]
+    h_max = fp[10]
+    h_ref = fp[11]
+    T_ref = fp[12]
+    sdt = fp[13]
+    t_end = fp[14]
+    t_eq = fp[15]
+    seg_left = 0
+    jseg = 0
+    t_seg = 0.0
     h2 = 0.5 * h
     dissip = gamma > 0.0
     nh = kind == walls.WALL_PARTICLE_NH
@@ -279,8 +343,24 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
     zeta = wst[2]
     isamp = 0
     for step in range(n_steps):
-        sample = do_sample and (step % sample_every == 0)
-        in_eq = step >= eq_steps
+        if adaptive:
+            # a sample (and a new step) at every sample_dt; stop after the last interval
+            resync = seg_left == 0
+            if resync:
+                if isamp >= n_seg_total:
+                    wst[0] = xw
+                    wst[1] = pw
+                    wst[2] = zeta
+                    hst[0] = h
+                    return OK, step, -1, 0.0
+                t_now = isamp * sdt
+            else:
+                t_now = t_seg + jseg * h
+            sample = resync
+            in_eq = t_now >= t_eq
+        else:
+            sample = do_sample and (step % sample_every == 0)
+            in_eq = step >= eq_steps
         # ---- pass 1: forces at x(t), dissipation coefficients, Thomas forward sweep
         gmin = np.inf
         imin = -1
@@ -386,10 +466,13 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
                         prof_v2[b] += v2
                 x_next_old = xi
                 v[i] = vn
-                x[i] = xi + h * vn
+                if adaptive:
+                    dp[i] = vt  # the drift follows once the new step is known
+                else:
+                    x[i] = xi + h * vn
             if not math.isfinite(s_v2):
                 return ERR_NAN, step, -1, s_v2
-            out_t[isamp] = step * h
+            out_t[isamp] = t_now if adaptive else step * h
             if do_T:
                 out_T[isamp] = s_v2 / N
             if do_com:
@@ -413,6 +496,38 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
             cnt[4] += 1
             if in_eq:
                 cnt[5] += 1
+            if adaptive:
+                # new step from T(t): h = min(h_max, h_ref sqrt(T_ref / T)), fitted to the
+                # interval [t_k, t_k+1]; leap-frog re-synchronised at t = t_k:
+                # v(t + h'/2) = v(t) + (h'/h) [v(t + h/2) - v(t)] (same implicit force)
+                T_now = s_v2 / N
+                h_t = h_max
+                if T_now > 0.0:
+                    h_t = min(h_max, h_ref * math.sqrt(T_ref / T_now))
+                if isamp < n_seg_total:
+                    seg = sdt
+                else:
+                    seg = t_end - t_now
+                n_seg = max(1, int(math.ceil(seg / h_t)))
+                h_new = seg / n_seg
+                ratio = h_new / h
+                for i in range(N):
+                    vt = dp[i]
+                    vn = vt + ratio * (v[i] - vt)
+                    v[i] = vn
+                    x[i] += h_new * vn
+                v0_old = 2.0 * dp[0] - v[0]
+                vN_old = 2.0 * dp[N - 1] - v[N - 1]
+                if h_new != h:
+                    h = h_new
+                    h2 = 0.5 * h
+                    rcrit = _r_crit_nb(h)
+                out_h[isamp - 1] = h
+                seg_left = n_seg
+                jseg = 0
+                t_seg = t_now
+                hst[0] = h
+                hst[1] = t_now
         # ---- boundaries
         # left end
         if nh:
@@ -491,9 +606,17 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
             return ERR_BOX, step, N - 1, x[N - 1]
         if do_be and in_eq:
             acc[2] += 1.0
+            acc[3] += h
+        if adaptive:
+            seg_left -= 1
+            jseg += 1
     wst[0] = xw
     wst[1] = pw
     wst[2] = zeta
+    if adaptive:
+        hst[0] = h
+        if seg_left > 0 or isamp < n_seg_total:
+            return ERR_BUDGET, n_steps, -1, t_seg + jseg * h
     return OK, n_steps, -1, 0.0
 
 
@@ -532,8 +655,14 @@ def _forces(x, xw, nh):
     return a, fw0
 
 
-def _raise(status, step, index, value, h, T_last):
-    t = step * h
+def _raise(status, step, index, value, h, T_last, t=None):
+    if t is None:
+        t = step * h
+    if status == ERR_BUDGET:
+        raise ConfigError(
+            f"n_steps = {step}: the step budget ran out at t = {value:.6g} before t_end "
+            f"(h = {h:.3g} at the end); raise n_steps or leave it unset with h_mode adaptive"
+        )
     if status == ERR_GAP:
         if index < 0:
             who = "the wall particle and particle 0"
@@ -599,7 +728,7 @@ def simulate(params, observables, rng, *, x_init=None, v_init=None, state=None,
       profiles: "profile_x" (bin centres of X/L), "profile_density" (rho(X)/rho),
               "profile_T" (mean v^2 in the bin, 0 where empty), "profile_counts"
     """
-    q = check_soft(params, observables)
+    q = resolve_params(params, observables)
     obs = tuple(dict.fromkeys(observables))
     if not isinstance(rng, np.random.Generator):
         raise ConfigError("rng: must be a numpy.random.Generator")
@@ -612,10 +741,83 @@ def simulate(params, observables, rng, *, x_init=None, v_init=None, state=None,
     if state is not None:
         x, v, wst = _check_state(state, N, L, nh, x_tether)
         t_offset = float(state.get("t", 0.0))
+        h_start = state.get("h")
     else:
         x, v, wst = _initial_state(q, rng, x_init, v_init, N, L, nh, x_tether)
         t_offset = 0.0
-    return _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offset)
+        h_start = None
+    return _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offset,
+                h_start)
+
+
+BUDGET_UNSET = 10**15  # n_steps of an adaptive run without a budget
+
+
+def _steps_of(key, value, h):
+    """An integer number of steps for a time `value` that must be a multiple of h."""
+    n = round(value / h)
+    if n < 1 or abs(n * h - value) > 1e-9 * max(value, h):
+        raise ConfigError(f"{key} = {value}: with h_mode fixed it must be a positive multiple of "
+                          f"h = {h} (nearest: {max(n, 1) * h:.10g})")
+    return int(n)
+
+
+def resolve_params(params, observables=()):
+    """`check_soft` plus the run-length rules (module docstring, "Adaptive step").
+
+    Fixed h: run length n_steps or t_end, samples sample_every or sample_dt, averages from
+    eq_steps or t_eq (each pair mutually exclusive; the time forms must be multiples of h and
+    are turned into steps). h_mode adaptive: t_end and sample_dt required, sample_every and
+    eq_steps not allowed (t_eq instead), n_steps an optional step budget, h_max >= h, and not
+    with the frequency or wall_particle_nh thermostats (their step-counted periods and the
+    wall particle's own integrator are not re-synchronised).
+    """
+    if not isinstance(params, dict):
+        raise ConfigError(f"params: must be a dict, got {type(params).__name__}")
+    given = {k for k, val in params.items() if not (k in ("t_end", "sample_dt", "t_eq")
+                                                   and val == 0)}
+    p = dict(params)
+    if "n_steps" not in given and ("t_end" in given or p.get("h_mode") == "adaptive"):
+        p["n_steps"] = BUDGET_UNSET
+    q = check_soft(p, observables)
+    for time_key, step_key in (("t_end", "n_steps"), ("sample_dt", "sample_every"),
+                               ("t_eq", "eq_steps")):
+        if time_key in given and step_key in given and not (
+                q["h_mode"] == "adaptive" and time_key == "t_end"):
+            raise ConfigError(f"{time_key} and {step_key}: give one of the two")
+    if q["h_mode"] == "fixed":
+        if not ({"t_end", "sample_dt", "t_eq"} & given):
+            return q
+        h = q["h"]
+        for time_key, step_key in (("t_end", "n_steps"), ("sample_dt", "sample_every"),
+                                   ("t_eq", "eq_steps")):
+            if time_key in given:
+                p[step_key] = _steps_of(time_key, q[time_key], h)
+        for time_key in ("t_end", "sample_dt", "t_eq"):
+            p.pop(time_key, None)
+        out = check_soft(p, observables)
+        for time_key in ("t_end", "sample_dt", "t_eq"):
+            out[time_key] = q[time_key]
+        return out
+    for key in ("t_end", "sample_dt"):
+        if key not in given:
+            raise ConfigError(f"{key}: required with h_mode adaptive, allowed range (0, inf)")
+    for key in ("sample_every", "eq_steps"):
+        if key in given:
+            alt = {"sample_every": "sample_dt", "eq_steps": "t_eq"}[key]
+            raise ConfigError(f"{key}: counts steps, not allowed with h_mode adaptive; use {alt}")
+    if q["thermostat"] in ("frequency", "wall_particle_nh"):
+        raise ConfigError(f"h_mode = 'adaptive': not available with thermostat "
+                          f"{q['thermostat']!r}; allowed: reflecting, gaussian, stochastic, "
+                          f"constant (or h_mode fixed)")
+    if q["h_max"] < q["h"]:
+        raise ConfigError(f"h_max = {q['h_max']}: allowed range [h = {q['h']}, 0.1]")
+    if q["sample_dt"] > q["t_end"]:
+        raise ConfigError(f"sample_dt = {q['sample_dt']}: longer than the run; allowed range "
+                          f"(0, t_end = {q['t_end']}]")
+    if q["t_eq"] >= q["t_end"]:
+        raise ConfigError(f"t_eq = {q['t_eq']}: allowed range [0, t_end = {q['t_end']})")
+    return q
 
 
 def _check_state(state, N, L, nh, x_tether):
@@ -673,15 +875,26 @@ def _initial_state(q, rng, x_init, v_init, N, L, nh, x_tether):
     return x, v, wst
 
 
-def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offset):
+def _n_segments(t_end, sample_dt):
+    """Sample times k sample_dt < t_end (k = 0, 1, ...), a relative 1e-9 counting as equal."""
+    return max(1, math.ceil(t_end / sample_dt * (1.0 - 1e-9)))
+
+
+def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offset,
+         h_start=None):
     h = q["h"]
+    adaptive = q["h_mode"] == "adaptive"
+    h_kernel = h if (h_start is None or not adaptive) else float(h_start)
 
     flags = 0
     for name in obs:
-        flags |= _FLAG_OF[name]
+        flags |= _FLAG_OF.get(name, 0)  # final_state needs nothing of the kernel
     sample_every = q["sample_every"]
     n_steps = q["n_steps"]
-    nsamp = -(-n_steps // sample_every)
+    if adaptive:
+        nsamp = _n_segments(q["t_end"], q["sample_dt"])
+    else:
+        nsamp = -(-n_steps // sample_every)
     nb = q["hist_bins"]
     p = q["dis_exponent"]
     pmode = {0.5: 0, 1.5: 1, 1.0: 2}.get(p, 3)
@@ -702,15 +915,18 @@ def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offse
     prof_n = arr(F_PROF, nb, np.int64)
     prof_v2 = arr(F_PROF, nb)
     cnt = np.zeros(8, dtype=np.int64)
-    acc = np.zeros(3)
+    acc = np.zeros(4)
+    out_h = np.zeros(nsamp if adaptive else 0)
+    hst = np.array([h_kernel, 0.0])
     ip = np.array(
         [n_steps, sample_every, q["eq_steps"], kind, q["period_steps"], nb, flags,
-         q["wall_reflection"] == "plain", pmode],
+         q["wall_reflection"] == "plain", pmode, adaptive, nsamp if adaptive else 0],
         dtype=np.int64,
     )
     fp = np.array(
-        [h, q["gamma"], p, q["T_wall"], L, r_crit(h), q["nh_tau"], q["tether_k"], x_tether,
-         q["hist_vmax"]],
+        [h_kernel, q["gamma"], p, q["T_wall"], L, r_crit(h_kernel), q["nh_tau"], q["tether_k"],
+         x_tether, q["hist_vmax"], q["h_max"], h, q["T0"], q["sample_dt"], q["t_end"],
+         q["t_eq"]],
         dtype=np.float64,
     )
     cq = np.empty(N)
@@ -720,18 +936,23 @@ def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offse
     t_start = time.perf_counter()
     status, step, index, value = _kernel(
         x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_pe, out_tot,
-        pke, vhist, whist, prof_n, prof_v2, cnt, acc,
+        pke, vhist, whist, prof_n, prof_v2, cnt, acc, out_h, hst,
     )
     wall_time = time.perf_counter() - t_start
     if status != OK:
         T_last = float(np.mean(v * v)) if np.all(np.isfinite(v)) else float("nan")
+        if adaptive:
+            _raise(status, step, index, value, float(hst[0]), T_last, t=float(hst[1]))
         _raise(status, step, index, value, h, T_last)
+    steps_taken = int(step)
 
     ns = int(cnt[4])
     ns_eq = int(cnt[5])
     series = {}
     if has_series:
         series["t"] = out_t[:ns] + t_offset
+    if adaptive and has_series:
+        series["h"] = out_h
     if flags & F_T:
         series["T"] = out_T
     if flags & F_COM:
@@ -757,7 +978,7 @@ def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offse
             prof_v2, prof_n, out=np.zeros(nb), where=prof_n > 0
         )
     counts = {
-        "n_steps": n_steps,
+        "n_steps": steps_taken,
         "n_samples": ns,
         "n_samples_eq": ns_eq,
         "wall_hits_left": int(cnt[0]),
@@ -783,23 +1004,43 @@ def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offse
         "wall_reflection": q["wall_reflection"],
         "r_crit": float(fp[5]),
         "wall_time_s": wall_time,
-        "ns_per_particle_step": wall_time * 1e9 / (n_steps * N),
+        "ns_per_particle_step": wall_time * 1e9 / (steps_taken * N),
     }
+    if adaptive:
+        attrs.update({
+            "h_mode": "adaptive",
+            "h_max": q["h_max"],
+            "h_final": float(hst[0]),
+            "h_min_used": float(out_h.min()),
+            "h_max_used": float(out_h.max()),
+            "t_end": q["t_end"],
+        })
     if nh:
         attrs["zeta_final"] = float(wst[2])
     if flags & F_BE:
         n_be = max(acc[2], 1.0)
         attrs["boundary_energy_per_step"] = float(acc[0] / n_be)
         attrs["boundary_energy_abs_per_step"] = float(acc[1] / n_be)
+        if adaptive:
+            t_be = max(acc[3], 1e-300)
+            attrs["boundary_energy_per_time"] = float(acc[0] / t_be)
+            attrs["boundary_energy_abs_per_time"] = float(acc[1] / t_be)
     for key, val in attrs.items():
         if isinstance(val, float) and not math.isfinite(val):
             raise InstabilityError(f"{key} is not finite; try h <= {suggest_h(h)}")
     for key, val in series.items():
         if val.dtype.kind == "f" and not np.all(np.isfinite(val)):
             raise InstabilityError(f"series {key} is not finite; try h <= {suggest_h(h)}")
+    if "final_state" in obs:
+        series["x_final"] = x.copy()
+        series["v_final"] = v.copy()  # the leap-frog's v(t_end - h/2)
     out = {"series": series, "counts": counts, "attrs": attrs, "params": q}
     if return_state:
-        out["state"] = {"x": x, "v_half": v, "wall": wst, "t": t_offset + n_steps * h}
+        if adaptive:
+            out["state"] = {"x": x, "v_half": v, "wall": wst, "t": t_offset + q["t_end"],
+                            "h": float(hst[0])}
+        else:
+            out["state"] = {"x": x, "v_half": v, "wall": wst, "t": t_offset + n_steps * h}
     return out
 
 

@@ -6,7 +6,7 @@ import granular1d
 import yaml
 from snakemake.exceptions import WorkflowError
 from granular1d import params as param_checks
-from granular1d.runner import case_params
+from granular1d.runner import case_params, check_params
 
 FIDELITY = config["fidelity"]
 PAPER = yaml.safe_load(open(workflow.source_path("../../config/paper.yaml")))
@@ -20,12 +20,21 @@ def scene(name):
     """The scene block with its fidelity's lengths applied."""
     block = config["scenes"][name]
     lengths = dict(block["lengths"][FIDELITY])
-    return {**block, "replicas": lengths.pop("replicas", 1), "run_lengths": lengths}
+    replicas = lengths.pop("replicas", 1)
+    per_case = lengths.pop("per_case", {})
+    return {**block, "replicas": replicas, "run_lengths": lengths, "per_case": per_case}
 
 
 def run_params(name, case):
-    """Parameters of one run: scene params, case params, then the fidelity's lengths."""
-    return {**case_params(scene(name), case), **scene(name)["run_lengths"]}
+    """Parameters of one run: scene params, case params, then the fidelity's lengths
+    (a case's own lengths over the scene's; lengths in gamma t become times)."""
+    s = scene(name)
+    params = case_params(s, case)
+    lengths = {**s["run_lengths"], **s["per_case"].get(case, {})}
+    for key in ("t_end", "sample_dt"):
+        if f"gamma_{key}" in lengths:
+            lengths[key] = lengths.pop(f"gamma_{key}") / params["gamma"]
+    return {**params, **lengths}
 
 
 def run_files(name):
@@ -42,10 +51,9 @@ def run_files(name):
 def check_all_runs():
     """Fail before any job with the first bad parameter, naming scene, case and key."""
     for name, block in config["scenes"].items():
-        check = param_checks.CHECKS[block["engine"]]
         for case in block["cases"]:
             try:
-                check(run_params(name, case), block.get("observables", []))
+                check_params(block["engine"], run_params(name, case), block.get("observables", []))
             except param_checks.ConfigError as err:
                 raise WorkflowError(f"config: scenes.{name}.cases.{case}: {err}") from None
 

@@ -14,7 +14,7 @@ rule table2:
         "results/benchmarks/table2.tsv"
     params:
         paper=PAPER["table2"],
-        fit=config["scenes"]["cooling_soft"].get("fit", {}),
+        fit=config["scenes"]["cooling_soft"]["fit"][FIDELITY],
         fidelity=FIDELITY,
     script:
         "../scripts/table2.py"
@@ -52,6 +52,26 @@ rule local_slope:
         paper=PAPER["table2"],
     script:
         "../scripts/plot_local_slope.py"
+
+
+rule velocity_dist:
+    input:
+        soft=run_files("cooling_soft"),
+        rigid=run_files("cooling_rigid"),
+    output:
+        csv="results/tables/velocity_dist.csv",
+        meta="results/tables/velocity_dist.provenance.json",
+        png=report("results/figures/velocity_dist.png", caption="../report/velocity_dist.rst",
+                   category="Figures"),
+        pdf="results/figures/velocity_dist.pdf",
+    log:
+        "results/logs/velocity_dist.log",
+    benchmark:
+        "results/benchmarks/velocity_dist.tsv"
+    params:
+        cases={"soft": ["rho0.83_gamma0.1", "rho0.2_gamma0.1"], "rigid": ["N100", "N400"]},
+    script:
+        "../scripts/plot_velocity_dist.py"
 
 
 rule eq17:

@@ -59,13 +59,19 @@ $defs:
     description: run lengths, sampling and replica counts; never physics
     additionalProperties: false
     properties:
-      replicas: {type: integer, minimum: 1, default: 1, description: independent replicas}
+      replicas: {type: integer, minimum: 1, description: "independent replicas (default 1)"}
       t_end: {type: number, exclusiveMinimum: 0, description: simulated time (rigid)}
       t_eq: {type: number, minimum: 0, description: start of the time averages (rigid)}
       sample_dt: {type: number, exclusiveMinimum: 0, description: time between samples (rigid)}
       n_steps: {type: integer, minimum: 1, description: time steps (soft)}
       eq_steps: {type: integer, minimum: 0, description: steps before the averages (soft)}
       sample_every: {type: integer, minimum: 1, description: steps between samples (soft)}
+      gamma_t_end: {type: number, exclusiveMinimum: 0, description: "run length in gamma t (t_end = gamma_t_end / gamma)"}
+      gamma_sample_dt: {type: number, exclusiveMinimum: 0, description: "sampling interval in gamma t"}
+      per_case:
+        type: object
+        description: case name -> lengths overriding the scene's for that case
+        additionalProperties: {$ref: "#/$defs/lengths"}
 
   run_params:
     type: object
@@ -77,7 +83,10 @@ $defs:
       e: {type: number, minimum: 0, maximum: 0.5, description: "friction parameter (1-r)/2, [0, 0.5]"}
       gamma: {type: number, minimum: 0, description: dissipation coefficient (soft)}
       dis_exponent: {type: number, minimum: 0, description: "exponent of D in F_dis (SPEC: 1/2)"}
-      h: {type: number, exclusiveMinimum: 0, description: time step (soft)}
+      h: {type: number, exclusiveMinimum: 0, description: "time step (soft; adaptive: at T0)"}
+      h_mode: {type: string, enum: [fixed, adaptive], description: "soft: fixed h, or h = min(h_max, h sqrt(T0/T))"}
+      h_max: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: cap of the adaptive step}
+      wall_reflection: {type: string, enum: [located, plain], description: soft hard-wall scheme}
       T0: {type: number, exclusiveMinimum: 0, description: initial temperature}
       T_wall: {type: number, exclusiveMinimum: 0, description: thermostat temperature}
       thermostat:

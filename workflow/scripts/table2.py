@@ -1,8 +1,9 @@
 """Table II: cooling exponent alpha of T ~ t^-alpha per density and dissipation (soft).
 
-One common fit window per case, from the replica-mean curve: the documented automatic
-rule of granular1d.fit.power_law_window (longest stretch where the local slope is flat
-within rel_tol), unless the scene's `fit.window_gamma_t` fixes it (in units of gamma t).
+One common fit window per case, from the replica-mean curve: the scene's
+`fit.<fidelity>.window_gamma_t` when given (in units of gamma t), else the documented
+automatic rule of granular1d.fit.power_law_window (longest stretch where the local slope
+is flat within rel_tol), else (`fallback: last_decade`) the run's last decade in gamma t.
 alpha per replica by linear regression of ln T on ln t in the window; alpha and its
 error from the replicas (granular1d.fit.fit_power_law_replicas). z against the paper's
 value, which carries no error bar.
@@ -22,6 +23,7 @@ from granular1d.outputs import run_summary, write_table  # noqa: E402
 sm = snakemake  # noqa: F821
 fit_cfg = dict(sm.params.fit)
 fixed = fit_cfg.pop("window_gamma_t", None)
+fallback = fit_cfg.pop("fallback", None)
 paper = {(row["rho"], row["gamma"]): row["alpha"] for row in sm.params.paper}
 
 rows = []
@@ -30,12 +32,20 @@ for case, reps in runs.items():
     params = reps[0][2]
     rho, gamma = params["rho"], params["gamma"]
     window = None if fixed is None else (fixed[0] / gamma, fixed[1] / gamma)
+    curves = cooling_curves(reps)
+    source = "config window_gamma_t" if fixed else "automatic flat local slope"
     try:
-        res = fit_power_law_replicas(cooling_curves(reps), window=window, **fit_cfg)
+        try:
+            res = fit_power_law_replicas(curves, window=window, **fit_cfg)
+        except ValueError:
+            if window is not None or fallback != "last_decade":
+                raise
+            t_end = curves[0][0][-1]
+            res = fit_power_law_replicas(curves, window=(t_end / 10, t_end), **fit_cfg)
+            source = "last decade (no flat local slope)"
         alpha, alpha_err = res["alpha"], res["alpha_err"]
         t_min, t_max, method = res["t_min"], res["t_max"], res["err_method"]
-        source = res["window_source"]
-    except ValueError as err:  # no flat window: say so rather than fit garbage
+    except ValueError as err:  # no window: say so rather than fit garbage
         alpha = alpha_err = t_min = t_max = np.nan
         method, source = "none", f"no window: {err}"
     ref = paper.get((rho, gamma), np.nan)
