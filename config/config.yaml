@@ -82,6 +82,16 @@ scenes:
     fit:
       quick: {window_gamma_t: [3.0, 10.0]}
       paper: {fallback: last_decade}
+    # CI: quick-profile alphas recorded with fixed seeds (4 replicas, window gamma t
+    # [3, 10]; err = replica standard error); tests/test_pipeline.py
+    expect:
+      quick:
+        rho0.2_gamma0.001: {alpha: 0.13096, err: 0.00020}
+        rho0.2_gamma0.01: {alpha: 0.13043, err: 0.00044}
+        rho0.2_gamma0.1: {alpha: 0.13142, err: 0.00089}
+        rho0.83_gamma0.001: {alpha: 1.03527, err: 0.00105}
+        rho0.83_gamma0.01: {alpha: 1.03709, err: 0.00088}
+        rho0.83_gamma0.1: {alpha: 1.03513, err: 0.00235}
     lengths:
       paper:
         replicas: 4
@@ -92,24 +102,33 @@ scenes:
           rho0.83_gamma0.001: {gamma_t_end: 100.0}
           rho0.83_gamma0.01: {gamma_t_end: 300.0}
       quick:
-        replicas: 2
+        replicas: 4
         gamma_sample_dt: 0.01
         gamma_t_end: 30.0
         per_case:
           rho0.2_gamma0.001: {gamma_t_end: 10.0}
           rho0.83_gamma0.001: {gamma_t_end: 10.0}
 
-  # Rigid cooling: Eq. (17) and alpha = 2 (N = 100; N = 400 is still below collapse).
+  # Rigid cooling: Eq. (17) and alpha = 2 (N = 100 and 200; at N = 400 13 of 16
+  # replicas collapse before t = 1e5, the first at t = 881).
   cooling_rigid:
     engine: rigid
     observables: [temperature, final_state]
-    params: {L: 1.0, e: 0.005, T0: 1.0, thermostat: reflecting, init: random}
+    params: {L: 1.0, e: 0.005, T0: 1.0, thermostat: reflecting, init: random,
+             sample_grid: log, samples_per_decade: 200}
     cases:
       N100: {N: 100}
-      N400: {N: 400}
+      N200: {N: 200}
     # C is fitted while the gas cools homogeneously (t <= haff_window / C_haff); alpha
-    # is the slope of ln T against ln(1 + C t) for C t >= late_window.
-    fit: {haff_window: 1.0, late_window: 30.0}
+    # is the slope of ln T against ln(1 + C t) for C t >= late_window (it tends to 2
+    # from below; N = 100, 8 replicas: 1.973, 1.992, 1.998, 2.000 over the decades of
+    # C t from [10, 100] to [1e4, 1e5]).
+    fit: {haff_window: 1.0, late_window: 1000.0}
     lengths:
-      paper: {t_end: 2000.0, sample_dt: 0.01, replicas: 16}
-      quick: {t_end: 500.0, sample_dt: 0.01, replicas: 4}
+      paper: {t_end: 100000.0, sample_dt: 0.001, replicas: 16}
+      quick: {t_end: 100000.0, sample_dt: 0.001, replicas: 4}
+    # CI: the law alpha = 2 (exact, so no reference error); tests/test_pipeline.py
+    expect:
+      quick:
+        N100: {alpha: 2.0, err: 0.0}
+        N200: {alpha: 2.0, err: 0.0}

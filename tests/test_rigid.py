@@ -107,3 +107,31 @@ def test_frequency_thermostat_draw_count(rng):
 def test_records_only_what_is_asked(rng):
     r = run(rng, observables=("com",))
     assert set(r["series"]) == {"t", "com"}
+
+
+def test_log_sample_grid(rng):
+    r = run(rng, t_end=100.0, sample_dt=0.01, sample_grid="log", samples_per_decade=10)
+    t = r["series"]["t"]
+    assert t[0] == 0.0 and np.isclose(t[1], 0.01) and np.isclose(t[-1], 100.0)
+    np.testing.assert_allclose(np.diff(np.log10(t[1:])), 0.1)
+    assert t.size == r["series"]["T"].size == 42
+
+
+def test_rigid_cooling_exponent_tends_to_two():
+    """Haff law T = T0 / (1 + C t)^2: slope of ln T against ln(1 + C t) over C t in
+    [1e3, 1e5], 8 replicas (N = 100, e = 0.005): within 4 standard errors of 2.
+
+    The approach is slow (measured: 1.973 over [10, 100], 1.992 over [100, 1e3]), hence
+    the late window."""
+    N, e = 100, 0.005
+    C = 4 * N * e * (1 - e) / np.sqrt(np.pi)
+    alphas = []
+    for seed in range(8):
+        r = run(np.random.default_rng(seed), N=N, e=e, thermostat="reflecting", t_end=1e5 / C,
+                sample_dt=0.01, sample_grid="log", samples_per_decade=50)
+        t, T = r["series"]["t"], r["series"]["T"]
+        late = C * t >= 1e3
+        alphas.append(-stats.linregress(np.log1p(C * t[late]), np.log(T[late])).slope)
+    sem = np.std(alphas, ddof=1) / np.sqrt(len(alphas))
+    assert sem < 0.005
+    assert abs(np.mean(alphas) - 2.0) < 4 * sem

@@ -27,11 +27,13 @@ RIGID = {
     "hist_bins": (100, 1, INF, False, "bins of the velocity histogram"),
     "hist_vmax": (4.0, 0.0, INF, True, "histogram range [-vmax, vmax] (units of sqrt(T_wall))"),
     "wall_record_max": (100000, 0, INF, False, "most wall-emitted speeds recorded"),
+    "samples_per_decade": (100, 1, INF, False, "sample_grid log: samples per decade of t"),
 }
 RIGID_CHOICES = {
     "thermostat": ("stochastic", RIGID_THERMOSTATS),
     "collapse": ("error", ("error", "tc")),
     "init": ("random", ("random", "lattice", "lattice_one_moving")),
+    "sample_grid": ("linear", ("linear", "log")),
 }
 RIGID_OBSERVABLES = (
     "temperature", "com", "particle_ke", "speed_hist", "wall_energy", "final_state",
@@ -72,8 +74,8 @@ SOFT_OBSERVABLES = (
     "temperature", "com", "energy", "particle_ke", "speed_hist", "wall_v_hist",
     "boundary_energy", "profiles", "final_state",
 )
-INTEGER_KEYS = {"N", "hist_bins", "wall_record_max", "period_steps", "n_steps",
-                "sample_every", "eq_steps"}
+INTEGER_KEYS = {"N", "hist_bins", "wall_record_max", "samples_per_decade", "period_steps",
+                "n_steps", "sample_every", "eq_steps"}
 
 
 def _range_text(lo, hi, lo_open):

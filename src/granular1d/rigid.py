@@ -115,7 +115,7 @@ def _tree_build(tt, ti, P, x, v, tl, N, xl, xr):
 
 
 @numba.njit(cache=True)
-def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_dt, n_samples,
+def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times,
           t_eq, rng, rec_T, rec_com, rec_ke, rec_hist, rec_wall, T_out, com_out, ke_sum, hist,
           hist_vmax, wall_out, wall_speeds, counts, sums):
     """The compiled event loop. Returns (status, time reached).
@@ -137,7 +137,8 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_dt, n
     _tree_build(tt, ti, P, x, v, tl, N, xl, xr)
 
     k_sample = 0
-    t_sample = 0.0 if n_samples > 0 else np.inf
+    n_samples = sample_times.shape[0]
+    t_sample = sample_times[0] if n_samples > 0 else np.inf
     freq = wall_kind == walls.FREQUENCY
     t_freq = period if freq else np.inf
     nbins = hist.shape[0]
@@ -243,13 +244,23 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_dt, n
                             if 0 <= b < nbins:
                                 hist[b] += 1
                 k_sample += 1
-                t_sample = k_sample * sample_dt if k_sample < n_samples else np.inf
+                t_sample = sample_times[k_sample] if k_sample < n_samples else np.inf
         else:
             break
     # Bring every particle to t_end.
     for m in range(N):
         x[m] += v[m] * (t_end - tl[m])
     return OK, t_end
+
+
+def sample_grid(p):
+    """Sample times: t = 0, sample_dt, 2 sample_dt, ... <= t_end (linear), or t = 0 and
+    samples_per_decade log-spaced times from sample_dt to t_end (log: cooling spans decades)."""
+    if p["sample_grid"] == "linear":
+        return np.arange(int(math.floor(p["t_end"] / p["sample_dt"] + 1e-9)) + 1) * p["sample_dt"]
+    decades = math.log10(p["t_end"] / p["sample_dt"])
+    n = max(int(math.ceil(decades * p["samples_per_decade"])), 1) + 1
+    return np.concatenate(([0.0], np.geomspace(p["sample_dt"], p["t_end"], n)))
 
 
 def initial_state(p, rng):
@@ -283,7 +294,8 @@ def simulate(params, observables, rng):
     obs = set(observables)
     x, v = initial_state(p, rng)
     U0 = float(np.mean(np.abs(v)))  # initial mean speed, enters Eq. (17)
-    n_samples = int(math.floor(p["t_end"] / p["sample_dt"] + 1e-9)) + 1
+    t_grid = sample_grid(p)
+    n_samples = t_grid.size
     sampled = obs & set(SAMPLED)
 
     def buf(name, n):
@@ -302,7 +314,7 @@ def simulate(params, observables, rng):
     start = time.perf_counter()
     status, t_reached = _loop(
         x, v, p["L"], p["e"], p["tc"], p["collapse"] == "tc", wall_kind, p["T_wall"],
-        p["period"], p["t_end"], p["sample_dt"], n_samples if sampled else 0, p["t_eq"], rng,
+        p["period"], p["t_end"], t_grid if sampled else t_grid[:0], p["t_eq"], rng,
         "temperature" in obs, "com" in obs, "particle_ke" in obs, "speed_hist" in obs,
         "wall_energy" in obs, T_out, com_out, ke_sum,
         hist, p["hist_vmax"], wall_out, wall_speeds, counts, sums,
@@ -317,7 +329,6 @@ def simulate(params, observables, rng):
         )
 
     series = {}
-    t_grid = np.arange(n_samples) * p["sample_dt"]
     if obs & {"temperature", "com", "wall_energy"}:
         series["t"] = t_grid
     if "temperature" in obs:

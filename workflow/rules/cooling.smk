@@ -69,7 +69,7 @@ rule velocity_dist:
     benchmark:
         "results/benchmarks/velocity_dist.tsv"
     params:
-        cases={"soft": ["rho0.83_gamma0.1", "rho0.2_gamma0.1"], "rigid": ["N100", "N400"]},
+        cases={"soft": ["rho0.83_gamma0.1", "rho0.2_gamma0.1"], "rigid": ["N100", "N200"]},
     script:
         "../scripts/plot_velocity_dist.py"
 

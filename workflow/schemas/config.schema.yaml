@@ -53,6 +53,11 @@ $defs:
       fit:
         type: object
         description: fit settings of the scene's aggregation step
+      expect:
+        type: object
+        description: >
+          CI reference values of fitted exponents per fidelity and case
+          ({alpha, err}); tests/test_pipeline.py fails when a value drifts out
 
   lengths:
     type: object
@@ -103,3 +108,5 @@ $defs:
       hist_bins: {type: integer, minimum: 1, description: histogram bins}
       hist_vmax: {type: number, exclusiveMinimum: 0, description: histogram range}
       wall_record_max: {type: integer, minimum: 0, description: wall-emitted speeds kept}
+      sample_grid: {type: string, enum: [linear, log], description: "rigid: sample times linear in t, or log-spaced from sample_dt"}
+      samples_per_decade: {type: integer, minimum: 1, description: "rigid, sample_grid log: samples per decade"}
