@@ -16,6 +16,7 @@ include: "workflow/rules/fig1.smk"
 include: "workflow/rules/fig2.smk"
 include: "workflow/rules/table1.smk"
 include: "workflow/rules/cooling.smk"
+include: "workflow/rules/wall_particle.smk"
 
 
 rule all:
@@ -29,3 +30,4 @@ rule all:
         rules.local_slope.output,
         rules.eq17.output,
         rules.velocity_dist.output,
+        rules.wall_particle.output,

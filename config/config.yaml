@@ -39,7 +39,7 @@ scenes:
   # Time averages start where MSER finds the end of the transient (recorded per run).
   table1_soft:
     engine: soft
-    observables: [temperature]
+    observables: [temperature, wall_v_hist, boundary_energy]
     params: {N: 100, rho: 0.83, gamma: 0.0, h: 0.002, T0: 1.0, T_wall: 1.0}
     cases:
       gaussian: {thermostat: gaussian}

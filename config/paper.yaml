@@ -1,6 +1,7 @@
 # The paper's published numbers (PRE 57, 1998), as restated in shared/paper/SPEC.md.
 # value +- err as printed; `doubtful` marks entries the scan may have misread.
 table1:
+  soft_average_steps: 500000  # "averaged over 5x10^5 steps after equilibration"
   rigid:
     gaussian: {value: 0.15, err: 0.05}
     stochastic: {value: 1.08, err: 0.14, doubtful: "1.08 may be 1.00 or 1.03 misread"}

@@ -96,8 +96,8 @@ def test_pipeline_refuses_sample_interval_longer_than_run(tmp_path):
     config["scenes"]["fig1"]["lengths"]["paper"]["sample_dt"] = 5000.0
     out = snakemake_dry_run(tmp_path, config)
     assert out.returncode != 0
-    assert re.search(r"scenes\.fig1\.cases\.\w+: sample_dt = 5000.0: longer than the run",
-                     out.stdout)
+    assert re.search(r"scenes\.fig1\.cases\.\w+ \(paper\): sample_dt = 5000.0: longer than "
+                     r"the run", out.stdout)
     assert "Job stats" not in out.stdout
 
 
@@ -106,3 +106,11 @@ def test_pipeline_refuses_unknown_thermostat(tmp_path):
     assert out.returncode != 0
     assert "'demon' is not one of" in out.stdout and "thermostat" in out.stdout
     assert "Job stats" not in out.stdout
+
+
+def test_pipeline_checks_the_other_fidelity_too(tmp_path):
+    config = copy.deepcopy(CONFIG)
+    config["scenes"]["fig1"]["lengths"]["quick"]["t_eq"] = 100.0  # quick t_end is 50
+    out = snakemake_dry_run(tmp_path, config)
+    assert out.returncode != 0
+    assert re.search(r"scenes\.fig1\.cases\.\w+ \(quick\): t_eq = 100.0", out.stdout)

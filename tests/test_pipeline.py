@@ -19,7 +19,8 @@ TABLE2_COLUMNS = ["system", "rho", "gamma", "paper_alpha", "alpha", "alpha_err",
                   "fit_t_min", "fit_t_max", "n_replicas", "wall_s"]
 ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figures/fig2.pdf",
              "figures/fig3.png", "figures/fig3.pdf", "figures/local_slope.png",
-             "figures/eq17.png", "figures/velocity_dist.png", "tables/table1.csv",
+             "figures/eq17.png", "figures/velocity_dist.png", "figures/wall_particle.png",
+             "tables/wall_particle.csv", "tables/table1.csv",
              "tables/table2.csv", "tables/eq17.csv", "tables/velocity_dist.csv"]
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
@@ -96,11 +97,12 @@ def test_table2_alphas_match_the_recorded_quick_profile_values(results):
 @pytest.mark.pipeline
 def test_rigid_cooling_exponent_is_two(results):
     """Rigid alpha (slope of ln T against ln(1 + C t), C t >= 1e3) equals 2 within N_SIGMA
-    replica standard errors; Eq. (17)'s ratio is reported either way."""
+    combined errors: replica standard error and the window systematic measured in the same
+    run (the exponent approaches 2 from below); Eq. (17)'s ratio is reported either way."""
     table = pd.read_csv(results / "tables/eq17.csv")
     expect = CONFIG["scenes"]["cooling_rigid"]["expect"]["quick"]
     for row in table.itertuples():
         ref = expect[row.case]
-        tolerance = N_SIGMA * np.hypot(row.alpha_err, ref["err"])
+        tolerance = N_SIGMA * np.sqrt(row.alpha_err**2 + row.alpha_sys**2 + ref["err"] ** 2)
         assert abs(row.alpha - ref["alpha"]) <= tolerance, (row.case, row.alpha, row.alpha_err)
         assert np.isfinite(row.ratio_to_eq17) and np.isfinite(row.ratio_to_haff)

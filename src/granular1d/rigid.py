@@ -350,7 +350,7 @@ def simulate(params, observables, rng):
     if "wall_speeds" in obs:
         series["wall_speeds"] = wall_speeds[: counts[5]]
     count_names = ("collisions", "wall_left", "wall_right", "thermostat_draws",
-                   "samples_averaged")
+                   "samples_averaged", "wall_speeds_stored")
     return {
         "series": series,
         "counts": {name: int(c) for name, c in zip(count_names, counts)},

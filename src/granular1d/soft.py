@@ -812,6 +812,9 @@ def resolve_params(params, observables=()):
                           f"constant (or h_mode fixed)")
     if q["h_max"] < q["h"]:
         raise ConfigError(f"h_max = {q['h_max']}: allowed range [h = {q['h']}, 0.1]")
+    if q["T0"] <= 0:
+        raise ConfigError(f"T0 = {q['T0']}: h_mode adaptive scales h with sqrt(T0 / T); "
+                          "allowed range (0, inf)")
     if q["sample_dt"] > q["t_end"]:
         raise ConfigError(f"sample_dt = {q['sample_dt']}: longer than the run; allowed range "
                           f"(0, t_end = {q['t_end']}]")

@@ -35,12 +35,18 @@ def git_commit(path="."):
 
 def provenance(**extra):
     """Attributes every output carries: package version, git commit, machine, plus extras."""
+    import numba
+    import scipy
+
     return {
         "package": "granular1d",
         "package_version": __version__,
         "git_commit": git_commit(Path(__file__).resolve().parent),
         "python": platform.python_version(),
         "numpy": np.__version__,
+        "numba": numba.__version__,
+        "scipy": scipy.__version__,
+        "h5py": h5py.__version__,
         "machine": platform.machine(),
         **extra,
     }

@@ -4,6 +4,10 @@ A thermostat is an integer code plus plain parameters (T_wall, a period), so the
 compiled time loops branch on the code instead of calling Python objects. The
 right boundary is always a hard reflecting wall (SPEC, "Thermostats").
 
+numba caches the engines' kernels keyed on their own files only: after editing this
+module, clear src/granular1d/__pycache__/*.nb[ic] (the pipeline's compile_engines rule
+does).
+
 Outgoing speeds (m = kB = 1):
 - gaussian:   |v| from the Maxwell-Boltzmann density at T_wall (half-normal);
 - stochastic: flux-weighted P(v) = (v / T) exp(-v^2 / 2T), v > 0 (Rayleigh);
@@ -16,6 +20,8 @@ Outgoing speeds (m = kB = 1):
 import math
 
 import numba
+
+from .errors import ConfigError
 
 REFLECTING = 0
 GAUSSIAN = 1
@@ -39,7 +45,7 @@ SOFT_THERMOSTATS = tuple(CODES)
 def code(name, allowed=tuple(CODES)):
     """Integer code of a thermostat name; a clear error for an unknown one."""
     if name not in allowed:
-        raise ValueError(f"thermostat: unknown value {name!r}; allowed: {', '.join(allowed)}")
+        raise ConfigError(f"thermostat: unknown value {name!r}; allowed: {', '.join(allowed)}")
     return CODES[name]
 
 

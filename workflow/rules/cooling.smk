@@ -32,7 +32,7 @@ rule fig3:
     benchmark:
         "results/benchmarks/fig3.tsv"
     params:
-        case="rho0.83_gamma0.001",
+        case=case_of("cooling_soft", "rho0.83_gamma0.001"),
     script:
         "../scripts/plot_fig3.py"
 
@@ -69,7 +69,10 @@ rule velocity_dist:
     benchmark:
         "results/benchmarks/velocity_dist.tsv"
     params:
-        cases={"soft": ["rho0.83_gamma0.1", "rho0.2_gamma0.1"], "rigid": ["N100", "N200"]},
+        cases={
+            "soft": [case_of("cooling_soft", c) for c in ("rho0.83_gamma0.1", "rho0.2_gamma0.1")],
+            "rigid": [case_of("cooling_rigid", c) for c in ("N100", "N200")],
+        },
     script:
         "../scripts/plot_velocity_dist.py"
 

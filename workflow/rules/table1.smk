@@ -14,6 +14,7 @@ rule table1:
         "results/benchmarks/table1.tsv"
     params:
         paper=PAPER["table1"],
+        soft_average_steps=PAPER["table1"]["soft_average_steps"],
         fidelity=FIDELITY,
     script:
         "../scripts/table1.py"

@@ -6,6 +6,15 @@ import numpy as np
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 
+from pathlib import Path  # noqa: E402
+
+import granular1d  # noqa: E402
+
+# numba's cache tracks only the file of the cached function, not what it inlines from
+# other modules (walls.py): this rule runs when any engine source changed, so start clean.
+for stale in Path(granular1d.__file__).parent.glob("__pycache__/*.nb[ic]"):
+    stale.unlink()
+
 from granular1d import rigid, soft  # noqa: E402
 
 start = time.perf_counter()

@@ -3,7 +3,8 @@
 Per replica C from a least-squares fit over the homogeneous cooling stage,
 t <= haff_window / C_haff (granular1d.fit.fit_cooling_law), and alpha two ways: the
 slope of ln T against ln(1 + C t) over C t >= late_window (the asymptotic exponent; the
-local slope of the Haff law in ln t, 2 C t / (1 + C t), is below 2 at any finite time),
+local slope of the Haff law in ln t, 2 C t / (1 + C t), is below 2 at any finite time;
+alpha_sys = its change when the window starts ten times later),
 and a straight line in ln T - ln t over the automatic power-law window (biased low).
 Beside Eq. (17) as printed (U0 the mean speed at t = 0) stands the homogeneous-cooling
 (Haff) rate of 1D point particles with ideal-gas positions:
@@ -28,6 +29,14 @@ from granular1d.fit import fit_cooling_law, fit_power_law_replicas  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
+
+
+def late_exponent(t, T, C, start):
+    """Slope of ln T against ln(1 + C t) over C t >= start."""
+    late = C * t >= start
+    return -stats.linregress(np.log1p(C * t[late]), np.log(T[late])).slope
+
+
 runs = runs_by_case(sm.input.runs)
 rows = []
 fig, ax = plt.subplots(figsize=(6, 4.5), constrained_layout=True)
@@ -42,13 +51,20 @@ for case, reps in runs.items():
     C_mean, C_err, n = replica_mean(C)
     ratio, ratio_err, _ = replica_mean(np.divide(C, C17))
     late = sm.params.fit["late_window"]
-    alpha, alpha_err, _ = replica_mean([
-        -stats.linregress(np.log1p(c * t[c * t >= late]), np.log(T[c * t >= late])).slope
-        for c, (t, T) in zip(C, curves)])
-    pw = fit_power_law_replicas(curves)
+    alpha, alpha_err, _ = replica_mean([late_exponent(t, T, c, late)
+                                        for c, (t, T) in zip(C, curves)])
+    # Window systematic: the same estimator from a start ten times later.
+    alpha_sys = abs(alpha - replica_mean([late_exponent(t, T, c, 10 * late)
+                                          for c, (t, T) in zip(C, curves)])[0])
+    try:
+        pw = fit_power_law_replicas(curves)
+    except ValueError:  # no flat window for the straight line: report none
+        pw = {"alpha": np.nan, "alpha_err": np.nan, "t_min": np.nan, "t_max": np.nan}
     holds = abs(ratio - 1) < 3 * ratio_err
     rows.append({
         "system": "rigid", "N": p["N"], "e": p["e"], "alpha": alpha, "alpha_err": alpha_err,
+        "alpha_sys": alpha_sys,
+        "z_alpha": (alpha - 2.0) / np.hypot(alpha_err, alpha_sys),
         "alpha_expected": 2.0, "alpha_line": pw["alpha"], "alpha_line_err": pw["alpha_err"],
         "alpha_window_Ct_min": late, "haff_fit_t_max": t_fit, "C": C_mean, "C_err": C_err,
         "C_eq17": float(np.mean(C17)), "ratio_to_eq17": ratio, "ratio_err": ratio_err,

@@ -1,8 +1,8 @@
 """Table I: mean final temperature per thermostat against the paper's (rule table1).
 
 Per replica a time average of T(t): rigid from t >= t_eq (set in the config; the
-Gaussian wall has no steady state, so its number depends on the run length), soft from
-the end of the transient found by MSER-5 (granular1d.analysis.equilibration_index).
+Gaussian wall has no steady state, so its number depends on the run length), soft over
+5e5 steps from the end of the transient found by MSER-5 (analysis.equilibration_index).
 ours = mean over independent replicas, ours_err its standard error; block_err is the
 Flyvbjerg-Petersen error of the same mean from within-replica blocking, a cross-check.
 z = (ours - paper) / sqrt(ours_err^2 + paper_err^2), the paper's +- taken as its error.
@@ -37,14 +37,17 @@ def rigid_average(series, params):
 
 
 def soft_average(series, params):
+    """Average over the paper's 5e5 steps after the MSER truncation (fewer if the run is
+    shorter, as in the quick profile: avg_steps says how many)."""
     T = series["T"]
     try:
         start, equilibrated = equilibration_index(T), True
     except NotEquilibratedError:
         start, equilibrated = len(T) // 2, False
-    return {"mean": T[start:].mean(), "block_err": block_average(T[start:])["err"],
+    T = T[start: start + sm.params.soft_average_steps // params["sample_every"]]
+    return {"mean": T.mean(), "block_err": block_average(T)["err"],
             "avg_from_t": series["t"][start], "equilibrated": equilibrated,
-            "avg_steps": params["n_steps"] - start * params["sample_every"]}
+            "avg_steps": T.size * params["sample_every"]}
 
 
 def rows(system, runs, paper, average):

@@ -5,8 +5,11 @@ One common fit window per case, from the replica-mean curve: the scene's
 automatic rule of granular1d.fit.power_law_window (longest stretch where the local slope
 is flat within rel_tol), else (`fallback: last_decade`) the run's last decade in gamma t.
 alpha per replica by linear regression of ln T on ln t in the window; alpha and its
-error from the replicas (granular1d.fit.fit_power_law_replicas). z against the paper's
-value, which carries no error bar.
+error from the replicas (granular1d.fit.fit_power_law_replicas). alpha_sys is the
+window systematic (|alpha - alpha over the inner half of the window|, fit module) and
+slope_spread the range of the local slope inside the window: where the slope drifts,
+alpha is set by the window, not by statistics. z against the paper's value (no error
+bar given) uses hypot(alpha_err, alpha_sys).
 """
 import sys
 
@@ -17,7 +20,7 @@ import pandas as pd  # noqa: E402
 
 from granular1d.analysis import z_score  # noqa: E402
 from granular1d.collect import cooling_curves, runs_by_case, wall_seconds  # noqa: E402
-from granular1d.fit import fit_power_law_replicas  # noqa: E402
+from granular1d.fit import fit_power_law_replicas, local_slope  # noqa: E402
 from granular1d.outputs import run_summary, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
@@ -43,18 +46,23 @@ for case, reps in runs.items():
             t_end = curves[0][0][-1]
             res = fit_power_law_replicas(curves, window=(t_end / 10, t_end), **fit_cfg)
             source = "last decade (no flat local slope)"
-        alpha, alpha_err = res["alpha"], res["alpha_err"]
+        alpha, alpha_err, alpha_sys = res["alpha"], res["alpha_err"], res["alpha_sys"]
         t_min, t_max, method = res["t_min"], res["t_max"], res["err_method"]
+        tc, slope = local_slope(curves[0][0], np.mean([T for _, T in curves], axis=0))
+        inside = (tc >= t_min) & (tc <= t_max)
+        spread = float(np.ptp(slope[inside])) if inside.sum() > 1 else np.nan
     except ValueError as err:  # no window: say so rather than fit garbage
-        alpha = alpha_err = t_min = t_max = np.nan
+        alpha = alpha_err = alpha_sys = spread = t_min = t_max = np.nan
         method, source = "none", f"no window: {err}"
     ref = paper.get((rho, gamma), np.nan)
     rows.append({
         "system": "soft", "rho": rho, "gamma": gamma, "paper_alpha": ref,
-        "alpha": alpha, "alpha_err": alpha_err, "z": z_score(alpha, alpha_err, ref, 0.0),
+        "alpha": alpha, "alpha_err": alpha_err,
+        "z": z_score(alpha, np.hypot(alpha_err, alpha_sys), ref, 0.0),
         "fit_t_min": t_min, "fit_t_max": t_max, "n_replicas": len(reps),
         "wall_s": wall_seconds(reps), "fit_gt_min": gamma * t_min, "fit_gt_max": gamma * t_max,
-        "gt_end": gamma * reps[0][0]["t"][-1], "err_method": method, "window_source": source,
+        "gt_end": gamma * reps[0][0]["t"][-1], "alpha_sys": alpha_sys,
+        "slope_spread": spread, "err_method": method, "window_source": source,
         "case": case,
     })
 table = pd.DataFrame(rows).sort_values(["rho", "gamma"])

@@ -1,0 +1,20 @@
+# The wall particle + Nose-Hoover against the Maxwellian; boundary energy per step.
+
+
+rule wall_particle:
+    input:
+        runs=run_files("table1_soft"),
+    output:
+        csv="results/tables/wall_particle.csv",
+        meta="results/tables/wall_particle.provenance.json",
+        png=report("results/figures/wall_particle.png", caption="../report/wall_particle.rst",
+                   category="Figures"),
+        pdf="results/figures/wall_particle.pdf",
+    log:
+        "results/logs/wall_particle.log",
+    benchmark:
+        "results/benchmarks/wall_particle.tsv"
+    params:
+        nh_case=case_of("table1_soft", "wall_particle_nh"),
+    script:
+        "../scripts/plot_wall_particle.py"
