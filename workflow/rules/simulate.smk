@@ -6,7 +6,9 @@ rule compile_engines:
     input:
         SOURCES,
     output:
-        touch("results/logs/compile_engines.done"),
+        # The sources' hashes, not an empty flag: Snakemake compares checksums, so the
+        # simulations downstream rerun exactly when an engine source changed.
+        "results/logs/compile_engines.sha256",
     log:
         "results/logs/compile_engines.log",
     benchmark:

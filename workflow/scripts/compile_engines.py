@@ -1,12 +1,13 @@
-"""Fill numba's on-disk cache with one tiny run per engine (see rule compile_engines)."""
+"""Fill numba's on-disk cache once, before parallel jobs would race to write it, and
+write the engine sources' hashes as this rule's output (see rule compile_engines)."""
+import hashlib
 import sys
 import time
-
-import numpy as np
+from pathlib import Path
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 
-from pathlib import Path  # noqa: E402
+import numpy as np  # noqa: E402
 
 import granular1d  # noqa: E402
 
@@ -21,5 +22,9 @@ start = time.perf_counter()
 rigid.simulate({"N": 4, "t_end": 1.0, "sample_dt": 0.5},
                ["temperature", "com", "particle_ke", "speed_hist", "wall_energy"],
                np.random.default_rng(0))
-print(f"rigid engine compiled or loaded from cache in {time.perf_counter() - start:.2f} s")
-print(f"soft engine compiled or loaded from cache in {soft.warmup():.2f} s")
+print(f"rigid engine compiled in {time.perf_counter() - start:.2f} s")
+print(f"soft engine compiled in {soft.warmup():.2f} s")
+
+lines = [f"{hashlib.sha256(Path(src).read_bytes()).hexdigest()}  {Path(src).name}"
+         for src in snakemake.input]  # noqa: F821
+Path(snakemake.output[0]).write_text("\n".join(lines) + "\n")  # noqa: F821
