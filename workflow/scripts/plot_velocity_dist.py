@@ -43,8 +43,7 @@ for ax, (system, case, reps) in zip(axes[0], shown):
     ax.set_xlabel(r"$v / \sqrt{\langle v^2 \rangle}$")
     rows.append({"system": system, "case": case, "n_values": n, "excess_kurtosis": kurt,
                  "bimodality_coefficient": bc, "bimodal": bool(bc > 5 / 9),
-                 "T_final_mean": float(np.mean([a["T_final"] if "T_final" in a else np.nan
-                                                for _, a, _ in reps]))})
+                 "T_final_mean": float(np.mean([np.mean(s["v_final"] ** 2) for s, _, _ in reps]))})
 axes[0, 0].set_ylabel("density")
 axes[0, 0].legend(fontsize=7)
 table = pd.DataFrame(rows)
