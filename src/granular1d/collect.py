@@ -1,5 +1,7 @@
 """Gathering run files for an aggregation step: replicas grouped by case."""
 
+import numpy as np
+
 from .store import read_run
 
 
@@ -19,6 +21,11 @@ def cooling_curves(reps):
         keep = series["t"] > 0
         out.append((series["t"][keep], series["T"][keep]))
     return out
+
+
+def mean_curve(curves):
+    """(t, replica-mean T) of curves sampled on one common grid (same parameters)."""
+    return curves[0][0], np.mean([T for _, T in curves], axis=0)
 
 
 def wall_seconds(reps):

@@ -24,7 +24,7 @@ import pandas as pd  # noqa: E402
 from scipy import stats  # noqa: E402
 
 from granular1d.analysis import replica_mean  # noqa: E402
-from granular1d.collect import cooling_curves, runs_by_case, wall_seconds  # noqa: E402
+from granular1d.collect import cooling_curves, mean_curve, runs_by_case, wall_seconds  # noqa: E402
 from granular1d.fit import fit_cooling_law, fit_power_law_replicas  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 
@@ -72,7 +72,7 @@ for case, reps in runs.items():
         "eq17_holds": bool(holds), "fit_t_min": pw["t_min"], "fit_t_max": pw["t_max"],
         "n_replicas": n, "wall_s": wall_seconds(reps), "case": case,
     })
-    t, T = curves[0][0], np.mean([c[1] for c in curves], axis=0)
+    t, T = mean_curve(curves)
     line, = ax.loglog(t, T, lw=1, label=f"N = {p['N']}: simulation ({n} replicas)")
     ax.loglog(t, p["T0"] / (1 + np.mean(C17) * t) ** 2, ls="--", color=line.get_color(),
               lw=0.8, label=f"N = {p['N']}: Eq. (17), C = {np.mean(C17):.3g}")

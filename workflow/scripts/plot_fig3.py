@@ -10,15 +10,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.collect import cooling_curves, runs_by_case  # noqa: E402
+from granular1d.collect import cooling_curves, mean_curve, runs_by_case  # noqa: E402
 from granular1d.outputs import run_summary, save_figure  # noqa: E402
 
 sm = snakemake  # noqa: F821
 runs = runs_by_case(sm.input.runs)[sm.params.case]
 row = pd.read_csv(sm.input.table2).set_index("case").loc[sm.params.case]
 curves = cooling_curves(runs)
-t = curves[0][0]
-T = np.mean([c[1] for c in curves], axis=0)
+t, T = mean_curve(curves)
 
 fig, ax = plt.subplots(figsize=(6, 4.5), constrained_layout=True)
 ax.plot(np.log(t), np.log(T), lw=1, label=f"mean of {len(curves)} replicas")

@@ -11,9 +11,8 @@ import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
-from granular1d.collect import cooling_curves, runs_by_case  # noqa: E402
+from granular1d.collect import cooling_curves, mean_curve, runs_by_case  # noqa: E402
 from granular1d.fit import local_slope  # noqa: E402
 from granular1d.outputs import run_summary, save_figure  # noqa: E402
 
@@ -28,7 +27,7 @@ for ax, rho in zip(axes[0], densities):
         if p["rho"] != rho:
             continue
         curves = cooling_curves(reps)
-        t, T = curves[0][0], np.mean([c[1] for c in curves], axis=0)
+        t, T = mean_curve(curves)
         tc, s, se = local_slope(t, T, return_err=True)
         gt = p["gamma"] * tc
         line, = ax.plot(gt, s, label=f"gamma = {p['gamma']}")

@@ -19,7 +19,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from granular1d.analysis import z_score  # noqa: E402
-from granular1d.collect import cooling_curves, runs_by_case, wall_seconds  # noqa: E402
+from granular1d.collect import cooling_curves, mean_curve, runs_by_case, wall_seconds  # noqa: E402
 from granular1d.fit import fit_power_law_replicas, local_slope  # noqa: E402
 from granular1d.outputs import run_summary, write_table  # noqa: E402
 
@@ -48,7 +48,7 @@ for case, reps in runs.items():
             source = "last decade (no flat local slope)"
         alpha, alpha_err, alpha_sys = res["alpha"], res["alpha_err"], res["alpha_sys"]
         t_min, t_max, method = res["t_min"], res["t_max"], res["err_method"]
-        tc, slope = local_slope(curves[0][0], np.mean([T for _, T in curves], axis=0))
+        tc, slope = local_slope(*mean_curve(curves))
         inside = (tc >= t_min) & (tc <= t_max)
         spread = float(np.ptp(slope[inside])) if inside.sum() > 1 else np.nan
     except ValueError as err:  # no window: say so rather than fit garbage
