@@ -5,6 +5,7 @@ from scipy import stats
 
 from granular1d import rigid
 from granular1d.errors import CollapseError
+from granular1d.fit import late_exponent
 
 
 def run(rng, observables=("temperature",), **params):
@@ -129,9 +130,7 @@ def test_rigid_cooling_exponent_tends_to_two():
     for seed in range(8):
         r = run(np.random.default_rng(seed), N=N, e=e, thermostat="reflecting", t_end=1e5 / C,
                 sample_dt=0.01, sample_grid="log", samples_per_decade=50)
-        t, T = r["series"]["t"], r["series"]["T"]
-        late = C * t >= 1e3
-        alphas.append(-stats.linregress(np.log1p(C * t[late]), np.log(T[late])).slope)
+        alphas.append(late_exponent(r["series"]["t"], r["series"]["T"], C, 1e3))
     sem = np.std(alphas, ddof=1) / np.sqrt(len(alphas))
     assert sem < 0.005
     assert abs(np.mean(alphas) - 2.0) < 4 * sem

@@ -356,6 +356,21 @@ def _log_curve_fit(model_log, x, y, yerr, p0):
     return popt, pcov, chi2_red
 
 
+def _log_fit_result(name, popt, pcov, chi2, axis, lo, hi, n):
+    """Result dict of a two-parameter fit (ln T0, `name`) done by _log_curve_fit."""
+    T0 = math.exp(popt[0])
+    return {
+        name: float(popt[1]),
+        f"{name}_err": float(math.sqrt(pcov[1, 1])),
+        "T0": T0,
+        "T0_err": float(T0 * math.sqrt(pcov[0, 0])),
+        f"{axis}_min": lo,
+        f"{axis}_max": hi,
+        "n_points": int(n),
+        "chi2_red": chi2,
+    }
+
+
 def fit_exponential_profile(X, T, T_err=None, x_range=None):
     """Fit T(X) = T0 exp(-X / l) with ``scipy.optimize.curve_fit``.
 
@@ -380,17 +395,7 @@ def fit_exponential_profile(X, T, T_err=None, x_range=None):
         return lnT0 - xx / ell
 
     popt, pcov, chi2 = _log_curve_fit(model, x, y, ye, p0)
-    T0 = math.exp(popt[0])
-    return {
-        "l": float(popt[1]),
-        "l_err": float(math.sqrt(pcov[1, 1])),
-        "T0": T0,
-        "T0_err": float(T0 * math.sqrt(pcov[0, 0])),
-        "x_min": lo,
-        "x_max": hi,
-        "n_points": int(x.size),
-        "chi2_red": chi2,
-    }
+    return _log_fit_result("l", popt, pcov, chi2, "x", lo, hi, x.size)
 
 
 def fit_cooling_law(t, T, T_err=None, t_range=None):
@@ -416,14 +421,11 @@ def fit_cooling_law(t, T, T_err=None, t_range=None):
         return lnT0 - 2.0 * np.log1p(C * tt)
 
     popt, pcov, chi2 = _log_curve_fit(model, x, y, ye, p0)
-    T0 = math.exp(popt[0])
-    return {
-        "C": float(popt[1]),
-        "C_err": float(math.sqrt(pcov[1, 1])),
-        "T0": T0,
-        "T0_err": float(T0 * math.sqrt(pcov[0, 0])),
-        "t_min": lo,
-        "t_max": hi,
-        "n_points": int(x.size),
-        "chi2_red": chi2,
-    }
+    return _log_fit_result("C", popt, pcov, chi2, "t", lo, hi, x.size)
+
+
+def late_exponent(t, T, C, start):
+    """Asymptotic exponent of T = T0 / (1 + C t)^alpha: the slope of ln T against
+    ln(1 + C t) over C t >= start (a straight line in ln t is biased low at finite C t)."""
+    late = np.asarray(C * t >= start)
+    return -stats.linregress(np.log1p(C * t[late]), np.log(T[late])).slope

@@ -21,22 +21,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from scipy import stats  # noqa: E402
 
 from granular1d.analysis import replica_mean  # noqa: E402
 from granular1d.collect import cooling_curves, mean_curve, runs_by_case, wall_seconds  # noqa: E402
-from granular1d.fit import fit_cooling_law, fit_power_law_replicas  # noqa: E402
+from granular1d.fit import fit_cooling_law, fit_power_law_replicas, late_exponent  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
-
-
-def late_exponent(t, T, C, start):
-    """Slope of ln T against ln(1 + C t) over C t >= start."""
-    late = C * t >= start
-    return -stats.linregress(np.log1p(C * t[late]), np.log(T[late])).slope
-
-
 runs = runs_by_case(sm.input.runs)
 rows = []
 fig, ax = plt.subplots(figsize=(6, 4.5), constrained_layout=True)
