@@ -46,7 +46,7 @@ def workdir(tmp_path_factory):
 def results(workdir):
     out = snakemake(workdir, "--profile", "profiles/quick")
     assert out.returncode == 0, out.stdout[-4000:]
-    return workdir / "results"
+    return workdir / "results" / "quick"
 
 
 @pytest.mark.pipeline

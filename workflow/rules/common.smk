@@ -10,6 +10,14 @@ from granular1d import params as param_checks
 from granular1d.runner import case_params, check_params
 
 FIDELITY = config["fidelity"]
+# Results of each fidelity live side by side: a quick run never touches paper results.
+RESULTS = f"results/{FIDELITY}"
+
+
+def out(path):
+    """Path of a generated file under the chosen fidelity's results folder."""
+    return f"{RESULTS}/{path}"
+
 PAPER = yaml.safe_load(Path(workflow.source_path("../../config/paper.yaml")).read_text())
 # What a run's result depends on: a change recompiles the numba cache and reruns the
 # simulations; analysis and plotting modules only rerun the steps that use them.
@@ -55,7 +63,7 @@ def run_files(name):
     """Every replica file of a scene, all cases."""
     s = scene(name)
     return expand(
-        "results/runs/{scene}/{case}/seed{seed}.h5",
+        out("runs/{scene}/{case}/seed{seed}.h5"),
         scene=name,
         case=list(s["cases"]),
         seed=range(s["replicas"]),

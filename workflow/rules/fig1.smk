@@ -6,12 +6,12 @@ rule fig1:
     input:
         runs=run_files("fig1"),
     output:
-        png=report("results/figures/fig1.png", caption="../report/fig1.rst", category="Figures"),
-        pdf="results/figures/fig1.pdf",
+        png=report(out("figures/fig1.png"), caption="../report/fig1.rst", category="Figures"),
+        pdf=out("figures/fig1.pdf"),
     log:
-        "results/logs/fig1.log",
+        out("logs/fig1.log"),
     benchmark:
-        "results/benchmarks/fig1.tsv"
+        out("benchmarks/fig1.tsv")
     params:
         cases=list(scene("fig1")["cases"]),
     script:

@@ -5,12 +5,12 @@ rule fig2:
     input:
         runs=run_files("fig2"),
     output:
-        png=report("results/figures/fig2.png", caption="../report/fig2.rst", category="Figures"),
-        pdf="results/figures/fig2.pdf",
+        png=report(out("figures/fig2.png"), caption="../report/fig2.rst", category="Figures"),
+        pdf=out("figures/fig2.pdf"),
     log:
-        "results/logs/fig2.log",
+        out("logs/fig2.log"),
     benchmark:
-        "results/benchmarks/fig2.tsv"
+        out("benchmarks/fig2.tsv")
     params:
         paper_mean=PAPER["fig2"]["mean_ke_T"],
     script:

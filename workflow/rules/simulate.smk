@@ -8,11 +8,11 @@ rule compile_engines:
     output:
         # The sources' hashes, not an empty flag: Snakemake compares checksums, so the
         # simulations downstream rerun exactly when an engine source changed.
-        "results/logs/compile_engines.sha256",
+        out("logs/compile_engines.sha256"),
     log:
-        "results/logs/compile_engines.log",
+        out("logs/compile_engines.log"),
     benchmark:
-        "results/benchmarks/compile_engines.tsv"
+        out("benchmarks/compile_engines.tsv")
     script:
         "../scripts/compile_engines.py"
 
@@ -21,11 +21,11 @@ rule simulate:
     input:
         rules.compile_engines.output,
     output:
-        "results/runs/{scene}/{case}/seed{seed}.h5",
+        out("runs/{scene}/{case}/seed{seed}.h5"),
     log:
-        "results/logs/simulate/{scene}/{case}/seed{seed}.log",
+        out("logs/simulate/{scene}/{case}/seed{seed}.log"),
     benchmark:
-        "results/benchmarks/simulate/{scene}/{case}/seed{seed}.tsv"
+        out("benchmarks/simulate/{scene}/{case}/seed{seed}.tsv")
     params:
         engine=lambda w: scene(w.scene)["engine"],
         run=lambda w: run_params(w.scene, w.case),

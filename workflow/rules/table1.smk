@@ -6,12 +6,12 @@ rule table1:
         rigid=run_files("table1_rigid"),
         soft=run_files("table1_soft"),
     output:
-        csv="results/tables/table1.csv",
-        meta="results/tables/table1.provenance.json",
+        csv=out("tables/table1.csv"),
+        meta=out("tables/table1.provenance.json"),
     log:
-        "results/logs/table1.log",
+        out("logs/table1.log"),
     benchmark:
-        "results/benchmarks/table1.tsv"
+        out("benchmarks/table1.tsv")
     params:
         paper=PAPER["table1"],
         soft_average_steps=PAPER["table1"]["soft_average_steps"],

@@ -5,15 +5,15 @@ rule wall_particle:
     input:
         runs=run_files("table1_soft"),
     output:
-        csv="results/tables/wall_particle.csv",
-        meta="results/tables/wall_particle.provenance.json",
-        png=report("results/figures/wall_particle.png", caption="../report/wall_particle.rst",
+        csv=out("tables/wall_particle.csv"),
+        meta=out("tables/wall_particle.provenance.json"),
+        png=report(out("figures/wall_particle.png"), caption="../report/wall_particle.rst",
                    category="Figures"),
-        pdf="results/figures/wall_particle.pdf",
+        pdf=out("figures/wall_particle.pdf"),
     log:
-        "results/logs/wall_particle.log",
+        out("logs/wall_particle.log"),
     benchmark:
-        "results/benchmarks/wall_particle.tsv"
+        out("benchmarks/wall_particle.tsv")
     params:
         nh_case=case_of("table1_soft", "wall_particle_nh"),
     script:
