@@ -15,3 +15,8 @@ class CollapseError(SimulationError):
 
 class InstabilityError(SimulationError):
     """The time step is too large for the state (soft engine): overlap, NaN, pass-through."""
+
+
+class RunFileError(OSError):
+    """A run file is missing, damaged, changed after the run, or not the run its path and
+    the config say it is; the message names the file."""

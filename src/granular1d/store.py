@@ -1,23 +1,35 @@
 """HDF5 storage of one run, with its provenance in the file's attributes.
 
-Layout: one dataset per recording under /series, attributes on the root: every
+Layout (docs/data.md): one dataset per recording under /series, each with attributes
+`unit`, `description` (granular1d.units) and `sha256`; attributes on the root: every
 parameter (also as one JSON string `params_json`), the seed and replica, the package
 version, the git commit, the wall time and the event counts. The file is written
 under a temporary name in the same directory and renamed when complete, so an
-interrupted run never leaves a file that looks finished.
+interrupted run never leaves a file that looks finished; it is readable by the group
+(mode 0666 less the umask, 0644 by default).
+
+Two checksums guard each dataset: HDF5's fletcher32 filter (h5py verifies it on every
+read, so flipped bytes on disk fail to read) and a SHA-256 of the array in its `sha256`
+attribute (catches a dataset rewritten through HDF5 itself, which refreshes
+fletcher32). `read_run` checks both and names the file in every error.
 """
+
+import hashlib
 
 import json
 import os
 import platform
 import subprocess
 import tempfile
+from datetime import datetime, timezone
 from pathlib import Path
 
 import h5py
 import numpy as np
 
 from . import __version__
+from .errors import RunFileError
+from .units import dataset_attrs
 
 
 def git_commit(path="."):
@@ -58,6 +70,21 @@ def _attr(value):
     return value
 
 
+def array_sha256(data):
+    """SHA-256 of an array's dtype, shape and bytes (what the `sha256` attribute holds)."""
+    data = np.ascontiguousarray(data)
+    digest = hashlib.sha256(f"{data.dtype.str}{data.shape}".encode())
+    digest.update(data.tobytes())
+    return digest.hexdigest()
+
+
+def _file_mode():
+    """What open() would give a new file: 0666 less the process umask."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
 def write_run(path, result, attrs):
     """Write an engine result ({"series", "counts", "attrs", "params"}) and `attrs`."""
     path = Path(path)
@@ -65,11 +92,16 @@ def write_run(path, result, attrs):
     fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".part", dir=path.parent)
     os.close(fd)
     try:
+        os.chmod(tmp, _file_mode())  # mkstemp makes 0600
+        meta = {**provenance(), "created_utc": datetime.now(timezone.utc).isoformat(
+            timespec="seconds"), **result["attrs"], **attrs}
         with h5py.File(tmp, "w") as f:
             group = f.create_group("series")
             for name, data in result["series"].items():
-                group.create_dataset(name, data=np.asarray(data))
-            meta = {**provenance(), **result["attrs"], **attrs}
+                data = np.asarray(data)
+                ds = group.create_dataset(name, data=data, fletcher32=data.ndim > 0)
+                ds.attrs.update(dataset_attrs(meta.get("engine"), name))
+                ds.attrs["sha256"] = array_sha256(data)
             meta["params_json"] = json.dumps(result["params"], sort_keys=True)
             for key, value in result["params"].items():
                 f.attrs[f"param_{key}"] = value
@@ -85,11 +117,39 @@ def write_run(path, result, attrs):
     return path
 
 
-def read_run(path):
-    """Return (series dict of arrays, attrs dict, params dict) of a complete run file."""
-    with h5py.File(path, "r") as f:
-        if not f.attrs.get("complete", False):
-            raise OSError(f"{path}: incomplete run file")
-        series = {name: f["series"][name][()] for name in f["series"]}
-        attrs = {key: (v.item() if hasattr(v, "item") else v) for key, v in f.attrs.items()}
+def _read_verified(f):
+    if not f.attrs.get("complete", False):
+        raise RunFileError("incomplete run file (no 'complete' attribute)")
+    series = {}
+    for name, ds in f["series"].items():
+        try:
+            data = ds[()]  # h5py checks fletcher32 here
+        except OSError as err:
+            raise RunFileError(f"series/{name}: the fletcher32 checksum fails, the bytes on "
+                               f"disk are damaged ({err}); rerun the simulation") from None
+        stored = ds.attrs.get("sha256")
+        if stored is None:
+            raise RunFileError(f"series/{name}: no sha256 attribute (written before "
+                               "checksums); rerun the simulation")
+        if array_sha256(data) != stored:
+            raise RunFileError(f"series/{name}: checksum mismatch, the data were changed "
+                               "after the run; rerun the simulation")
+        series[name] = data
+    attrs = {key: (v.item() if hasattr(v, "item") else v) for key, v in f.attrs.items()}
     return series, attrs, json.loads(attrs["params_json"])
+
+
+def read_run(path):
+    """Return (series dict of arrays, attrs dict, params dict) of a complete, intact run
+    file; RunFileError naming the file otherwise (missing, truncated, corrupted,
+    incomplete, or without checksums)."""
+    if not Path(path).is_file():
+        raise RunFileError(f"{path}: no such file")
+    try:
+        with h5py.File(path, "r") as f:
+            return _read_verified(f)
+    except RunFileError as err:
+        raise RunFileError(f"{path}: {err}") from None
+    except (OSError, KeyError, ValueError, TypeError) as err:
+        # h5py says "truncated file", "data error detected by fletcher32 checksum", ...
+        raise RunFileError(f"{path}: cannot read run file: {err}") from None

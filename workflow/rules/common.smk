@@ -7,7 +7,8 @@ import granular1d
 import yaml
 from snakemake.exceptions import WorkflowError
 from granular1d import params as param_checks
-from granular1d.runner import case_params, check_params
+from granular1d import scenes
+from granular1d.runner import check_params
 
 FIDELITY = config["fidelity"]
 # Results of each fidelity live side by side: a quick run never touches paper results.
@@ -26,30 +27,17 @@ SOURCES = [str(Path(granular1d.__file__).parent / f"{m}.py") for m in ENGINE_MOD
 
 
 def scene(name, fidelity=FIDELITY):
-    """The scene block with a fidelity's lengths applied."""
-    block = config["scenes"][name]
-    lengths = dict(block["lengths"][fidelity])
-    replicas = lengths.pop("replicas", 1)
-    per_case = lengths.pop("per_case", {})
-    for case in per_case:
-        if case not in block["cases"]:
-            raise WorkflowError(f"config: scenes.{name}.lengths.{fidelity}.per_case.{case}: "
-                                f"no such case; allowed: {', '.join(block['cases'])}")
-    return {**block, "replicas": replicas, "run_lengths": lengths, "per_case": per_case}
+    """The scene block with a fidelity's lengths applied (granular1d.scenes, shared with
+    the CLI and the aggregation checks)."""
+    try:
+        return scenes.scene(config, name, fidelity)
+    except param_checks.ConfigError as err:
+        raise WorkflowError(str(err)) from None
 
 
 def run_params(name, case, fidelity=FIDELITY):
-    """Parameters of one run: scene params, case params, then the fidelity's lengths
-    (a case's own lengths over the scene's; lengths in gamma t become times)."""
-    s = scene(name, fidelity)
-    params = case_params(s, case)
-    lengths = {**s["run_lengths"], **s["per_case"].get(case, {})}
-    for key in ("t_end", "sample_dt"):
-        if f"gamma_{key}" in lengths:
-            if not params.get("gamma", 0) > 0:
-                raise param_checks.ConfigError(f"gamma_{key}: needs gamma > 0")
-            lengths[key] = lengths.pop(f"gamma_{key}") / params["gamma"]
-    return {**params, **lengths}
+    """Parameters of one run: scene params, case params, then the fidelity's lengths."""
+    return scenes.run_params(config, name, case, fidelity)
 
 
 def case_of(name, case):

@@ -28,7 +28,7 @@ from granular1d.fit import fit_cooling_law, fit_power_law_replicas, late_exponen
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
-runs = runs_by_case(sm.input.runs)
+runs = runs_by_case(sm.input.runs, sm.config)
 rows = []
 fig, ax = plt.subplots(figsize=(6, 4.5), constrained_layout=True)
 for case, reps in runs.items():

@@ -16,7 +16,7 @@ sm = snakemake  # noqa: F821
 TITLES = {"gaussian": "(a) Gaussian wall", "constant": "(b) constant-velocity wall",
           "frequency": "(c) frequency thermostat", "stochastic": "(d) stochastic wall"}
 
-runs = runs_by_case(sm.input.runs)
+runs = runs_by_case(sm.input.runs, sm.config)
 
 fig, axes = plt.subplots(2, 2, figsize=(8, 6), sharex=True, constrained_layout=True)
 for ax, case in zip(axes.flat, sm.params.cases):

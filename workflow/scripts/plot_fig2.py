@@ -15,10 +15,10 @@ import numpy as np  # noqa: E402
 
 from granular1d.analysis import NotEquilibratedError, equilibration_index  # noqa: E402
 from granular1d.outputs import run_summary, save_figure  # noqa: E402
-from granular1d.store import read_run  # noqa: E402
+from granular1d.collect import runs_by_case  # noqa: E402
 
 sm = snakemake  # noqa: F821
-runs = [read_run(path) for path in sm.input.runs]
+runs = [run for reps in runs_by_case(sm.input.runs, sm.config).values() for run in reps]
 per_particle = np.array([2.0 * s["particle_ke"] for s, _, _ in runs])  # replicas x N
 mean_i = per_particle.mean(axis=0)
 err_i = per_particle.std(axis=0, ddof=1) / np.sqrt(len(runs)) if len(runs) > 1 else None

@@ -14,7 +14,7 @@ from granular1d.collect import cooling_curves, mean_curve, runs_by_case  # noqa:
 from granular1d.outputs import run_summary, save_figure  # noqa: E402
 
 sm = snakemake  # noqa: F821
-runs = runs_by_case(sm.input.runs)[sm.params.case]
+runs = runs_by_case(sm.input.runs, sm.config)[sm.params.case]
 row = pd.read_csv(sm.input.table2).set_index("case").loc[sm.params.case]
 curves = cooling_curves(runs)
 t, T = mean_curve(curves)

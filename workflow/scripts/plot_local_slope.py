@@ -17,7 +17,7 @@ from granular1d.fit import local_slope  # noqa: E402
 from granular1d.outputs import run_summary, save_figure  # noqa: E402
 
 sm = snakemake  # noqa: F821
-runs = runs_by_case(sm.input.runs)
+runs = runs_by_case(sm.input.runs, sm.config)
 densities = sorted({reps[0][2]["rho"] for reps in runs.values()})
 fig, axes = plt.subplots(1, len(densities), figsize=(10, 4), sharey=True,
                          constrained_layout=True, squeeze=False)

@@ -21,7 +21,8 @@ from granular1d.collect import runs_by_case  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
-groups = {"soft": runs_by_case(sm.input.soft), "rigid": runs_by_case(sm.input.rigid)}
+groups = {"soft": runs_by_case(sm.input.soft, sm.config),
+          "rigid": runs_by_case(sm.input.rigid, sm.config)}
 shown = [(system, case, reps) for system, runs in groups.items() for case, reps in runs.items()
          if case in sm.params.cases[system]]
 

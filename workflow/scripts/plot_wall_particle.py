@@ -21,7 +21,7 @@ from granular1d.collect import runs_by_case  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
-runs = runs_by_case(sm.input.runs)
+runs = runs_by_case(sm.input.runs, sm.config)
 nh = runs[sm.params.nh_case]
 T_wall = nh[0][2]["T_wall"]
 counts = np.sum([s["wall_v_hist"] for s, _, _ in nh], axis=0).astype(float)

@@ -78,7 +78,8 @@ def rows(system, runs, paper, average):
     return out
 
 
-rigid_runs, soft_runs = runs_by_case(sm.input.rigid), runs_by_case(sm.input.soft)
+rigid_runs = runs_by_case(sm.input.rigid, sm.config)
+soft_runs = runs_by_case(sm.input.soft, sm.config)
 table = pd.DataFrame(rows("rigid", rigid_runs, sm.params.paper["rigid"], rigid_average)
                      + rows("soft", soft_runs, sm.params.paper["soft"], soft_average))
 write_table(table, sm.output.csv, sm.output.meta, artifact="table1",

@@ -30,7 +30,7 @@ fallback = fit_cfg.pop("fallback", None)
 paper = {(row["rho"], row["gamma"]): row["alpha"] for row in sm.params.paper}
 
 rows = []
-runs = runs_by_case(sm.input.runs)
+runs = runs_by_case(sm.input.runs, sm.config)
 for case, reps in runs.items():
     params = reps[0][2]
     rho, gamma = params["rho"], params["gamma"]

@@ -1,0 +1,78 @@
+"""A pipeline replica from the config: scene block, fidelity lengths, run parameters.
+
+One reading of config/config.yaml shared by the Snakemake rules (workflow/rules/common.smk),
+the CLI (`granular1d run --scene S --case C --replica K`) and the aggregation checks
+(granular1d.collect), so the three agree on what a replica's parameters are.
+"""
+
+from pathlib import Path
+
+import yaml
+
+from .errors import ConfigError
+from .runner import case_params
+
+DEFAULT_SEED = 1998  # the schema's defaults (workflow/schemas/config.schema.yaml)
+DEFAULT_OBSERVABLES = ("temperature",)
+
+
+def load_config(path):
+    """The config dict of a YAML file; ConfigError naming the file if it cannot be read."""
+    try:
+        config = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as err:
+        raise ConfigError(f"config {path}: cannot read: {err}") from None
+    if not isinstance(config, dict) or not isinstance(config.get("scenes"), dict):
+        raise ConfigError(f"config {path}: no 'scenes' block")
+    return config
+
+
+def scene(config, name, fidelity):
+    """The scene block with a fidelity's lengths applied: adds replicas, run_lengths,
+    per_case."""
+    if name not in config["scenes"]:
+        raise ConfigError(f"scene: unknown {name!r}; allowed: {', '.join(config['scenes'])}")
+    block = config["scenes"][name]
+    if fidelity not in block["lengths"]:
+        raise ConfigError(f"fidelity: unknown {fidelity!r}; allowed: "
+                          f"{', '.join(block['lengths'])}")
+    lengths = dict(block["lengths"][fidelity])
+    replicas = lengths.pop("replicas", 1)
+    per_case = lengths.pop("per_case", {})
+    for case in per_case:
+        if case not in block["cases"]:
+            raise ConfigError(f"config: scenes.{name}.lengths.{fidelity}.per_case.{case}: "
+                              f"no such case; allowed: {', '.join(block['cases'])}")
+    return {**block, "replicas": replicas, "run_lengths": lengths, "per_case": per_case}
+
+
+def observables(config, name):
+    """The recorders a scene asks for (the schema's default when it names none)."""
+    return list(config["scenes"][name].get("observables", DEFAULT_OBSERVABLES))
+
+
+def run_params(config, name, case, fidelity):
+    """Parameters of one run: scene params, case params, then the fidelity's lengths
+    (a case's own lengths over the scene's; lengths in gamma t become times)."""
+    s = scene(config, name, fidelity)
+    params = case_params(s, case)
+    lengths = {**s["run_lengths"], **s["per_case"].get(case, {})}
+    for key in ("t_end", "sample_dt"):
+        if f"gamma_{key}" in lengths:
+            if not params.get("gamma", 0) > 0:
+                raise ConfigError(f"gamma_{key}: needs gamma > 0")
+            lengths[key] = lengths.pop(f"gamma_{key}") / params["gamma"]
+    return {**params, **lengths}
+
+
+def replica(config, name, case, index, fidelity):
+    """Everything runner.run_case needs to redo pipeline replica `index` of (scene, case):
+    {engine, params, observables, base_seed, scene, case, replica, fidelity}."""
+    s = scene(config, name, fidelity)
+    if not 0 <= index < s["replicas"]:
+        raise ConfigError(f"replica = {index}: scene {name} ({fidelity}) has "
+                          f"{s['replicas']} replicas; allowed range [0, {s['replicas'] - 1}]")
+    return {"engine": s["engine"], "params": run_params(config, name, case, fidelity),
+            "observables": observables(config, name),
+            "base_seed": int(config.get("seed", DEFAULT_SEED)), "scene": name, "case": case,
+            "replica": int(index), "fidelity": fidelity}

@@ -1,0 +1,137 @@
+"""Files you can trust: checksums verified on read, errors naming the file, each run file
+checked against its path and the config, group-readable files, units on every dataset."""
+import os
+import shutil
+import stat
+
+import h5py
+import numpy as np
+import pytest
+
+from granular1d import collect, store
+from granular1d.errors import RunFileError
+from granular1d.runner import run_case
+from granular1d.scenes import replica
+
+CONFIG = {
+    "fidelity": "quick",
+    "seed": 11,
+    "scenes": {
+        "mini": {
+            "engine": "rigid",
+            "observables": ["temperature", "final_state"],
+            "params": {"N": 20, "L": 1.0, "T0": 1.0},
+            "cases": {"gauss": {"thermostat": "gaussian"}, "stoch": {"thermostat": "stochastic"}},
+            "lengths": {"quick": {"t_end": 5.0, "sample_dt": 0.5, "replicas": 2},
+                        "paper": {"t_end": 50.0, "sample_dt": 0.5, "replicas": 2}},
+        }
+    },
+}
+
+
+def pipeline_file(root, case, k, config=CONFIG, fidelity="quick"):
+    """Write replica k of a case where the pipeline would, the way its simulate rule does."""
+    rep = replica(config, "mini", case, k, fidelity)
+    path = root / fidelity / "runs" / "mini" / case / f"seed{k}.h5"
+    run_case(rep["engine"], rep["params"], rep["observables"], rep["base_seed"], "mini", case,
+             k, path, extra_attrs={"fidelity": fidelity})
+    return path
+
+
+@pytest.fixture
+def runs(tmp_path):
+    return [pipeline_file(tmp_path, case, k) for case in ("gauss", "stoch") for k in (0, 1)]
+
+
+def test_intact_pipeline_files_pass_every_check(runs):
+    got = collect.runs_by_case(runs, CONFIG)
+    assert sorted(got) == ["gauss", "stoch"] and all(len(reps) == 2 for reps in got.values())
+
+
+def test_truncated_file_names_the_file(runs):
+    path = runs[0]
+    size = path.stat().st_size
+    with open(path, "r+b") as f:
+        f.truncate(size // 2)
+    with pytest.raises(RunFileError, match=f"^{path}: cannot read run file: .*truncated"):
+        collect.runs_by_case(runs, CONFIG)
+
+
+def test_bytes_overwritten_in_place_fail_the_fletcher32_check(runs):
+    path = runs[1]
+    with h5py.File(path, "r") as f:
+        ds = f["series/T"]
+        assert ds.fletcher32
+        info = ds.id.get_chunk_info(0)
+    with open(path, "r+b") as f:  # the T series' bytes on disk, edited behind HDF5's back
+        f.seek(info.byte_offset + 8)
+        f.write(np.float64(0.586).tobytes() * 4)
+    with pytest.raises(RunFileError, match=f"^{path}: series/T: the fletcher32 checksum fails"):
+        store.read_run(path)
+
+
+def test_dataset_rewritten_through_hdf5_fails_the_stored_hash(runs):
+    path = runs[2]
+    with h5py.File(path, "r+") as f:  # h5py refreshes fletcher32, not our sha256
+        f["series/T"][3:6] = 0.586
+    with pytest.raises(RunFileError, match=f"^{path}: series/T: checksum mismatch"):
+        collect.runs_by_case(runs, CONFIG)
+
+
+def test_file_copied_over_another_replica_is_refused(runs):
+    shutil.copyfile(runs[0], runs[1])  # gauss seed0 over gauss seed1
+    with pytest.raises(RunFileError, match=(f"^{runs[1]}: attribute replica = 0 but the path "
+                                            "says 1")):
+        collect.runs_by_case(runs, CONFIG)
+    shutil.copyfile(runs[0], runs[3])  # over stoch seed1: another case
+    with pytest.raises(RunFileError, match=f"^{runs[3]}: attribute case = 'gauss'"):
+        collect.runs_by_case(runs[2:], CONFIG)
+
+
+def test_parameters_or_fidelity_other_than_the_configs_are_refused(tmp_path, runs):
+    changed = {**CONFIG, "scenes": {"mini": {**CONFIG["scenes"]["mini"],
+                                             "params": {"N": 21, "L": 1.0, "T0": 1.0}}}}
+    with pytest.raises(RunFileError, match=f"^{runs[0]}: parameter N = 20 but the config "
+                                           "gives 21"):
+        collect.runs_by_case(runs, changed)
+    paper = tmp_path / "paper" / "runs" / "mini" / "gauss" / "seed0.h5"
+    paper.parent.mkdir(parents=True)
+    shutil.copyfile(runs[0], paper)  # a quick run filed as a paper run
+    with pytest.raises(RunFileError, match="attribute fidelity = 'quick' but the path says "
+                                           "'paper'"):
+        collect.runs_by_case([paper], CONFIG)
+    with pytest.raises(RunFileError, match="seed = 11 but the config gives 12"):
+        collect.runs_by_case(runs, {**CONFIG, "seed": 12})
+
+
+def test_run_files_are_group_readable(tmp_path):
+    old = os.umask(0o022)
+    try:
+        path = pipeline_file(tmp_path, "gauss", 0)
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE(path.stat().st_mode) == 0o644
+
+
+def test_every_dataset_has_unit_description_and_checksum(runs):
+    with h5py.File(runs[0], "r") as f:
+        assert set(f["series"]) == {"t", "T", "x_final", "v_final"}
+        for name, ds in f["series"].items():
+            assert ds.attrs["unit"] and ds.attrs["description"] != "undocumented recording"
+            assert ds.attrs["sha256"] == store.array_sha256(ds[()]) and ds.fletcher32
+        assert f["series/t"].attrs["unit"] == "L sqrt(m / kB T_wall)"
+        assert f["series/T"].attrs["unit"] == "T_wall"
+
+
+def test_data_dictionary_lists_every_dataset_with_its_units():
+    from pathlib import Path
+
+    from granular1d.units import DATASETS, dataset_attrs
+
+    doc = (Path(__file__).resolve().parents[1] / "docs/data.md").read_text()
+    for name, (_, description) in DATASETS.items():
+        row = next((line for line in doc.splitlines() if line.startswith(f"| `{name}` |")), "")
+        cells = [c.strip() for c in row.split("|")[1:-1]]
+        assert len(cells) == 5 and cells[4] == description, name
+        for engine, cell in (("rigid", cells[2]), ("soft", cells[3])):
+            assert cell in ("-", dataset_attrs(engine, name)["unit"]), (name, engine)
