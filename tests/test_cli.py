@@ -1,17 +1,38 @@
+"""The CLI: one run, the parameter list, a file's contents; exit codes 0 / 1 / 2 / 3 and
+one clear line, never a traceback, for a user's mistake."""
+import re
 import subprocess
 import sys
 
+import h5py
+import numpy as np
+import pytest
+
+from granular1d import cli, params
+from granular1d.runner import run_case
 from granular1d.store import read_run
+
+RIGID = ["--set", "N=20", "t_end=5", "sample_dt=0.5"]
+
+
+def run(capsys, *argv):
+    """(exit code, stdout, stderr) of the CLI in this process."""
+    try:
+        code = cli.main(list(argv))
+    except SystemExit as exc:  # argparse's usage errors
+        code = exc.code
+    out, err = capsys.readouterr()
+    return code, out, err
 
 
 def test_cli_run_writes_a_run_file(tmp_path):
     out = tmp_path / "r.h5"
-    done = subprocess.run([sys.executable, "-m", "granular1d", "run", "rigid", str(out), "--set",
-                           "N=20", "t_end=5", "sample_dt=0.5", "--seed", "3"],
-                          capture_output=True, text=True, timeout=120)
+    done = subprocess.run([sys.executable, "-m", "granular1d", "run", "rigid", str(out), *RIGID,
+                           "--seed", "3"], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
-    series, attrs, params = read_run(out)
-    assert params["N"] == 20 and attrs["base_seed"] == 3 and series["T"].size == 11
+    series, attrs, params_ = read_run(out)
+    assert params_["N"] == 20 and attrs["base_seed"] == 3 and series["T"].size == 11
+    assert "start rigid run" in done.stderr and "done in" in done.stderr
 
 
 def test_cli_bad_parameter_is_one_clear_line(tmp_path):
@@ -21,3 +42,134 @@ def test_cli_bad_parameter_is_one_clear_line(tmp_path):
     assert done.returncode == 2
     assert done.stderr.strip() == ("granular1d: N = 1: outside the allowed range [2, inf)")
     assert not (tmp_path / "r.h5").exists()
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--seed", "-1"], "argument --seed: seed = -1: allowed range [0, inf)"),
+    (["--replica", "-1"], "argument --replica: replica = -1: allowed range [0, inf)"),
+    (["--seed", "x"], "argument --seed: seed = 'x': must be an integer"),
+    (["--set", "N"], "granular1d: --set 'N': expected KEY=VALUE"),
+    (["--set", "N=1000000000"], "granular1d: N = 1000000000: the run needs about 128 GB"),
+    (["--set", "N=100000", "t_end=5000"], "granular1d: N = 100000, t_end: about 2.82e+13 "
+                                           "collisions"),
+    (["--fidelity", "quick"], "granular1d: --fidelity: only with --scene"),
+])
+def test_bad_input_exits_2_naming_the_key(capsys, tmp_path, argv, message):
+    code, _, err = run(capsys, "run", "rigid", str(tmp_path / "r.h5"), *RIGID, *argv)
+    assert code == 2 and message in err and "Traceback" not in err
+    assert not (tmp_path / "r.h5").exists()
+
+
+def test_soft_T0_zero_is_refused_as_the_schema_does(capsys, tmp_path):
+    code, _, err = run(capsys, "run", "soft", str(tmp_path / "s.h5"), "--set", "N=20",
+                       "rho=0.5", "gamma=0", "T0=0", "thermostat=gaussian", "n_steps=100")
+    assert code == 2 and err.strip() == "granular1d: T0 = 0: outside the allowed range (0.0, inf)"
+
+
+def test_unwritable_output_fails_before_the_run(capsys, tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    code, out, err = run(capsys, "run", "rigid", str(blocker / "r.h5"), *RIGID)
+    assert code == 2 and err.startswith(f"granular1d: out {blocker / 'r.h5'}: cannot write there")
+    assert "start" not in err  # refused before any work
+
+
+def test_numerical_failure_exits_3_with_cause_and_fix(capsys, tmp_path):
+    code, _, err = run(capsys, "run", "soft", str(tmp_path / "s.h5"), "--quiet", "--set",
+                       "N=20", "rho=0.83", "gamma=0", "T0=200", "thermostat=gaussian",
+                       "n_steps=10000")
+    assert code == 3 and "the collision is too hard for h = 0.002" in err
+    assert re.search(r"try h <= [0-9.]+", err) and not (tmp_path / "s.h5").exists()
+
+
+def test_internal_error_exits_1_with_the_traceback(capsys, tmp_path, monkeypatch):
+    def broken(*args, **kwargs):
+        raise ZeroDivisionError("a bug")
+
+    monkeypatch.setattr(cli, "run_case", broken)
+    code, _, err = run(capsys, "run", "rigid", str(tmp_path / "r.h5"), "--quiet", *RIGID)
+    assert code == 1 and "Traceback" in err and "internal error" in err
+
+
+@pytest.mark.parametrize("engine", ["rigid", "soft"])
+def test_params_lists_every_parameter_with_range_default_and_unit(capsys, engine):
+    numeric, choices, observables = cli.TABLES[engine]
+    code, out, _ = run(capsys, "params", engine)
+    assert code == 0
+    rows = {line.split()[0]: line for line in out.splitlines() if line.startswith("  ")}
+    for key in list(numeric) + list(choices) + list(observables):
+        assert key in rows, key
+    assert re.search(r"t_end +(required|0) +[\[(]0, inf\) +(L|sigma) sqrt", rows["t_end"])
+    assert "number of particles" in rows["N"]
+
+
+def test_run_help_documents_every_option_and_the_parameters(capsys):
+    parser = cli.build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command").choices
+    for name, command in sub.items():
+        for action in command._actions:
+            assert action.help, f"{name} {action.dest}: no help"
+    with pytest.raises(SystemExit):
+        cli.main(["run", "--help"])
+    out = capsys.readouterr().out
+    assert "hist_vmax" in out and "wall_particle_nh" in out and "boundary_energy" in out
+
+
+def test_docstring_example_runs(capsys, tmp_path):
+    """The first usage line of the module docstring, as printed by --help, works."""
+    example = cli.__doc__.split("Examples:")[1].strip().replace("\\\n", " ").splitlines()[0]
+    argv = example.split()[1:]
+    argv[2] = str(tmp_path / "out.h5")
+    code, out, _ = run(capsys, *argv)
+    assert code == 0 and "wrote" in out
+
+
+def test_version(capsys):
+    code, out, _ = run(capsys, "--version")
+    assert code == 0 and re.match(r"granular1d 0\.\d+\.\d+ \(git ", out)
+
+
+def test_show_prints_parameters_provenance_and_recordings(capsys, tmp_path):
+    path = tmp_path / "r.h5"
+    run_case("rigid", {"N": 20, "t_end": 5.0, "sample_dt": 0.5}, ["temperature", "com"], 4,
+             "s", "c", 2, path)
+    code, out, _ = run(capsys, "show", str(path))
+    assert code == 0 and "checksums ok" in out
+    for text in ("replica                  2", "base_seed                4", "git_commit",
+                 "package_version", "collisions", "t_end                    5.0",
+                 "com                (11,)", "[L sqrt(m / kB T_wall)] time of each sample"):
+        assert text in out, text
+    with h5py.File(path, "r+") as f:
+        f["series/T"][0] = 9.0
+    code, _, err = run(capsys, "show", str(path))
+    assert code == 2 and err.startswith(f"granular1d: {path}: series/T: checksum mismatch")
+
+
+def test_scene_replica_is_the_pipeline_replica_of_the_config(capsys, tmp_path):
+    """`run --scene` takes parameters, seed and observables from the config (the pipeline
+    file itself is compared in tests/test_pipeline.py)."""
+    config = tmp_path / "c.yaml"
+    config.write_text(
+        "seed: 5\nscenes:\n  s:\n    engine: rigid\n    observables: [temperature, com]\n"
+        "    params: {N: 20}\n    cases: {g: {thermostat: gaussian}}\n"
+        "    lengths:\n      paper: {t_end: 6.0, sample_dt: 0.5, replicas: 3}\n"
+        "      quick: {t_end: 4.0, sample_dt: 0.5, replicas: 3}\n")
+    out = tmp_path / "cli.h5"
+    code, _, err = run(capsys, "run", str(out), "--scene", "s", "--case", "g", "--replica",
+                       "2", "--fidelity", "quick", "--config", str(config))
+    assert code == 0, err
+    ref = tmp_path / "ref.h5"
+    run_case("rigid", {"N": 20, "thermostat": "gaussian", "t_end": 4.0, "sample_dt": 0.5},
+             ["temperature", "com"], 5, "s", "g", 2, ref)
+    (a, attrs, _), (b, _, _) = read_run(out), read_run(ref)
+    assert attrs["fidelity"] == "quick" and attrs["scene"] == "s" and set(a) == {"t", "T", "com"}
+    assert all(np.array_equal(a[k], b[k]) for k in a)
+    code, _, err = run(capsys, "run", str(out), "--scene", "s", "--case", "x", "--config",
+                       str(config))
+    assert code == 2 and "case: unknown 'x'; allowed: g" in err
+
+
+def test_every_parameter_has_a_unit_entry():
+    for table in (params.RIGID, params.SOFT):
+        for key in table:
+            assert key in cli.parameter_unit.__globals__["PARAMETERS"], key

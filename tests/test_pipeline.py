@@ -1,6 +1,7 @@
 """Quick-profile pipeline run in a temporary directory: every artifact, its columns, and
 the CI checks of fitted exponents against the expectations stored in the config."""
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -106,3 +107,35 @@ def test_rigid_cooling_exponent_is_two(results):
         tolerance = N_SIGMA * np.sqrt(row.alpha_err**2 + row.alpha_sys**2 + ref["err"] ** 2)
         assert abs(row.alpha - ref["alpha"]) <= tolerance, (row.case, row.alpha, row.alpha_err)
         assert np.isfinite(row.ratio_to_eq17) and np.isfinite(row.ratio_to_haff)
+
+
+@pytest.mark.pipeline
+@pytest.mark.parametrize("scene, case, replica", [("cooling_rigid", "N200", 2),
+                                                  ("table1_soft", "wall_particle_nh", 1),
+                                                  ("cooling_soft", "rho0.83_gamma0.1", 3)])
+def test_cli_reproduces_a_pipeline_replica(workdir, results, tmp_path, scene, case, replica):
+    """`granular1d run --scene --case --replica` gives the pipeline file's arrays exactly."""
+    from granular1d.store import read_run
+
+    out = tmp_path / "cli.h5"
+    done = subprocess.run([sys.executable, "-m", "granular1d", "run", str(out), "--scene",
+                           scene, "--case", case, "--replica", str(replica), "--fidelity",
+                           "quick", "--quiet"], cwd=workdir, capture_output=True, text=True,
+                          timeout=300)
+    assert done.returncode == 0, done.stderr
+    ours, attrs, params = read_run(out)
+    theirs, pipe_attrs, pipe_params = read_run(results / f"runs/{scene}/{case}/seed{replica}.h5")
+    assert params == pipe_params and set(ours) == set(theirs)
+    for name in theirs:
+        assert np.array_equal(ours[name], theirs[name]), name
+    for key in ("fidelity", "scene", "case", "replica", "base_seed", "spawn_key", "observables"):
+        assert attrs[key] == pipe_attrs[key], key
+
+
+@pytest.mark.pipeline
+def test_simulate_logs_parameters_start_and_summary(results):
+    log = (results / "logs/simulate/table1_soft/gaussian/seed0.log").read_text()
+    assert re.match(r"\[\d{4}-\d\d-\d\d \d\d:\d\d:\d\d UTC\] start soft run scene=table1_soft "
+                    r"case=gaussian replica=0 fidelity=quick", log)
+    assert '"n_steps": 100000' in log and "work: 1e+05 steps" in log
+    assert re.search(r"done in [0-9.e+-]+ s, [0-9.e+-]+ steps/s in the engine loop", log)

@@ -1,19 +1,53 @@
-"""One run outside the pipeline:
+r"""granular1d: run, list and inspect single simulations outside the pipeline.
 
-    python -m granular1d run rigid out.h5 --set N=100 t_end=50 sample_dt=0.1 \
-        thermostat=stochastic --observables temperature com --seed 1
+Examples:
 
-Parameters are checked before any work (same ranges as the pipeline); the HDF5 file has
-the same layout and provenance as the pipeline's run files.
+  granular1d run rigid out.h5 --set N=100 t_end=50 sample_dt=0.1 thermostat=stochastic \
+      --observables temperature com --seed 1
+  granular1d run out.h5 --scene table1_rigid --case gaussian --replica 3 --fidelity quick
+  granular1d params soft
+  granular1d show results/quick/runs/table1_rigid/gaussian/seed3.h5
+
+`run --scene S --case C --replica K` redoes replica K of that case of the pipeline's
+config (config/config.yaml, base seed and fidelity lengths included): the same arrays
+as the pipeline's results/{fidelity}/runs/S/C/seedK.h5. Parameters are checked before
+any work (the same ranges as the pipeline's); the HDF5 file has the pipeline's layout.
+
+Exit codes: 0 done, 2 bad input (the message names the key or file), 3 numerical
+failure (the message names the cause and a fix), 1 internal error (a bug: please report).
 """
 
 import argparse
+import io
+import math
 import sys
+import tempfile
+import traceback
+from pathlib import Path
 
 import yaml
 
-from .errors import ConfigError, SimulationError
-from .runner import ENGINES, run_case
+from . import __version__, cost, progress, scenes
+from . import params as param_tables
+from .errors import ConfigError, RunFileError, SimulationError
+from .runner import ENGINES, check_params, run_case
+from .store import git_commit, read_run
+from .units import OBSERVABLES, UNIT_SYSTEMS, dataset_attrs, parameter_unit
+
+EXIT_OK, EXIT_INTERNAL, EXIT_BAD_INPUT, EXIT_NUMERICAL = 0, 1, 2, 3
+
+TABLES = {
+    "rigid": (param_tables.RIGID, param_tables.RIGID_CHOICES, param_tables.RIGID_OBSERVABLES),
+    "soft": (param_tables.SOFT, param_tables.SOFT_CHOICES, param_tables.SOFT_OBSERVABLES),
+}
+CHOICE_HELP = {
+    "thermostat": "left boundary (the right wall always reflects)",
+    "collapse": "on inelastic collapse: stop with an error, or apply the TC model",
+    "init": "initial positions",
+    "sample_grid": "sample times linear in t, or log-spaced from sample_dt",
+    "wall_reflection": "hard-wall scheme: located crossing, or plain reflection",
+    "h_mode": "fixed step, or h = min(h_max, h sqrt(T0 / T))",
+}
 
 
 def parse_assignments(items):
@@ -21,29 +55,212 @@ def parse_assignments(items):
     out = {}
     for item in items:
         key, sep, value = item.partition("=")
-        if not sep:
+        if not sep or not key:
             raise ConfigError(f"--set {item!r}: expected KEY=VALUE")
-        out[key] = yaml.safe_load(value)
+        try:
+            out[key] = yaml.safe_load(value)
+        except yaml.YAMLError:
+            raise ConfigError(f"{key}: cannot read the value {value!r}") from None
     return out
 
 
-def main(argv=None):
+def _range(lo, hi, lo_open):
+    hi_text = "inf)" if hi == math.inf else f"{hi:g}]"
+    return f"{'(' if lo_open else '['}{lo:g}, {hi_text}"
+
+
+def params_text(engine):
+    """Every parameter of an engine with its default, range, unit and description, then the
+    choices and the observables (what `granular1d params ENGINE` prints)."""
+    numeric, choices, observables = TABLES[engine]
+    system = ", ".join(f"{dim} {unit}" for dim, unit in UNIT_SYSTEMS[engine].items())
+    lines = [f"{engine} engine parameters (m = kB = 1; {system})", "",
+             f"  {'name':18s} {'default':>10s}  {'range':14s} {'unit':24s} description"]
+    for key, (default, lo, hi, lo_open, text) in numeric.items():
+        shown = "required" if default is None else f"{default:g}"
+        lines.append(f"  {key:18s} {shown:>10s}  {_range(lo, hi, lo_open):14s} "
+                     f"{parameter_unit(engine, key):24s} {text}")
+    lines += ["", f"  {'choice':18s} {'default':>10s}  allowed values: description"]
+    for key, (default, allowed) in choices.items():
+        shown = "required" if default is None else default
+        lines.append(f"  {key:18s} {shown:>10s}  {', '.join(allowed)}: {CHOICE_HELP.get(key, '')}")
+    lines += ["", "  observables (--observables; each writes these datasets under /series):"]
+    for name in observables:
+        datasets, text = OBSERVABLES[name]
+        lines.append(f"  {name:18s} {text}" + (f" [{', '.join(datasets)}]" if datasets else ""))
+    return "\n".join(lines)
+
+
+def _nonnegative(name):
+    def parse(text):
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} = {text!r}: must be an integer") from None
+        if value < 0:
+            raise argparse.ArgumentTypeError(f"{name} = {value}: allowed range [0, inf)")
+        return value
+    return parse
+
+
+def build_parser():
     parser = argparse.ArgumentParser(prog="granular1d", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    sub = parser.add_subparsers(dest="command", required=True)
-    run = sub.add_parser("run", help="run one simulation and write its HDF5 file")
-    run.add_argument("engine", choices=ENGINES)
-    run.add_argument("out", help="output HDF5 path")
-    run.add_argument("--set", nargs="*", default=[], metavar="KEY=VALUE")
-    run.add_argument("--observables", nargs="*", default=["temperature"])
-    run.add_argument("--seed", type=int, default=0, help="base seed")
-    run.add_argument("--replica", type=int, default=0)
-    args = parser.parse_args(argv)
+    commit = git_commit(Path(__file__).parent)
+    parser.add_argument("--version", action="version",
+                        version=f"granular1d {__version__} (git {commit})")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    run = sub.add_parser(
+        "run", help="run one simulation and write its HDF5 file",
+        description="Run one simulation and write its HDF5 file (the pipeline's layout).",
+        epilog="\n\n".join(params_text(e) for e in ENGINES),
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    run.add_argument("engine", nargs="?", choices=ENGINES,
+                     help="engine; optional with --scene (the scene names it)")
+    run.add_argument("out", help="output HDF5 file (its folder is created)")
+    run.add_argument("--scene", help="redo a pipeline replica: scene of config/config.yaml")
+    run.add_argument("--case", help="with --scene: the case (default: the engine's name "
+                     "without --scene)")
+    run.add_argument("--replica", type=_nonnegative("replica"), default=0,
+                     help="replica index K >= 0 (with --scene: a replica of the config, "
+                     "seed{K}.h5); it selects the random stream (default 0)")
+    run.add_argument("--fidelity", choices=("quick", "paper"),
+                     help="with --scene: lengths of which profile (default: the config's)")
+    run.add_argument("--config", default="config/config.yaml", metavar="PATH",
+                     help="with --scene: the pipeline config (default config/config.yaml)")
+    run.add_argument("--set", nargs="+", action="extend", default=[], metavar="KEY=VALUE",
+                     help="parameters (YAML values, e.g. N=100 thermostat=gaussian; may be "
+                     "repeated, the last value of a key wins); with --scene they override "
+                     "the config's and the run is no pipeline replica")
+    run.add_argument("--observables", nargs="*", metavar="NAME",
+                     help="what to record (default: the scene's, else temperature); "
+                     "see the list below")
+    run.add_argument("--seed", type=_nonnegative("seed"),
+                     help="base seed >= 0 (default: the config's with --scene, else 0)")
+    run.add_argument("--force", action="store_true",
+                     help="run even when the cost estimate says hours to days")
+    run.add_argument("--quiet", action="store_true", help="no start and summary lines")
+
+    par = sub.add_parser("params", help="list an engine's parameters, units and observables",
+                         description="List every parameter of an engine with its default, "
+                         "allowed range, unit and description, and the observables.")
+    par.add_argument("engine", choices=ENGINES, help="rigid or soft")
+
+    show = sub.add_parser("show", help="print a run file's parameters, provenance, recordings",
+                          description="Print a run file's identity, parameters, provenance, "
+                          "counts and recordings (checksums verified).")
+    show.add_argument("file", help="a run file (HDF5)")
+    return parser
+
+
+def _check_writable(out):
+    """Fail before any work if the output cannot be written; ConfigError naming it."""
+    out = Path(out)
+    if out.is_dir():
+        raise ConfigError(f"out {out}: is a directory; give a file name")
     try:
-        result = run_case(args.engine, parse_assignments(args.set), args.observables,
-                          args.seed, "cli", args.engine, args.replica, args.out)
-    except (ConfigError, SimulationError) as err:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=out.parent):
+            pass
+    except OSError as err:
+        raise ConfigError(f"out {out}: cannot write there ({err.strerror or err})") from None
+
+
+def _run_spec(args):
+    """(engine, params, observables, seed, scene, case, replica, extra attrs) of a `run`."""
+    overrides = parse_assignments(args.set)
+    if args.scene is None:
+        for flag in ("case", "fidelity"):
+            if getattr(args, flag) is not None:
+                raise ConfigError(f"--{flag}: only with --scene")
+        if args.engine is None:
+            raise ConfigError(f"engine: required without --scene; allowed: {', '.join(ENGINES)}")
+        observables = args.observables if args.observables is not None else ["temperature"]
+        return (args.engine, overrides, observables, args.seed or 0, "cli",
+                args.case or args.engine, args.replica, {})
+    config = scenes.load_config(args.config)
+    if args.case is None:
+        raise ConfigError("--case: required with --scene; allowed: "
+                          f"{', '.join(config['scenes'].get(args.scene, {}).get('cases', []))}")
+    fidelity = args.fidelity or config.get("fidelity", "paper")
+    rep = scenes.replica(config, args.scene, args.case, args.replica, fidelity)
+    if args.engine not in (None, rep["engine"]):
+        raise ConfigError(f"engine = {args.engine!r}: scene {args.scene} uses {rep['engine']!r}")
+    extra = {"fidelity": fidelity}
+    if overrides or args.observables is not None or args.seed is not None:
+        extra["cli_overrides"] = {"set": overrides, "observables": args.observables,
+                                  "seed": args.seed}
+    return (rep["engine"], {**rep["params"], **overrides},
+            args.observables if args.observables is not None else rep["observables"],
+            rep["base_seed"] if args.seed is None else args.seed, args.scene, args.case,
+            args.replica, extra)
+
+
+def cmd_run(args):
+    engine, run_params, observables, seed, scene, case, replica, extra = _run_spec(args)
+    completed = check_params(engine, run_params, observables)
+    cost.check_cost(engine, completed, force=args.force)
+    _check_writable(args.out)
+    stream = io.StringIO() if args.quiet else sys.stderr
+    started = progress.start(engine, completed, observables, stream, scene=scene, case=case,
+                             replica=replica, base_seed=seed, **extra)
+    result = run_case(engine, run_params, observables, seed, scene, case, replica, args.out,
+                      extra_attrs=extra)
+    progress.summary(result, started, stream)
+    print(f"wrote {args.out}")
+    return EXIT_OK
+
+
+def show_text(path):
+    """What `granular1d show FILE` prints."""
+    series, attrs, params = read_run(path)
+    engine = attrs.get("engine")
+    ident = ("engine", "scene", "case", "replica", "fidelity", "base_seed", "spawn_key",
+             "observables")
+    prov = ("package_version", "git_commit", "created_utc", "wall_s", "python", "numpy",
+            "numba", "scipy", "h5py", "machine", "cli_overrides")
+    lines = [f"{path}: checksums ok ({len(series)} datasets, fletcher32 and sha256)", "",
+             "run:"]
+    lines += [f"  {k:24s} {attrs[k]}" for k in ident if k in attrs]
+    lines += ["", "parameters:"]
+    lines += [f"  {k:24s} {v!s:14s} {parameter_unit(engine, k)}" for k, v in sorted(params.items())]
+    lines += ["", "provenance:"]
+    lines += [f"  {k:24s} {attrs[k]}" for k in prov if k in attrs]
+    lines += ["", "counts:"]
+    lines += [f"  {k[6:]:24s} {v}" for k, v in attrs.items() if k.startswith("count_")]
+    rest = [k for k in attrs if k not in ident + prov + ("params_json", "complete", "package")
+            and not k.startswith(("count_", "param_"))]
+    lines += ["", "attributes:"] + [f"  {k:24s} {attrs[k]}" for k in rest]
+    lines += ["", "recordings (/series):"]
+    for name, data in series.items():
+        meta = dataset_attrs(engine, name)
+        lines.append(f"  {name:18s} {str(data.shape):12s} {str(data.dtype):8s} "
+                     f"[{meta['unit']}] {meta['description']}")
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    args = build_parser().parse_args(argv)  # usage errors: argparse exits 2, no traceback
+    try:
+        if args.command == "params":
+            print(params_text(args.engine))
+        elif args.command == "show":
+            print(show_text(args.file))
+        else:
+            return cmd_run(args)
+        return EXIT_OK
+    except (ConfigError, RunFileError) as err:
         print(f"granular1d: {err}", file=sys.stderr)
-        return 2
-    print(f"wrote {args.out}: {result['counts']}")
-    return 0
+        return EXIT_BAD_INPUT
+    except SimulationError as err:
+        print(f"granular1d: numerical failure: {err}", file=sys.stderr)
+        return EXIT_NUMERICAL
+    except KeyboardInterrupt:
+        print("granular1d: interrupted; nothing was written", file=sys.stderr)
+        return 130
+    except Exception:  # a bug, not a user mistake: keep the traceback for the report
+        traceback.print_exc()
+        print("granular1d: internal error (a bug; please report it with the lines above)",
+              file=sys.stderr)
+        return EXIT_INTERNAL

@@ -45,7 +45,7 @@ SOFT = {
     "gamma": (None, 0.0, INF, False, "dissipation coefficient"),
     "dis_exponent": (0.5, 0.0, 4.0, False, "exponent p of F_dis = -gamma D^p dD/dt (SPEC: 1/2)"),
     "h": (0.002, 0.0, 0.1, True, "leap-frog time step"),
-    "T0": (None, 0.0, INF, False, "initial Maxwell-Boltzmann temperature"),
+    "T0": (None, 0.0, INF, True, "initial Maxwell-Boltzmann temperature"),
     "T_wall": (1.0, 0.0, INF, True, "thermostat temperature"),
     "period_steps": (100, 1, INF, False, "frequency thermostat: steps between velocity draws"),
     "nh_tau": (0.15, 0.0, INF, True, "Nose-Hoover time constant of the wall particle"),
