@@ -135,3 +135,20 @@ def test_data_dictionary_lists_every_dataset_with_its_units():
         assert len(cells) == 5 and cells[4] == description, name
         for engine, cell in (("rigid", cells[2]), ("soft", cells[3])):
             assert cell in ("-", dataset_attrs(engine, name)["unit"]), (name, engine)
+
+
+def test_every_dataset_an_engine_writes_is_in_the_units_table(rng):
+    """A new recording needs its row in granular1d.units.DATASETS (and docs/data.md)."""
+    from granular1d import params as tables
+    from granular1d import rigid, soft
+    from granular1d.units import DATASETS
+
+    written = set(rigid.simulate({"N": 10, "t_end": 2.0, "sample_dt": 0.5, "thermostat":
+                                  "stochastic"}, tables.RIGID_OBSERVABLES, rng)["series"])
+    base = {"N": 10, "rho": 0.5, "gamma": 0.1, "T0": 1.0}
+    written |= set(soft.simulate({**base, "thermostat": "wall_particle_nh", "n_steps": 200},
+                                 tables.SOFT_OBSERVABLES, rng)["series"])
+    written |= set(soft.simulate({**base, "thermostat": "reflecting", "h_mode": "adaptive",
+                                  "t_end": 0.5, "sample_dt": 0.1}, ["temperature"], rng)["series"])
+    assert written - set(DATASETS) == set()
+    assert {"h", "wall_speeds", "profile_T", "wall_v_hist"} <= written

@@ -80,7 +80,18 @@ def unit(engine, dimension):
 
 
 def dataset_attrs(engine, name):
-    """{'unit', 'description'} of a dataset; an unknown name still gets both, saying so."""
+    """{'unit', 'description'} of a dataset; an unknown name still gets both, saying so.
+
+    Runs done in segments add per-segment copies: segment_<name> (one row per segment),
+    segment_count_<count> and segment_t_start / segment_t_end.
+    """
+    if name in ("segment_t_start", "segment_t_end"):
+        return {"unit": unit(engine, "time"), "description": f"{name[8:]} of each segment"}
+    if name.startswith("segment_count_"):
+        return {"unit": "count", "description": f"count {name[14:]} of each segment"}
+    if name.startswith("segment_") and name[8:] in DATASETS:
+        base = dataset_attrs(engine, name[8:])
+        return {"unit": base["unit"], "description": f"per segment: {base['description']}"}
     dimension, description = DATASETS.get(name, ("1", "undocumented recording"))
     return {"unit": unit(engine, dimension), "description": description}
 
