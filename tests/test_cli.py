@@ -169,7 +169,10 @@ def test_scene_replica_is_the_pipeline_replica_of_the_config(capsys, tmp_path):
     assert code == 2 and "case: unknown 'x'; allowed: g" in err
 
 
-def test_every_parameter_has_a_unit_entry():
+def test_every_parameter_and_observable_has_a_units_entry():
+    from granular1d.units import OBSERVABLES, PARAMETERS
+
     for table in (params.RIGID, params.SOFT):
-        for key in table:
-            assert key in cli.parameter_unit.__globals__["PARAMETERS"], key
+        assert set(table) - set(PARAMETERS) == set(), "add them to granular1d.units.PARAMETERS"
+    missing = set(params.RIGID_OBSERVABLES + params.SOFT_OBSERVABLES) - set(OBSERVABLES)
+    assert missing == set(), "add them to granular1d.units.OBSERVABLES"

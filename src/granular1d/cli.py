@@ -86,7 +86,7 @@ def params_text(engine):
         lines.append(f"  {key:18s} {shown:>10s}  {', '.join(allowed)}: {CHOICE_HELP.get(key, '')}")
     lines += ["", "  observables (--observables; each writes these datasets under /series):"]
     for name in observables:
-        datasets, text = OBSERVABLES[name]
+        datasets, text = OBSERVABLES.get(name, ((), "(no entry in granular1d.units)"))
         lines.append(f"  {name:18s} {text}" + (f" [{', '.join(datasets)}]" if datasets else ""))
     return "\n".join(lines)
 
