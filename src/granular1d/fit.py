@@ -108,10 +108,8 @@ def power_law_window(
        ``n_sigma`` of its own noise, fit in a band of relative width ``rel_tol``:
            max_k (s_k - n_sigma se_k) - min_k (s_k + n_sigma se_k) <= rel_tol * median(s).
        A single power law then describes the run; the transient (s still changing) and the
-       bend into the noise floor break it. Default n_sigma = 0: on synthetic tests a noise
-       allowance let the window creep into the transient (bias up to 2x the error), while
-       the 1-decade smoothing below already keeps noisy straight curves in one piece; raise
-       it for very noisy curves that otherwise give ValueError;
+       bend into the noise floor break it. Default n_sigma = 0 (why: docs/validation.md);
+       raise it for very noisy curves that otherwise give ValueError;
     3. each run grows from its first point until the test fails; the run spanning the most
        decades wins (ties: the smaller spread of s) and must span >= ``min_decades``.
     The local slopes here are smoothed over ``window_decades`` = 1 decade (twice the

@@ -43,7 +43,7 @@ SOFT = {
     "N": (None, 2, 10_000_000, False, "number of particles"),
     "rho": (None, 0.0, INF, True, "density N / L; the box is [0, L]"),
     "gamma": (None, 0.0, INF, False, "dissipation coefficient"),
-    "dis_exponent": (0.5, 0.0, 4.0, False, "exponent p of F_dis = -gamma D^p dD/dt (SPEC: 1/2)"),
+    "dis_exponent": (0.5, 0.0, 4.0, False, "F_dis = -gamma D^p dD/dt: p (1/2, docs/model.md)"),
     "h": (0.002, 0.0, 0.1, True, "leap-frog time step"),
     "T0": (None, 0.0, INF, True, "initial Maxwell-Boltzmann temperature"),
     "T_wall": (1.0, 0.0, INF, True, "thermostat temperature"),

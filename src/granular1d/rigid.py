@@ -1,4 +1,4 @@
-"""Event-driven rigid point particles in a box [-L/2, L/2] (SPEC, "Rigid point particles").
+"""Event-driven rigid point particles in a box [-L/2, L/2] (docs/model.md).
 
 Particles keep their order, so only neighbour pairs and the two end particles with
 the walls can collide: N + 1 event slots (slot 0 the left wall, slot k the pair
@@ -7,7 +7,7 @@ which its position `x[i]` is valid, so an event touches only the particles it
 involves, and the next event comes from a tournament tree over the slots: O(1) to
 read, O(log N) to update the two or three slots an event changes.
 
-Collision of neighbours with friction parameter e (SPEC):
+Collision of neighbours with friction parameter e (docs/model.md):
     v_i' = e v_i + (1 - e) v_j,  v_j' = (1 - e) v_i + e v_j,
 which conserves momentum and dissipates e (1 - e) (v_i - v_j)^2 of kinetic energy.
 
@@ -45,7 +45,7 @@ SAMPLED = ("temperature", "com", "particle_ke", "speed_hist", "wall_energy")
 
 @numba.njit(cache=True, inline="always")
 def collide(ui, uj, e):
-    """Velocities after a collision (SPEC); e = 0 exchanges them exactly."""
+    """Velocities after a collision (docs/model.md); e = 0 exchanges them exactly."""
     if e == 0.0:
         return uj, ui
     return e * ui + (1.0 - e) * uj, (1.0 - e) * ui + e * uj

@@ -1,4 +1,4 @@
-"""Soft particles: WCA disks on a line, leap-frog with implicit dissipation (SPEC "Soft particles").
+"""Soft particles: WCA disks on a line, leap-frog with implicit dissipation (docs/model.md).
 
 Model (m = sigma = epsilon = kB = 1)
 -----------------------------------
@@ -42,16 +42,7 @@ or the wall particle (its own integrator is not re-synchronised). With `h_max` =
 is the fixed-h run. A returned state carries "h" so a continuation resumes bit-identically.
 Fixed h also accepts `t_end`, `sample_dt`, `t_eq` (multiples of h) instead of the step keys.
 
-Measured (N = 1000, reflecting walls, 4 replicas, same seeds, to gamma t = 100, against
-fixed h = 0.002; tests/test_soft_cooling.py checks N = 300):
-- the T^-1/2 rule alone over-steps at low T: at rho = 0.83 the collisions become harmonic
-  (U''(rc) = 57, omega = 10.7), and the integrator's energy error acts as heating that competes
-  with the cooling rate ~ gamma. gamma = 0 energy drift per unit time at rho = 0.83,
-  T = 0.01: h = 0.01 -2.6e-7, h = 0.02 +3.1e-5; T = 0.1: h = 0.01 +5.8e-6, 0.02 +5.4e-5.
-  h_max = 0.05 (rho = 0.83, gamma = 0.01): ln T too high by 0.13 at gamma t = 30..100, alpha
-  1.62 vs 1.77; h_max = 0.02: +0.046, alpha 1.728 +- 0.004 vs 1.769 +- 0.001. Hence the
-  default h_max = 0.01 (see the report of the cooling issue for its numbers).
-- rho = 0.2 stays hot (T ~ 0.4 at gamma t = 100): h grows little (1.5x fewer steps).
+The measurements behind the default h_max = 0.01 are in docs/validation.md.
 
 Hard walls: reflection located within the step (default, `wall_reflection="located"`)
 -----------------------------------------------------------------------------------
@@ -66,7 +57,7 @@ leap-frog steps continue it exactly for constant a. The local error per collisio
 collisions are O(1) per unit time, so the energy error stays O(h^2).
 `wall_reflection="plain"` mirrors x(t+h) and v(t+h/2) at the wall: local error O(h) per
 collision (the kick before the reflection is reversed with it), global energy error O(h).
-Measured (tests/test_soft.py): plain ~ h^1, located ~ h^2, bulk without walls ~ h^2.
+(Measured orders: docs/validation.md.)
 
 Thermostats (left boundary)
 ---------------------------
@@ -89,23 +80,9 @@ Initial state: lattice x_i = (i + 1/2) L / N (spacing 1/rho, half a spacing from
 Maxwell-Boltzmann velocities at T0, total momentum zero, rescaled so (1/N) sum v^2 = T0
 exactly. A lattice closer than sigma = 1 (rho > 1) is an overlapping start.
 
-Measured with this module (fixed seeds, T_wall = 1)
----------------------------------------------------
-- Energy error, gamma = 0: free cluster without wall contact ~ h^2.00; an end particle pressed
-  into the wall by its neighbour (12 scenes, h = 0.004 .. 0.0005): plain reflection ~ h^1.05,
-  located reflection ~ h^2.03 (29 times smaller at h = 0.002, 105 times at h = 0.0005).
-- N = 20, rho = 0.83, gamma = 0, 4e6 steps: stochastic 0.988 +- 0.013, wall particle + NH
-  0.995 +- 0.013, Gaussian 0.518 +- 0.011, constant 0.773, frequency every step 0.495 +- 0.017.
-- N = 1000, rho = 0.2, gamma = 0.01, stochastic wall, steps 6e6..1.2e7: T = 0.428 +- 0.002
-  (paper 0.427(6)); wall particle + NH still cooling at 0.30 (paper 0.28(1)).
-- Wall particle + NH, N = 100, rho = 0.83, gamma = 0: the wall particle's velocity histogram is
-  Maxwellian within 3 % per bin (<v^2> = 1.002, kurtosis 2.98); with dissipation (N = 1000,
-  rho = 0.2, gamma = 0.01) it is not (<v^2> = 1.09, kurtosis 2.6, flattened top).
-
-Performance: ~4.3 ns per particle-step at rho = 0.2 and ~6.2 ns at rho = 0.83 (N = 100 and
-1000, gamma = 0.001, stochastic wall, one core; benchmarks/bench_soft.py). The Thomas forward
-sweep skips the dependency on the previous pivot when a pair is out of contact (bit-identical
-result), which breaks the division chain. numba's on-disk cache holds the compiled loop; call
+Performance: the Thomas forward sweep skips the dependency on the previous pivot when a pair
+is out of contact (bit-identical result), which breaks the division chain (figures:
+benchmarks/bench.py, docs/validation.md). numba's on-disk cache holds the compiled loop; call
 `warmup()` once before starting parallel jobs so they load it instead of racing to write it.
 
 Stability: the run stops with `InstabilityError` (cause and a smaller h) when a gap r falls

@@ -2,7 +2,7 @@
 
 A thermostat is an integer code plus plain parameters (T_wall, a period), so the
 compiled time loops branch on the code instead of calling Python objects. The
-right boundary is always a hard reflecting wall (SPEC, "Thermostats").
+right boundary is always a hard reflecting wall (docs/model.md, "Thermostats").
 
 numba caches the engines' kernels keyed on their own files only: after editing this
 module, clear src/granular1d/__pycache__/*.nb[ic] (the pipeline's compile_engines rule

@@ -87,7 +87,7 @@ $defs:
       rho: {type: number, exclusiveMinimum: 0, description: density N/L (soft)}
       e: {type: number, minimum: 0, maximum: 0.5, description: "friction parameter (1-r)/2, [0, 0.5]"}
       gamma: {type: number, minimum: 0, description: dissipation coefficient (soft)}
-      dis_exponent: {type: number, minimum: 0, description: "exponent of D in F_dis (SPEC: 1/2)"}
+      dis_exponent: {type: number, minimum: 0, description: "exponent of D in F_dis (docs/model.md: 1/2)"}
       h: {type: number, exclusiveMinimum: 0, description: "time step (soft; adaptive: at T0)"}
       h_mode: {type: string, enum: [fixed, adaptive], description: "soft: fixed h, or h = min(h_max, h sqrt(T0/T))"}
       h_max: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: cap of the adaptive step}

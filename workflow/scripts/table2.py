@@ -68,5 +68,5 @@ for case, reps in runs.items():
 table = pd.DataFrame(rows).sort_values(["rho", "gamma"])
 write_table(table, sm.output.csv, sm.output.meta, artifact="table2", fidelity=sm.params.fidelity,
             fit=sm.params.fit, runs=[run_summary(a) for reps in runs.values() for _, a, _ in reps],
-            reading="weak = gamma 0.001, strong = gamma 0.1 (SPEC); gamma 0.01 shown as well")
+            reading="weak = gamma 0.001, strong = gamma 0.1 (docs/model.md); gamma 0.01 as well")
 print(table.to_string())
