@@ -129,7 +129,7 @@ def test_tc_model_runs_through_collapse(rng):
 
 def test_frequency_thermostat_draw_count(rng):
     r = run(rng, thermostat="frequency", period=0.5, t_end=50.0)
-    assert r["counts"]["thermostat_draws"] == 100  # at t = 0.5, 1.0, ..., 50.0
+    assert r["counts"]["thermostat_events"] == 100  # at t = 0.5, 1.0, ..., 50.0
 
 
 def test_records_only_what_is_asked(rng):

@@ -120,7 +120,7 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times
           hist_vmax, wall_out, wall_speeds, counts, sums):
     """The compiled event loop. Returns (status, time reached).
 
-    counts: [pair collisions, left-wall hits, right-wall hits, thermostat draws,
+    counts: [pair collisions, left-wall hits, right-wall hits, frequency-thermostat draws,
              samples averaged, wall speeds stored]; sums: [dissipated energy,
              energy given by the left wall / frequency thermostat].
     """
@@ -288,7 +288,7 @@ def simulate(params, observables, rng):
     """Run one rigid-particle simulation; return {"series", "counts", "attrs"}.
 
     params: see params.RIGID and params.RIGID_CHOICES (checked here, before any work).
-    observables: names from params.RIGID_OBSERVABLES; only those are recorded.
+    observables: names from observe.names("rigid"); only those are recorded.
     """
     p = check_rigid(params, observables)
     obs = set(observables)
@@ -349,11 +349,18 @@ def simulate(params, observables, rng):
         series["v_final"] = v
     if "wall_speeds" in obs:
         series["wall_speeds"] = wall_speeds[: counts[5]]
-    count_names = ("collisions", "wall_left", "wall_right", "thermostat_draws",
-                   "samples_averaged", "wall_speeds_stored")
+    # Count names and meanings: observe.COUNTS (shared with the soft engine).
+    wall_sets_speed = p["thermostat"] in ("gaussian", "stochastic", "constant")
     return {
         "series": series,
-        "counts": {name: int(c) for name, c in zip(count_names, counts)},
+        "counts": {
+            "collisions": int(counts[0]),
+            "wall_hits_left": int(counts[1]),
+            "wall_hits_right": int(counts[2]),
+            "thermostat_events": int(counts[3] + (counts[1] if wall_sets_speed else 0)),
+            "samples_averaged": int(counts[4]),
+            "wall_speeds_stored": int(counts[5]),
+        },
         "attrs": {
             "dissipated_energy": float(sums[0]),
             "wall_energy_total": float(sums[1]),

@@ -6,7 +6,7 @@ N disks at positions x_0 < x_1 < ... < x_{N-1} in the box [0, L], L = N / rho. N
 interact through the WCA potential U(r) = 4 (r^-12 - r^-6) + 1 for r < rc = 2^(1/6); order is
 kept (a pass-through is an error). During a contact the pair feels the dissipative force
 F_dis = -gamma D^p (v_i - v_j) on i from j, D = rc - r, p = `dis_exponent` (default 1/2).
-The right wall (x = L) reflects; the left boundary is one of `walls.SOFT_THERMOSTATS`.
+The right wall (x = L) reflects; the left boundary is one of `walls.names("soft")`.
 
 Time step (paper's Appendix)
 ----------------------------
@@ -99,7 +99,7 @@ import numpy as np
 
 from . import walls
 from .errors import ConfigError, InstabilityError
-from .params import SOFT_OBSERVABLES, check_soft
+from .params import SOFT_OBSERVABLES, resolve_soft as resolve_params
 
 RC = 2.0 ** (1.0 / 6.0)
 OMEGA_H_MAX = 1.5  # stop when h * omega(closest gap) exceeds this
@@ -108,7 +108,8 @@ OBSERVABLES = SOFT_OBSERVABLES
 
 # flag bits of the kernel
 F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF = (1 << k for k in range(8))
-_FLAG_OF = dict(zip(OBSERVABLES, (F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF)))
+_FLAG_OF = {"temperature": F_T, "com": F_COM, "energy": F_EN, "particle_ke": F_PKE,
+            "speed_hist": F_VH, "wall_v_hist": F_WH, "boundary_energy": F_BE, "profiles": F_PROF}
 
 # status codes of the kernel
 OK, ERR_GAP, ERR_BOX, ERR_NAN, ERR_BUDGET = 0, 1, 2, 3, 4
@@ -727,79 +728,6 @@ def simulate(params, observables, rng, *, x_init=None, v_init=None, state=None,
                 h_start)
 
 
-BUDGET_UNSET = 10**15  # n_steps of an adaptive run without a budget
-
-
-def _steps_of(key, value, h):
-    """An integer number of steps for a time `value` that must be a multiple of h."""
-    n = round(value / h)
-    if n < 1 or abs(n * h - value) > 1e-9 * max(value, h):
-        raise ConfigError(f"{key} = {value}: with h_mode fixed it must be a positive multiple of "
-                          f"h = {h} (nearest: {max(n, 1) * h:.10g})")
-    return int(n)
-
-
-def resolve_params(params, observables=()):
-    """`check_soft` plus the run-length rules (module docstring, "Adaptive step").
-
-    Fixed h: run length n_steps or t_end, samples sample_every or sample_dt, averages from
-    eq_steps or t_eq (each pair mutually exclusive; the time forms must be multiples of h and
-    are turned into steps). h_mode adaptive: t_end and sample_dt required, sample_every and
-    eq_steps not allowed (t_eq instead), n_steps an optional step budget, h_max >= h, and not
-    with the frequency or wall_particle_nh thermostats (their step-counted periods and the
-    wall particle's own integrator are not re-synchronised).
-    """
-    if not isinstance(params, dict):
-        raise ConfigError(f"params: must be a dict, got {type(params).__name__}")
-    given = {k for k, val in params.items() if not (k in ("t_end", "sample_dt", "t_eq")
-                                                   and val == 0)}
-    p = dict(params)
-    if "n_steps" not in given and ("t_end" in given or p.get("h_mode") == "adaptive"):
-        p["n_steps"] = BUDGET_UNSET
-    q = check_soft(p, observables)
-    for time_key, step_key in (("t_end", "n_steps"), ("sample_dt", "sample_every"),
-                               ("t_eq", "eq_steps")):
-        if time_key in given and step_key in given and not (
-                q["h_mode"] == "adaptive" and time_key == "t_end"):
-            raise ConfigError(f"{time_key} and {step_key}: give one of the two")
-    if q["h_mode"] == "fixed":
-        if not ({"t_end", "sample_dt", "t_eq"} & given):
-            return q
-        h = q["h"]
-        for time_key, step_key in (("t_end", "n_steps"), ("sample_dt", "sample_every"),
-                                   ("t_eq", "eq_steps")):
-            if time_key in given:
-                p[step_key] = _steps_of(time_key, q[time_key], h)
-        for time_key in ("t_end", "sample_dt", "t_eq"):
-            p.pop(time_key, None)
-        out = check_soft(p, observables)
-        for time_key in ("t_end", "sample_dt", "t_eq"):
-            out[time_key] = q[time_key]
-        return out
-    for key in ("t_end", "sample_dt"):
-        if key not in given:
-            raise ConfigError(f"{key}: required with h_mode adaptive, allowed range (0, inf)")
-    for key in ("sample_every", "eq_steps"):
-        if key in given:
-            alt = {"sample_every": "sample_dt", "eq_steps": "t_eq"}[key]
-            raise ConfigError(f"{key}: counts steps, not allowed with h_mode adaptive; use {alt}")
-    if q["thermostat"] in ("frequency", "wall_particle_nh"):
-        raise ConfigError(f"h_mode = 'adaptive': not available with thermostat "
-                          f"{q['thermostat']!r}; allowed: reflecting, gaussian, stochastic, "
-                          f"constant (or h_mode fixed)")
-    if q["h_max"] < q["h"]:
-        raise ConfigError(f"h_max = {q['h_max']}: allowed range [h = {q['h']}, 0.1]")
-    if q["T0"] <= 0:
-        raise ConfigError(f"T0 = {q['T0']}: h_mode adaptive scales h with sqrt(T0 / T); "
-                          "allowed range (0, inf)")
-    if q["sample_dt"] > q["t_end"]:
-        raise ConfigError(f"sample_dt = {q['sample_dt']}: longer than the run; allowed range "
-                          f"(0, t_end = {q['t_end']}]")
-    if q["t_eq"] >= q["t_end"]:
-        raise ConfigError(f"t_eq = {q['t_eq']}: allowed range [0, t_end = {q['t_end']})")
-    return q
-
-
 def _check_state(state, N, L, nh, x_tether):
     try:
         x = np.array(state["x"], dtype=np.float64)
@@ -985,6 +913,7 @@ def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offse
         "r_crit": float(fp[5]),
         "wall_time_s": wall_time,
         "ns_per_particle_step": wall_time * 1e9 / (steps_taken * N),
+        "sim_time": q["t_end"] if adaptive else steps_taken * h,  # as rigid's
     }
     if adaptive:
         attrs.update({

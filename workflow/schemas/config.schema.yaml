@@ -34,8 +34,9 @@ $defs:
         description: recorders the run keeps (only these are computed)
         items:
           type: string
-          enum: [temperature, com, particle_ke, speed_hist, wall_energy, final_state,
-                 wall_speeds, energy, wall_v_hist, boundary_energy, profiles]
+          # granular1d.observe.OBSERVABLES, in its order (tests/test_registry.py)
+          enum: [temperature, com, energy, particle_ke, speed_hist, wall_v_hist,
+                 boundary_energy, profiles, final_state, wall_energy, wall_speeds]
         default: [temperature]
       params: {$ref: "#/$defs/run_params"}
       cases:
@@ -96,6 +97,7 @@ $defs:
       T_wall: {type: number, exclusiveMinimum: 0, description: thermostat temperature}
       thermostat:
         type: string
+        # granular1d.walls.THERMOSTATS, in its order (tests/test_registry.py)
         enum: [reflecting, gaussian, stochastic, constant, frequency, wall_particle_nh]
         description: left boundary (the right wall always reflects)
       period: {type: number, exclusiveMinimum: 0, description: frequency thermostat period (rigid, time)}
