@@ -21,6 +21,9 @@ TABLE2_COLUMNS = ["system", "rho", "gamma", "paper_alpha", "alpha", "alpha_err",
                   "fit_t_min", "fit_t_max", "n_replicas", "wall_s"]
 REGISTRY = yaml.safe_load((ROOT / "workflow/artifacts.yaml").read_text())
 ARTIFACTS = [path for artifact in REGISTRY.values() for path in artifact["outputs"]]
+# A guard against a hung run, not a speed check (benchmarks do that): the quick profile takes
+# under 3 minutes on an idle 2-core machine and over 15 on this shared one at peak load.
+PIPELINE_TIMEOUT_S = 3600
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
 N_SIGMA = 4.0
@@ -31,7 +34,7 @@ K_SIGMA = 4.0
 def snakemake(workdir, *args):
     return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=workdir,
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=900)
+                          timeout=PIPELINE_TIMEOUT_S)
 
 
 @pytest.fixture(scope="module")
@@ -186,7 +189,7 @@ def dry_run_after(workdir, tmp_path, edits):
     env = {**os.environ, "PYTHONPATH": str(src)}
     out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--profile", "profiles/quick"],
                          cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                         text=True, timeout=300)
+                         text=True, timeout=600)
     assert out.returncode == 0, out.stdout[-3000:]
     jobs = set()
     for block in re.split(r"^(?:local)?rule ", out.stdout, flags=re.M)[1:]:
