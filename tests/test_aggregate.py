@@ -9,7 +9,7 @@ import pytest
 from granular1d.analysis import mean_curve
 from granular1d.cooling import alpha_fit, eq17_rate, haff_rate, table2
 from granular1d.fit import slope_spread
-from granular1d.steady import rigid_average, soft_average, table1, unit_speed_fraction
+from granular1d.temperatures import rigid_average, soft_average, table1, unit_speed_fraction
 
 ALPHA = 1.5
 

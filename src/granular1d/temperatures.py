@@ -1,4 +1,4 @@
-"""Steady-state temperatures of thermostatted runs: the averaging rules of Table I.
+"""Steady temperatures of thermostatted runs: the averaging rules of Table I.
 
 Per replica a time average of T(t):
 - ``rigid_average``: from t >= t_eq (set in the config; the elastic Gaussian wall has no
