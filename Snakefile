@@ -20,7 +20,14 @@ include: "workflow/rules/wall_particle.smk"
 
 
 rule all:
-    # Every artifact of workflow/artifacts.yaml.
     default_target: True
     input:
-        [out(path) for artifact in ARTIFACTS.values() for path in artifact["outputs"]],
+        rules.fig1.output,
+        rules.fig2.output,
+        rules.table1.output,
+        rules.table2.output,
+        rules.fig3.output,
+        rules.local_slope.output,
+        rules.eq17.output,
+        rules.velocity_dist.output,
+        rules.wall_particle.output,

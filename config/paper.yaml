@@ -1,4 +1,4 @@
-# The paper's published numbers (PRE 57, 1998), readings of the scan in docs/model.md.
+# The paper's published numbers (PRE 57, 1998), as restated in shared/paper/SPEC.md.
 # value +- err as printed; `doubtful` marks entries the scan may have misread.
 table1:
   soft_average_steps: 500000  # "averaged over 5x10^5 steps after equilibration"
@@ -16,7 +16,7 @@ table1:
     frequency_b: {value: 0.49, err: 0.02}
     wall_particle_nh: {value: 0.99, err: 0.01}
 table2:
-  # alpha of T ~ t^-alpha, soft cooling; weak = gamma 0.001, strong = gamma 0.1 (docs/model.md, reading 5)
+  # alpha of T ~ t^-alpha, soft cooling; weak = gamma 0.001, strong = gamma 0.1 (SPEC reading)
   - {rho: 0.2, gamma: 0.001, alpha: 1.16}
   - {rho: 0.2, gamma: 0.1, alpha: 1.39}
   - {rho: 0.83, gamma: 0.001, alpha: 1.90}

@@ -9,7 +9,7 @@ import numpy as np
 from . import params as param_checks
 from .store import write_run
 
-ENGINES = param_checks.ENGINES
+ENGINES = ("rigid", "soft")
 
 
 def engine_function(name):
@@ -25,7 +25,13 @@ def engine_function(name):
 
 def check_params(engine, run_params, observables=()):
     """Completed, checked parameters of one run; ConfigError naming the bad key."""
-    return param_checks.resolve(engine, run_params, observables)
+    if engine == "rigid":
+        return param_checks.check_rigid(run_params, observables)
+    if engine == "soft":
+        from .soft import resolve_params
+
+        return resolve_params(run_params, observables)
+    raise param_checks.ConfigError(f"engine: unknown {engine!r}; allowed: {', '.join(ENGINES)}")
 
 
 def case_params(scene, case):

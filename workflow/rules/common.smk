@@ -3,11 +3,11 @@
 import re
 from pathlib import Path
 
+import granular1d
 import yaml
 from snakemake.exceptions import WorkflowError
 from granular1d import params as param_checks
 from granular1d import scenes
-from granular1d.codehash import code_hash, script_hash
 from granular1d.runner import check_params
 
 FIDELITY = config["fidelity"]
@@ -20,20 +20,10 @@ def out(path):
     return f"{RESULTS}/{path}"
 
 PAPER = yaml.safe_load(Path(workflow.source_path("../../config/paper.yaml")).read_text())
-# The artifact registry: name (= rule) -> outputs, what it shows.
-ARTIFACTS = yaml.safe_load(Path(workflow.source_path("../artifacts.yaml")).read_text())
-# What a result depends on, as hashes of code without docstrings and comments (rule params,
-# so Snakemake reruns a step exactly when the code it runs changed): each engine's
-# simulations its own modules, each aggregation step the package modules its script imports.
-ENGINE_CODE = {engine: code_hash([engine, "runner"], exclude=set(param_checks.ENGINES) - {engine})
-               for engine in param_checks.ENGINES}
-SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
-
-
-def code_of(script):
-    """Hash of the package code a workflow script runs (the engines' code reaches it
-    through the run files, which rerun when it changes)."""
-    return script_hash(SCRIPTS / f"{script}.py", exclude=param_checks.ENGINES)
+# What a run's result depends on: a change recompiles the numba cache and reruns the
+# simulations; analysis and plotting modules only rerun the steps that use them.
+ENGINE_MODULES = ("rigid", "soft", "walls", "params", "runner", "store", "errors")
+SOURCES = [str(Path(granular1d.__file__).parent / f"{m}.py") for m in ENGINE_MODULES]
 
 
 def scene(name, fidelity=FIDELITY):
@@ -89,4 +79,3 @@ wildcard_constraints:
     scene="|".join(map(re.escape, config["scenes"])),
     case="|".join(sorted({re.escape(c) for s in config["scenes"].values() for c in s["cases"]})),
     seed=r"\d+",
-    engine="|".join(param_checks.ENGINES),

@@ -13,7 +13,6 @@ rule table2:
     benchmark:
         out("benchmarks/table2.tsv")
     params:
-        code=code_of("table2"),
         paper=PAPER["table2"],
         fit=config["scenes"]["cooling_soft"]["fit"][FIDELITY],
         fidelity=FIDELITY,
@@ -33,7 +32,6 @@ rule fig3:
     benchmark:
         out("benchmarks/fig3.tsv")
     params:
-        code=code_of("plot_fig3"),
         case=case_of("cooling_soft", "rho0.83_gamma0.001"),
     script:
         "../scripts/plot_fig3.py"
@@ -51,7 +49,6 @@ rule local_slope:
     benchmark:
         out("benchmarks/local_slope.tsv")
     params:
-        code=code_of("plot_local_slope"),
         paper=PAPER["table2"],
     script:
         "../scripts/plot_local_slope.py"
@@ -72,7 +69,6 @@ rule velocity_dist:
     benchmark:
         out("benchmarks/velocity_dist.tsv")
     params:
-        code=code_of("plot_velocity_dist"),
         cases={
             "soft": [case_of("cooling_soft", c) for c in ("rho0.83_gamma0.1", "rho0.2_gamma0.1")],
             "rigid": [case_of("cooling_rigid", c) for c in ("N100", "N200")],
@@ -94,7 +90,6 @@ rule eq17:
     benchmark:
         out("benchmarks/eq17.tsv")
     params:
-        code=code_of("eq17"),
         fidelity=FIDELITY,
         fit=config["scenes"]["cooling_rigid"]["fit"],
     script:

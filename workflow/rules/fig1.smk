@@ -13,7 +13,6 @@ rule fig1:
     benchmark:
         out("benchmarks/fig1.tsv")
     params:
-        code=code_of("plot_fig1"),
         cases=list(scene("fig1")["cases"]),
     script:
         "../scripts/plot_fig1.py"

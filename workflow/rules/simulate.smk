@@ -1,26 +1,25 @@
 # One replica of one case of one scene -> one HDF5 file with its provenance.
 
 
-rule compile_engine:
-    # Compile an engine's numba kernels once, before parallel jobs would race to fill the
-    # cache; reruns when the engine's code changes (params), clearing its stale cache.
-    # One rule per engine: a file dependency carries every rerun downstream (Snakemake's
-    # ancient() would stop that, but then drops the downstream jobs from the DAG).
+rule compile_engines:
+    # Compile the numba kernels once, before parallel jobs would race to fill the cache.
+    input:
+        SOURCES,
     output:
-        out("logs/compile_{engine}.sha256"),
+        # The sources' hashes, not an empty flag: Snakemake compares checksums, so the
+        # simulations downstream rerun exactly when an engine source changed.
+        out("logs/compile_engines.sha256"),
     log:
-        out("logs/compile_{engine}.log"),
+        out("logs/compile_engines.log"),
     benchmark:
-        out("benchmarks/compile_{engine}.tsv")
-    params:
-        code=lambda w: ENGINE_CODE[w.engine],
+        out("benchmarks/compile_engines.tsv")
     script:
-        "../scripts/compile_engine.py"
+        "../scripts/compile_engines.py"
 
 
 rule simulate:
     input:
-        lambda w: out(f"logs/compile_{scene(w.scene)['engine']}.sha256"),
+        rules.compile_engines.output,
     output:
         out("runs/{scene}/{case}/seed{seed}.h5"),
     log:
@@ -33,7 +32,6 @@ rule simulate:
         observables=lambda w: scene(w.scene).get("observables", []),
         base_seed=config["seed"],
         fidelity=FIDELITY,
-        code=lambda w: ENGINE_CODE[scene(w.scene)["engine"]],
     threads: 1
     resources:
         mem_mb=1000,

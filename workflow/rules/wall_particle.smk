@@ -15,7 +15,6 @@ rule wall_particle:
     benchmark:
         out("benchmarks/wall_particle.tsv")
     params:
-        code=code_of("plot_wall_particle"),
         nh_case=case_of("table1_soft", "wall_particle_nh"),
     script:
         "../scripts/plot_wall_particle.py"
