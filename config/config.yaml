@@ -132,3 +132,36 @@ scenes:
       quick:
         N100: {alpha: 2.0, err: 0.0}
         N200: {alpha: 2.0, err: 0.0}
+
+  # Figs. 5 and 6 and the energy loading: soft, inelastic, rho = 0.2, from a T0 = 1 start,
+  # wall particle + NH against the stochastic wall (SPEC). Runs go in checkpointed segments
+  # (granular1d.segments: a killed job resumes); the steady window is found afterwards by
+  # the rule of granular1d.steady and only its segments are averaged.
+  # Quick: N = 100 (L = 500), t = 2000, 20 segments of 100 time units; most panels do not
+  # reach the steady state then, and the table and figure say so. Paper: N = 1000
+  # (L = 5000), segments of 1000 time units (500 at gamma = 0.1); the NH wall needs the
+  # longest (gamma = 0.01: T = 0.35 and still falling at t = 1.7e4).
+  fig5:
+    engine: soft
+    observables: [temperature, energy, profiles, boundary_energy, dissipation]
+    params: {N: 1000, rho: 0.2, h: 0.002, T0: 1.0, T_wall: 1.0, hist_bins: 50}
+    cases:
+      nh_gamma0.001: {thermostat: wall_particle_nh, gamma: 0.001, nh_tau: 0.15, tether_k: 100.0}
+      nh_gamma0.01: {thermostat: wall_particle_nh, gamma: 0.01, nh_tau: 0.15, tether_k: 100.0}
+      nh_gamma0.1: {thermostat: wall_particle_nh, gamma: 0.1, nh_tau: 0.15, tether_k: 100.0}
+      stochastic_gamma0.001: {thermostat: stochastic, gamma: 0.001}
+      stochastic_gamma0.01: {thermostat: stochastic, gamma: 0.01}
+      stochastic_gamma0.1: {thermostat: stochastic, gamma: 0.1}
+    # steady-state rule (granular1d.steady.steady_window) and the Fig. 6 fit range in X/L
+    fit: {z_max: 3.0, min_segments: 4, fig6_x_range: [0.0, 0.5]}
+    lengths:
+      paper:
+        sample_every: 500
+        n_steps: 25000000
+        segments: 50
+        per_case:
+          nh_gamma0.01: {n_steps: 50000000, segments: 100}
+          nh_gamma0.1: {n_steps: 5000000, segments: 20}
+          stochastic_gamma0.01: {n_steps: 15000000, segments: 30}
+          stochastic_gamma0.1: {n_steps: 5000000, segments: 20}
+      quick: {N: 100, n_steps: 1000000, sample_every: 100, segments: 20}

@@ -24,5 +24,23 @@ table2:
 fig2:
   mean_ke_T: 0.62
 fig5:
+  # SPEC "Fig. 5 (a-f)": mean steady-state T at gamma = 0.01, rho = 0.2, N = 1000; the
+  # "(6)" and "(1)" read as errors of the mean (as the soft Table I column)
   stochastic_gamma_0.01_T: {value: 0.427, err: 0.006}
   nh_gamma_0.01_T: {value: 0.28, err: 0.01}
+  # what the text says of each panel (no number)
+  panels:
+    a: "wall particle + NH, gamma = 0.001: flat profiles, T equal to (d)"
+    b: "wall particle + NH, gamma = 0.01: T = 0.28(1)"
+    c: "wall particle + NH, gamma = 0.1: cools to T ~ 0, uniform density"
+    d: "stochastic wall, gamma = 0.001: flat profiles, T equal to (a)"
+    e: "stochastic wall, gamma = 0.01: T = 0.427(6)"
+    f: "stochastic wall, gamma = 0.1: a clump at the right wall"
+fig6:
+  # SPEC "Fig. 6": ln T against X/L is a straight line over the left half (no number given)
+  claim: "exponential temperature profiles, least-squares lines over the left half"
+energy_loading:
+  # SPEC "Energy loading (text)": the energy a particle gains per step from the boundary
+  claim: "stochastic wall several orders of magnitude above the NH wall particle"
+  # adopted reading of "several orders of magnitude": a ratio of at least 100
+  min_ratio: 100

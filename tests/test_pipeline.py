@@ -22,7 +22,11 @@ ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figure
              "figures/fig3.png", "figures/fig3.pdf", "figures/local_slope.png",
              "figures/eq17.png", "figures/velocity_dist.png", "figures/wall_particle.png",
              "tables/wall_particle.csv", "tables/table1.csv",
-             "tables/table2.csv", "tables/eq17.csv", "tables/velocity_dist.csv"]
+             "tables/table2.csv", "tables/eq17.csv", "tables/velocity_dist.csv",
+             "figures/fig5.png", "figures/fig5.pdf", "figures/fig5_running_T.png",
+             "tables/fig5.csv", "tables/fig5_profiles.csv", "figures/fig6.png",
+             "tables/fig6.csv", "figures/energy_loading.png", "tables/energy_loading.csv",
+             "tables/energy_loading_ratio.csv"]
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
 N_SIGMA = 4.0
@@ -63,7 +67,8 @@ def test_quick_profile_builds_every_artifact(results):
     for name in ARTIFACTS:
         assert (results / name).stat().st_size > 0, name
     assert not list(results.rglob("*.part*"))
-    for rule in ("fig1", "fig2", "fig3", "table1", "table2", "eq17", "local_slope"):
+    for rule in ("fig1", "fig2", "fig3", "table1", "table2", "eq17", "local_slope", "fig5", "fig6",
+                 "energy_loading"):
         assert (results / "benchmarks" / f"{rule}.tsv").exists()
         assert (results / "logs" / f"{rule}.log").exists()
 
@@ -139,3 +144,29 @@ def test_simulate_logs_parameters_start_and_summary(results):
                     r"case=gaussian replica=0 fidelity=quick", log)
     assert '"n_steps": 100000' in log and "work: 1e+05 steps" in log
     assert re.search(r"done in [0-9.e+-]+ s, [0-9.e+-]+ steps/s in the engine loop", log)
+
+
+FIG5_COLUMNS = ["panel", "thermostat", "gamma", "T_mean", "T_err", "steady", "t_steady",
+                "paper", "paper_err", "z"]
+
+
+@pytest.mark.pipeline
+def test_fig5_fig6_energy_loading_tables(results):
+    """Six panels with the paper's two numbers; profiles normalised; every steady-state
+    average flagged; the energy balance (input = dissipation + dE/dt, energy conservation
+    of the particles) holds within 4 errors in every run of the quick profile."""
+    fig5 = pd.read_csv(results / "tables/fig5.csv")
+    assert list(fig5.columns[: len(FIG5_COLUMNS)]) == FIG5_COLUMNS
+    assert list(fig5.panel) == list("abcdef")
+    assert fig5.set_index("panel").loc[["b", "e"], "paper"].tolist() == [0.28, 0.427]
+    assert fig5.steady.dtype == bool and fig5[["T_mean", "T_err", "t_steady"]].notna().all().all()
+    profiles = pd.read_csv(results / "tables/fig5_profiles.csv")
+    assert np.allclose(profiles.groupby("panel").rho.mean(), 1.0, rtol=1e-9)
+    loading = pd.read_csv(results / "tables/energy_loading.csv")
+    assert len(loading) == 6 and (loading.balance_z.abs() < 4).all(), loading.balance_z
+    ratio = pd.read_csv(results / "tables/energy_loading_ratio.csv")
+    assert ratio[["ratio_per_time", "ratio_per_event"]].notna().all().all()
+    fig6 = pd.read_csv(results / "tables/fig6.csv")
+    assert set(fig6.thermostat) == {"stochastic", "wall_particle_nh"}
+    meta = json.loads((results / "tables/fig5.provenance.json").read_text())
+    assert meta["fidelity"] == "quick" and meta["steady_rule"] and meta["runs"]

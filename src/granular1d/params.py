@@ -72,7 +72,7 @@ SOFT_CHOICES = {
 }
 SOFT_OBSERVABLES = (
     "temperature", "com", "energy", "particle_ke", "speed_hist", "wall_v_hist",
-    "boundary_energy", "profiles", "final_state",
+    "boundary_energy", "profiles", "final_state", "dissipation",
 )
 INTEGER_KEYS = {"N", "hist_bins", "wall_record_max", "samples_per_decade", "period_steps",
                 "n_steps", "sample_every", "eq_steps"}

@@ -1,6 +1,7 @@
 """One run of a scene: parameters from the config block, a per-replica rng, the engine,
 and the HDF5 file. Used by the pipeline's simulate rule and by the CLI alike."""
 
+import shutil
 import time
 import zlib
 
@@ -10,6 +11,7 @@ from . import params as param_checks
 from .store import write_run
 
 ENGINES = ("rigid", "soft")
+RESUMABLE = ("soft",)  # engines that continue from a returned state (run in segments)
 
 
 def engine_function(name):
@@ -34,6 +36,17 @@ def check_params(engine, run_params, observables=()):
     raise param_checks.ConfigError(f"engine: unknown {engine!r}; allowed: {', '.join(ENGINES)}")
 
 
+def check_segments(engine, run_params, segments, observables=()):
+    """ConfigError unless the run can go in `segments` checkpointed segments."""
+    from . import segments as seg
+
+    seg_params = seg.split(run_params, segments)
+    if segments > 1 and engine not in RESUMABLE:
+        raise param_checks.ConfigError(f"segments = {segments}: engine {engine!r} cannot "
+                                       f"continue from a state; allowed: {', '.join(RESUMABLE)}")
+    return check_params(engine, seg_params, observables)
+
+
 def case_params(scene, case):
     """A case's run parameters: the scene's `params`, then the case's own on top."""
     if case not in scene["cases"]:
@@ -54,13 +67,26 @@ def replica_seed(base_seed, scene_name, case, replica):
 
 
 def run_case(engine, run_params, observables, base_seed, scene_name, case, replica, out,
-             extra_attrs=None):
-    """Run one replica and write it to `out`; return the engine result."""
+             extra_attrs=None, segments=1, log=print):
+    """Run one replica and write it to `out`; return the engine result.
+
+    segments > 1: the run goes in checkpointed segments (granular1d.segments) kept beside
+    `out` until the run file is written, so a rerun after a kill resumes; wall_s is then
+    the engine time summed over the segments, whichever invocation ran them."""
     seed_seq = replica_seed(base_seed, scene_name, case, replica)
     rng = np.random.default_rng(seed_seq)
     start = time.perf_counter()
-    result = engine_function(engine)(run_params, observables, rng)
-    wall_s = time.perf_counter() - start
+    if segments > 1:
+        from . import segments as seg
+
+        check_segments(engine, run_params, segments, observables)
+        ckpt = seg.checkpoint_dir(out)
+        result = seg.run(engine_function(engine), run_params, observables, rng, segments, ckpt,
+                         log)
+        wall_s = result["attrs"]["wall_time_s"]
+    else:
+        result = engine_function(engine)(run_params, observables, rng)
+        wall_s = time.perf_counter() - start
     attrs = {
         "engine": engine,
         "scene": scene_name,
@@ -73,4 +99,6 @@ def run_case(engine, run_params, observables, base_seed, scene_name, case, repli
         **(extra_attrs or {}),
     }
     write_run(out, result, attrs)
+    if segments > 1:
+        shutil.rmtree(ckpt, ignore_errors=True)
     return result

@@ -57,6 +57,7 @@ def run_params(config, name, case, fidelity):
     s = scene(config, name, fidelity)
     params = case_params(s, case)
     lengths = {**s["run_lengths"], **s["per_case"].get(case, {})}
+    lengths.pop("segments", None)  # how the run is executed, not a parameter: run_segments
     for key in ("t_end", "sample_dt"):
         if f"gamma_{key}" in lengths:
             if not params.get("gamma", 0) > 0:
@@ -65,9 +66,15 @@ def run_params(config, name, case, fidelity):
     return {**params, **lengths}
 
 
+def run_segments(config, name, case, fidelity):
+    """Checkpointed segments one run goes in (lengths key `segments`, default 1)."""
+    s = scene(config, name, fidelity)
+    return int({**s["run_lengths"], **s["per_case"].get(case, {})}.get("segments", 1))
+
+
 def replica(config, name, case, index, fidelity):
     """Everything runner.run_case needs to redo pipeline replica `index` of (scene, case):
-    {engine, params, observables, base_seed, scene, case, replica, fidelity}."""
+    {engine, params, observables, base_seed, scene, case, replica, fidelity, segments}."""
     s = scene(config, name, fidelity)
     if not 0 <= index < s["replicas"]:
         raise ConfigError(f"replica = {index}: scene {name} ({fidelity}) has "
@@ -75,4 +82,5 @@ def replica(config, name, case, index, fidelity):
     return {"engine": s["engine"], "params": run_params(config, name, case, fidelity),
             "observables": observables(config, name),
             "base_seed": int(config.get("seed", DEFAULT_SEED)), "scene": name, "case": case,
-            "replica": int(index), "fidelity": fidelity}
+            "replica": int(index), "fidelity": fidelity,
+            "segments": run_segments(config, name, case, fidelity)}

@@ -130,8 +130,10 @@ OMEGA_H_MAX = 1.5  # stop when h * omega(closest gap) exceeds this
 OBSERVABLES = SOFT_OBSERVABLES
 
 # flag bits of the kernel
-F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF = (1 << k for k in range(8))
-_FLAG_OF = dict(zip(OBSERVABLES, (F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF)))
+F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF, F_DIS = (1 << k for k in range(9))
+_FLAG_OF = {"temperature": F_T, "com": F_COM, "energy": F_EN, "particle_ke": F_PKE,
+            "speed_hist": F_VH, "wall_v_hist": F_WH, "boundary_energy": F_BE,
+            "profiles": F_PROF, "dissipation": F_DIS}  # final_state needs nothing of the kernel
 
 # status codes of the kernel
 OK, ERR_GAP, ERR_BOX, ERR_NAN, ERR_BUDGET = 0, 1, 2, 3, 4
@@ -275,7 +277,7 @@ def _crossing_time(y, w, b, h):
 
 @numba.njit(cache=True)
 def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_pe, out_tot,
-            pke, vhist, whist, prof_n, prof_v2, cnt, acc, out_h, hst):
+            out_part, out_dis, pke, vhist, whist, prof_n, prof_v2, cnt, acc, out_h, hst):
     """The whole time loop. Returns (status, step, index, value) of the first failure
     (status OK: value unused, step = steps taken).
 
@@ -285,7 +287,8 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
         h_max, h_ref, T_ref, sample_dt, t_end, t_eq   (the last six: adaptive step only)
     wst: wall particle x_w, p(t-h/2), zeta
     cnt: left hits, right hits, thermostat events, nh contact steps, samples, eq samples,
-         speed overflow, wall-v overflow
+         speed overflow, wall-v overflow; then, counted with the boundary energy (after
+         eq_steps): left wall hits, nh contact steps, nh contacts begun
     acc: boundary energy net, boundary energy abs, steps counted, time counted
     out_h: adaptive: the step of each sample interval
     hst: adaptive, on return: h of the last step, time of the last sample
@@ -334,13 +337,17 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
     do_wh = (flags & 32) != 0
     do_be = (flags & 64) != 0
     do_prof = (flags & 128) != 0
-    do_sample = (flags & (1 | 2 | 4 | 8 | 16 | 32 | 128)) != 0
+    do_dis = (flags & 256) != 0
+    do_sample = (flags & (1 | 2 | 4 | 8 | 16 | 32 | 128 | 256)) != 0
     vscale = nb / (2.0 * vmax)
     xscale = nb / L
     inv_tau2 = 1.0 / (nh_tau * nh_tau)
     xw = wst[0]
     pw = wst[1]
     zeta = wst[2]
+    # contact with the wall particle at the previous step (x(t - h) = x(t) - h v(t - h/2)), so a
+    # continuation does not count again a contact begun before it
+    touching = nh and (x[0] - h * v[0]) - (xw - h * pw) < RC
     isamp = 0
     for step in range(n_steps):
         if adaptive:
@@ -375,6 +382,13 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
                 ir6 = ir2 * ir2 * ir2
                 fw0 = 24.0 * ir * ir6 * (2.0 * ir6 - 1.0)
                 cnt[3] += 1
+                if do_be and in_eq:
+                    cnt[9] += 1
+                    if not touching:
+                        cnt[10] += 1
+                touching = True
+            else:
+                touching = False
         f_left = fw0
         gl = 0.0
         cq_prev = 0.0
@@ -437,7 +451,9 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
             s_v2 = 0.0
             s_x = 0.0
             s_pe = 0.0
+            s_dis = 0.0
             x_next_old = 0.0
+            vt_next = 0.0
             for i in range(N - 1, -1, -1):
                 vn = dp[i] + cq[i] * vn
                 vt = 0.5 * (v[i] + vn)
@@ -451,6 +467,13 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
                         ir2 = 1.0 / (r * r)
                         ir6 = ir2 * ir2 * ir2
                         s_pe += 4.0 * (ir6 * ir6 - ir6) + 1.0
+                if do_dis and dissip and i < N - 1:
+                    # the power the implicit friction removes this step: g (v_i - v_j)^2 at v(t)
+                    r = x_next_old - xi
+                    if r < RC:
+                        dv = vt_next - vt
+                        s_dis += _g_of(RC - r, gamma, pmode, p) * dv * dv
+                vt_next = vt
                 if in_eq:
                     if do_pke:
                         pke[i] += 0.5 * v2
@@ -477,8 +500,11 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
                 out_T[isamp] = s_v2 / N
             if do_com:
                 out_com[isamp] = s_x / N
+            if do_dis:
+                out_dis[isamp] = s_dis
             if do_en:
                 ke = 0.5 * s_v2
+                out_part[isamp] = ke + s_pe  # the particles alone, without the wall particle
                 if nh:
                     pn = (pw * (1.0 - h2 * zeta) + h * (-kt * (xw - x0) - fw0)) / (1.0 + h2 * zeta)
                     pt = 0.5 * (pw + pn)
@@ -573,6 +599,7 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
             if do_be and in_eq:
                 acc[0] += dE
                 acc[1] += abs(dE)
+                cnt[8] += 1
         if freq and (step + 1) % period == 0:
             vin = v[0]
             u = math.sqrt(T_wall) * rng.standard_normal()
@@ -716,7 +743,8 @@ def simulate(params, observables, rng, *, x_init=None, v_init=None, state=None,
       temperature: "t", "T" ((1/N) sum v^2, wall particle excluded)
       com: "t", "com" (<x>, box [0, L])
       energy: "t", "kinetic" (particles + wall particle), "potential" (pairs, tether, wall
-              particle WCA), "total"
+              particle WCA), "total", "particle_energy" (particles' kinetic + pair energy:
+              what the boundary energy and the dissipation change)
       particle_ke: "particle_ke" (per particle, mean of v^2/2 over samples with step >= eq_steps)
       speed_hist: "speed_hist", "speed_hist_edges" (v in [-hist_vmax, hist_vmax], hist_bins bins,
               all particles, samples after eq_steps; out of range counted in counts)
@@ -724,7 +752,14 @@ def simulate(params, observables, rng, *, x_init=None, v_init=None, state=None,
       boundary_energy: attrs "boundary_energy_per_step" (net kinetic energy handed to the
               particles by the boundary per step after eq_steps: wall collisions
               (u^2 - v_c^2)/2, frequency replacements, or the wall particle's work
-              F_w0 v_0(t) h) and "boundary_energy_abs_per_step" (same with |dE|)
+              F_w0 v_0(t) h) and "boundary_energy_abs_per_step" (same with |dE|), their
+              sums "boundary_energy_total", "boundary_energy_abs_total" over the
+              "boundary_time"; counts over the same steps: "boundary_steps",
+              "boundary_wall_hits" (left wall), "boundary_contact_steps" and
+              "boundary_contacts" (contacts begun) with the wall particle
+      dissipation: "t", "dissipation" (power removed by the contact friction,
+              sum over pairs in contact of gamma D^p (v_i - v_j)^2 at v(t): the implicit
+              step removes exactly h times this from the kinetic energy when a = 0)
       profiles: "profile_x" (bin centres of X/L), "profile_density" (rho(X)/rho),
               "profile_T" (mean v^2 in the bin, 0 where empty), "profile_counts"
     """
@@ -905,19 +940,21 @@ def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offse
     def arr(flag, n, dtype=np.float64):
         return np.zeros(n if flags & flag else 0, dtype=dtype)
 
-    has_series = flags & (F_T | F_COM | F_EN)
+    has_series = flags & (F_T | F_COM | F_EN | F_DIS)
     out_t = np.zeros(nsamp if has_series else 0)
     out_T = arr(F_T, nsamp)
     out_com = arr(F_COM, nsamp)
     out_ke = arr(F_EN, nsamp)
     out_pe = arr(F_EN, nsamp)
     out_tot = arr(F_EN, nsamp)
+    out_part = arr(F_EN, nsamp)
+    out_dis = arr(F_DIS, nsamp)
     pke = arr(F_PKE, N)
     vhist = arr(F_VH, nb, np.int64)
     whist = arr(F_WH, nb, np.int64)
     prof_n = arr(F_PROF, nb, np.int64)
     prof_v2 = arr(F_PROF, nb)
-    cnt = np.zeros(8, dtype=np.int64)
+    cnt = np.zeros(11, dtype=np.int64)
     acc = np.zeros(4)
     out_h = np.zeros(nsamp if adaptive else 0)
     hst = np.array([h_kernel, 0.0])
@@ -939,7 +976,7 @@ def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offse
     t_start = time.perf_counter()
     status, step, index, value = _kernel(
         x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_pe, out_tot,
-        pke, vhist, whist, prof_n, prof_v2, cnt, acc, out_h, hst,
+        out_part, out_dis, pke, vhist, whist, prof_n, prof_v2, cnt, acc, out_h, hst,
     )
     wall_time = time.perf_counter() - t_start
     if status != OK:
@@ -960,10 +997,13 @@ def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offse
         series["T"] = out_T
     if flags & F_COM:
         series["com"] = out_com
+    if flags & F_DIS:
+        series["dissipation"] = out_dis
     if flags & F_EN:
         series["kinetic"] = out_ke
         series["potential"] = out_pe
         series["total"] = out_tot
+        series["particle_energy"] = out_part
     if flags & F_PKE:
         series["particle_ke"] = pke / max(ns_eq, 1)
     edges = np.linspace(-q["hist_vmax"], q["hist_vmax"], nb + 1)
@@ -993,6 +1033,12 @@ def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offse
         counts["speed_hist_overflow"] = int(cnt[6])
     if flags & F_WH:
         counts["wall_v_hist_overflow"] = int(cnt[7])
+    if flags & F_BE:
+        # the same steps as the boundary energy (after eq_steps), unlike the counts above
+        counts["boundary_steps"] = int(acc[2])
+        counts["boundary_wall_hits"] = int(cnt[8])
+        counts["boundary_contact_steps"] = int(cnt[9])
+        counts["boundary_contacts"] = int(cnt[10])
     attrs = {
         "engine": "soft",
         "L": L,
@@ -1024,6 +1070,9 @@ def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offse
         n_be = max(acc[2], 1.0)
         attrs["boundary_energy_per_step"] = float(acc[0] / n_be)
         attrs["boundary_energy_abs_per_step"] = float(acc[1] / n_be)
+        attrs["boundary_energy_total"] = float(acc[0])
+        attrs["boundary_energy_abs_total"] = float(acc[1])
+        attrs["boundary_time"] = float(acc[3])
         if adaptive:
             t_be = max(acc[3], 1e-300)
             attrs["boundary_energy_per_time"] = float(acc[0] / t_be)

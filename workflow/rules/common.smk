@@ -8,7 +8,7 @@ import yaml
 from snakemake.exceptions import WorkflowError
 from granular1d import params as param_checks
 from granular1d import scenes
-from granular1d.runner import check_params
+from granular1d.runner import check_segments
 
 FIDELITY = config["fidelity"]
 # Results of each fidelity live side by side: a quick run never touches paper results.
@@ -22,7 +22,7 @@ def out(path):
 PAPER = yaml.safe_load(Path(workflow.source_path("../../config/paper.yaml")).read_text())
 # What a run's result depends on: a change recompiles the numba cache and reruns the
 # simulations; analysis and plotting modules only rerun the steps that use them.
-ENGINE_MODULES = ("rigid", "soft", "walls", "params", "runner", "store", "errors")
+ENGINE_MODULES = ("rigid", "soft", "walls", "params", "runner", "store", "errors", "segments")
 SOURCES = [str(Path(granular1d.__file__).parent / f"{m}.py") for m in ENGINE_MODULES]
 
 
@@ -38,6 +38,11 @@ def scene(name, fidelity=FIDELITY):
 def run_params(name, case, fidelity=FIDELITY):
     """Parameters of one run: scene params, case params, then the fidelity's lengths."""
     return scenes.run_params(config, name, case, fidelity)
+
+
+def run_segments(name, case, fidelity=FIDELITY):
+    """Checkpointed segments the run goes in (lengths key `segments`, default 1)."""
+    return scenes.run_segments(config, name, case, fidelity)
 
 
 def case_of(name, case):
@@ -65,8 +70,9 @@ def check_all_runs():
         for fidelity in block["lengths"]:
             for case in block["cases"]:
                 try:
-                    check_params(block["engine"], run_params(name, case, fidelity),
-                                 block.get("observables", []))
+                    check_segments(block["engine"], run_params(name, case, fidelity),
+                                   run_segments(name, case, fidelity),
+                                   block.get("observables", []))
                 except param_checks.ConfigError as err:
                     raise WorkflowError(f"config: scenes.{name}.cases.{case} ({fidelity}): "
                                         f"{err}") from None

@@ -30,6 +30,8 @@ rule simulate:
         engine=lambda w: scene(w.scene)["engine"],
         run=lambda w: run_params(w.scene, w.case),
         observables=lambda w: scene(w.scene).get("observables", []),
+        # > 1: checkpointed segments beside the output; a rerun after a kill resumes
+        segments=lambda w: run_segments(w.scene, w.case),
         base_seed=config["seed"],
         fidelity=FIDELITY,
     threads: 1

@@ -35,7 +35,8 @@ $defs:
         items:
           type: string
           enum: [temperature, com, particle_ke, speed_hist, wall_energy, final_state,
-                 wall_speeds, energy, wall_v_hist, boundary_energy, profiles]
+                 wall_speeds, energy, wall_v_hist, boundary_energy, profiles,
+                 dissipation]
         default: [temperature]
       params: {$ref: "#/$defs/run_params"}
       cases:
@@ -65,6 +66,7 @@ $defs:
     additionalProperties: false
     properties:
       replicas: {type: integer, minimum: 1, description: "independent replicas (default 1)"}
+      N: {type: integer, minimum: 2, description: "particles, where a fidelity runs a smaller system (say so in the scene's comment)"}
       t_end: {type: number, exclusiveMinimum: 0, description: simulated time (rigid)}
       t_eq: {type: number, minimum: 0, description: start of the time averages (rigid)}
       sample_dt: {type: number, exclusiveMinimum: 0, description: time between samples (rigid)}
@@ -73,6 +75,7 @@ $defs:
       sample_every: {type: integer, minimum: 1, description: steps between samples (soft)}
       gamma_t_end: {type: number, exclusiveMinimum: 0, description: "run length in gamma t (t_end = gamma_t_end / gamma)"}
       gamma_sample_dt: {type: number, exclusiveMinimum: 0, description: "sampling interval in gamma t"}
+      segments: {type: integer, minimum: 1, description: "checkpointed segments of each run (soft; a killed run resumes; default 1)"}
       per_case:
         type: object
         description: case name -> lengths overriding the scene's for that case

@@ -18,7 +18,8 @@ started = progress.start(engine, check_params(engine, dict(sm.params.run), obser
 result = run_case(
     engine, dict(sm.params.run), observables, sm.params.base_seed,
     sm.wildcards.scene, sm.wildcards.case, int(sm.wildcards.seed), sm.output[0],
-    extra_attrs={"fidelity": sm.params.fidelity},
+    extra_attrs={"fidelity": sm.params.fidelity}, segments=int(sm.params.segments),
+    log=lambda line: print(line, flush=True),
 )
 progress.summary(result, started)
 print(f"wrote {sm.output[0]}")

@@ -1,0 +1,146 @@
+"""Checkpointed segments: a segmented run equals one long run, and a run killed after a
+checkpoint resumes and ends bit-identical to one never killed."""
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from granular1d import segments, soft
+from granular1d.errors import ConfigError
+from granular1d.runner import check_segments
+from granular1d.store import read_run
+
+OBS = ["temperature", "profiles", "boundary_energy", "dissipation"]
+
+
+def params(thermostat, **extra):
+    return {"N": 20, "rho": 0.5, "gamma": 0.1, "T0": 1.0, "thermostat": thermostat,
+            "n_steps": 40000, "sample_every": 100, **extra}
+
+
+@pytest.mark.parametrize("thermostat", ["stochastic", "wall_particle_nh"])
+def test_segmented_run_equals_one_long_run(thermostat, tmp_path):
+    p = params(thermostat)
+    one = soft.simulate(p, OBS, np.random.default_rng(3), return_state=True)
+    seg = segments.run(soft.simulate, p, OBS, np.random.default_rng(3), 8, tmp_path / "ck",
+                       log=lambda *_: None)
+    s1, s8 = one["series"], seg["series"]
+    for name in ("T", "dissipation"):
+        np.testing.assert_array_equal(s8[name], s1[name])
+    # sample times: offset + k h against k' h, equal to rounding (the trajectory is exact)
+    np.testing.assert_allclose(s8["t"], s1["t"], rtol=1e-14, atol=0)
+    np.testing.assert_array_equal(s8["segment_profile_counts"].sum(axis=0),
+                                  s1["profile_counts"])
+    for name in ("boundary_steps", "boundary_wall_hits", "boundary_contact_steps",
+                 "boundary_contacts", "n_samples"):
+        assert seg["counts"][name] == one["counts"][name], name
+    # one float sum against a sum of eight partial sums: equal to rounding
+    assert s8["segment_boundary_energy_total"].sum() == pytest.approx(
+        one["attrs"]["boundary_energy_total"], rel=1e-10, abs=1e-12)
+    assert seg["params"]["n_steps"] == p["n_steps"] and seg["params"]["segments"] == 8
+    np.testing.assert_allclose(s8["segment_t_end"], np.arange(1, 9) * 5000 * 0.002, rtol=1e-14)
+    if thermostat == "wall_particle_nh":
+        assert one["counts"]["boundary_contacts"] > 10  # the contact counter was exercised
+    else:
+        assert one["counts"]["boundary_wall_hits"] > 10
+
+
+class Interrupt(Exception):
+    pass
+
+
+def test_resume_after_an_exception_and_stale_checkpoints(tmp_path):
+    """In-process: a run stopped after 3 of 6 segments resumes bit-identically; a checkpoint
+    of other parameters in the same directory is discarded, not continued."""
+    p = params("stochastic", n_steps=12000)
+    ref = segments.run(soft.simulate, p, OBS, np.random.default_rng(9), 6, tmp_path / "ref",
+                       log=lambda *_: None)
+    calls = []
+
+    def dying(*args, **kw):
+        if len(calls) == 3:
+            raise Interrupt
+        calls.append(1)
+        return soft.simulate(*args, **kw)
+
+    ck = tmp_path / "ck"
+    with pytest.raises(Interrupt):
+        segments.run(dying, p, OBS, np.random.default_rng(9), 6, ck, log=lambda *_: None)
+    lines = []
+    again = segments.run(soft.simulate, p, OBS, np.random.default_rng(9), 6, ck,
+                         log=lines.append)
+    assert lines[0].startswith("segments: resuming after segment 3/6")
+    for name, value in ref["series"].items():
+        np.testing.assert_array_equal(again["series"][name], value, err_msg=name)
+    other = dict(p, gamma=0.05)
+    fresh = segments.run(soft.simulate, other, OBS, np.random.default_rng(9), 6,
+                         tmp_path / "fresh", log=lambda *_: None)
+    lines = []
+    stale = segments.run(soft.simulate, other, OBS, np.random.default_rng(9), 6, ck,
+                         log=lines.append)
+    assert "belongs to another run" in lines[0]
+    np.testing.assert_array_equal(stale["series"]["T"], fresh["series"]["T"])
+
+
+RUN = """
+import sys
+from granular1d.runner import run_case
+p = dict(N=200, rho=0.2, gamma=0.01, T0=1.0, thermostat="wall_particle_nh",
+         n_steps=40 * 20000, sample_every=100)
+run_case("soft", p, {obs!r}, 1998, "test", "kill", 0, sys.argv[1], segments=40)
+"""
+
+
+def start_run(out):
+    return subprocess.Popen([sys.executable, "-c", RUN.format(obs=OBS), str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+def test_killed_run_resumes_bit_identical(tmp_path):
+    """SIGKILL a subprocess run once its first checkpoint is on disk, rerun it, and compare
+    every array with a run never killed."""
+    never = tmp_path / "never.h5"
+    ref = start_run(never)
+    killed = tmp_path / "killed.h5"
+    ck = segments.checkpoint_dir(killed)
+    proc = start_run(killed)
+    deadline = time.monotonic() + 300
+    while not (ck / "progress.pkl").exists():
+        assert proc.poll() is None, proc.stdout.read()
+        assert time.monotonic() < deadline
+        time.sleep(0.002)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not killed.exists()  # no run file until the run is complete
+    assert ref.wait(timeout=600) == 0, ref.stdout.read()
+    resumed = subprocess.run([sys.executable, "-c", RUN.format(obs=OBS), str(killed)],
+                             capture_output=True, text=True, timeout=600)
+    assert resumed.returncode == 0, resumed.stdout + resumed.stderr
+    assert "segments: resuming after segment" in resumed.stdout
+    assert "segment 40/40 (100%)" in resumed.stdout and "ETA" in resumed.stdout
+    assert not ck.exists()  # checkpoints removed once the run file is written
+    s_ref, a_ref, _ = read_run(never)
+    s_res, a_res, _ = read_run(killed)
+    assert set(s_res) == set(s_ref)
+    for name, value in s_ref.items():
+        np.testing.assert_array_equal(s_res[name], value, err_msg=name)
+    for key, value in a_ref.items():
+        if key.startswith("count_"):
+            assert a_res[key] == value, key
+
+
+def test_segment_parameters_are_checked():
+    p = params("stochastic", n_steps=10000, sample_every=100)
+    assert segments.split(p, 4)["n_steps"] == 2500
+    with pytest.raises(ConfigError, match="multiples of sample_every"):
+        segments.split(p, 3)
+    with pytest.raises(ConfigError, match="eq_steps: not allowed"):
+        segments.split(dict(p, eq_steps=100), 4)
+    with pytest.raises(ConfigError, match=r"segments = 0: must be an integer in \[1, inf\)"):
+        segments.split(p, 0)
+    with pytest.raises(ConfigError, match="engine 'rigid' cannot continue"):
+        check_segments("rigid", {"N": 10, "t_end": 10.0, "sample_dt": 1.0}, 2)

@@ -1,0 +1,128 @@
+"""Steady state of segmented runs: the detection rule on synthetic series, profiles that
+agree with the temperature series, boundary counts over the energies' interval, and the
+energy balance of the inelastic steady state (boundary input = dissipation + dE/dt)."""
+import numpy as np
+import pytest
+
+from granular1d import segments, soft
+from granular1d.steady import boundary_rates, energy_balance, steady_profiles, steady_window
+
+OBS = ["temperature", "energy", "profiles", "boundary_energy", "dissipation"]
+
+
+def ar1(n, phi, sigma, rng):
+    """AR(1) noise with lag-1 correlation phi and stationary standard deviation sigma."""
+    e = rng.standard_normal(n) * sigma * np.sqrt(1 - phi**2)
+    out = np.empty(n)
+    out[0] = rng.standard_normal() * sigma
+    for i in range(1, n):
+        out[i] = phi * out[i - 1] + e[i]
+    return out
+
+
+def grid(n_seg=40, per_seg=500):
+    t = np.arange(n_seg * per_seg, dtype=float)
+    return t, t[::per_seg].copy()
+
+
+def test_rule_finds_the_end_of_an_exponential_transient():
+    """T = 0.4 + 0.6 exp(-t / 1000) + correlated noise (sd 0.02, tau ~ 20 samples), 2e4
+    samples in 40 segments: steady; the window starts after the bias has fallen to the
+    noise (1000 ln(0.6 / 0.02) = 3400 +- a factor 2) and its mean is 0.4 within 3 errors."""
+    rng = np.random.default_rng(11)
+    t, starts = grid()
+    T = 0.4 + 0.6 * np.exp(-t / 1000.0) + ar1(t.size, 0.95, 0.02, rng)
+    w = steady_window(t, T, starts)
+    assert w["steady"], w["reason"]
+    assert 1700 <= w["t_steady"] <= 6800
+    assert w["t_steady"] in starts  # a segment boundary
+    assert abs(w["T_mean"] - 0.4) < 3 * w["T_err"]
+
+
+def test_rule_rejects_a_slow_drift_and_accepts_a_stationary_series():
+    rng = np.random.default_rng(12)
+    t, starts = grid()
+    noise = ar1(t.size, 0.95, 0.02, rng)
+    drifting = steady_window(t, 0.5 - 1e-5 * t + noise, starts)  # falls by 0.2 = 10 sd
+    assert not drifting["steady"]
+    assert "drift" in drifting["reason"] or "MSER" in drifting["reason"]
+    flat = steady_window(t, 0.5 + noise, starts)
+    assert flat["steady"], flat["reason"]
+    assert flat["t_steady"] <= 0.25 * t[-1]
+    assert abs(flat["T_mean"] - 0.5) < 3 * flat["T_err"]
+
+
+def test_rule_marks_a_run_still_in_its_transient():
+    rng = np.random.default_rng(13)
+    t, starts = grid()
+    T = 0.3 + 0.7 * np.exp(-t / 2e4) + ar1(t.size, 0.9, 0.01, rng)  # tau = the run length
+    w = steady_window(t, T, starts)
+    assert not w["steady"] and w["reason"]
+    assert w["t_steady"] == pytest.approx(t[-1] / 2, rel=0.05)  # the fallback: second half
+
+
+def segmented(thermostat, seed, directory):
+    p = {"N": 50, "rho": 0.2, "gamma": 0.1, "T0": 1.0, "thermostat": thermostat,
+         "n_steps": 2_000_000, "sample_every": 100}
+    return segments.run(soft.simulate, p, OBS, np.random.default_rng(seed), 40, directory,
+                        log=lambda *_: None)
+
+
+@pytest.fixture(scope="module")
+def stochastic_run(tmp_path_factory):
+    return segmented("stochastic", 5, tmp_path_factory.mktemp("ck"))
+
+
+def test_profiles_are_normalised_and_agree_with_the_temperature_series(stochastic_run):
+    """mean over bins of rho(X)/rho-bar = 1, and the density-weighted profile temperature
+    equals the mean of the T samples of the same window (two recorders of the kernel)."""
+    s = stochastic_run["series"]
+    first = 10
+    prof = steady_profiles(s, first, 50)
+    assert prof["rho"].mean() == pytest.approx(1.0, rel=1e-12)
+    keep = s["t"] >= s["segment_t_start"][first]
+    T_weighted = np.nansum(prof["rho"] * prof["T"]) / prof["rho"].size
+    assert T_weighted == pytest.approx(s["T"][keep].mean(), rel=1e-10)
+    assert np.all(prof["rho_err"] > 0)
+
+
+@pytest.mark.parametrize("thermostat", ["stochastic", "wall_particle_nh"])
+def test_energy_balance_in_the_inelastic_steady_state(thermostat, stochastic_run, tmp_path):
+    """Boundary input - dissipation - dE/dt = 0 within 4 errors (sampling error of the
+    dissipation), and within 3 % of the dissipation rate; N = 50, rho = 0.2, gamma = 0.1,
+    t = 4000 in 40 segments, over the window the steady-state rule picks (fixed seeds; the
+    balance is energy conservation and holds whether or not the rule calls it steady)."""
+    run = stochastic_run if thermostat == "stochastic" else segmented(thermostat, 6, tmp_path)
+    s = run["series"]
+    w = steady_window(s["t"], s["T"], s["segment_t_start"])
+    b = energy_balance(s, w["first_segment"])
+    assert abs(b["z"]) < 4, b
+    assert abs(b["residual"]) < 0.03 * b["dissipation"], b
+    assert b["input"] > 0 and b["dissipation"] > 0
+
+
+def test_boundary_counts_cover_the_same_steps_as_the_energy():
+    """With eq_steps = n the hits and energy are those of the second half alone: equal to a
+    continuation run over exactly those steps (same random stream)."""
+    base = {"N": 30, "rho": 0.5, "gamma": 0.05, "T0": 1.0, "sample_every": 100}
+    for thermostat, count, old in (("stochastic", "boundary_wall_hits", "wall_hits_left"),
+                                   ("wall_particle_nh", "boundary_contact_steps",
+                                    "wall_particle_contact_steps")):
+        p = dict(base, thermostat=thermostat)
+        whole = soft.simulate(dict(p, n_steps=40000, eq_steps=20000), OBS,
+                              np.random.default_rng(8))
+        rng = np.random.default_rng(8)
+        first = soft.simulate(dict(p, n_steps=20000), OBS, rng, return_state=True)
+        second = soft.simulate(dict(p, n_steps=20000), OBS, rng, state=first["state"])
+        assert whole["counts"]["boundary_steps"] == 20000
+        assert whole["counts"][count] == second["counts"][count] > 0
+        # the older counters run from step 0
+        assert whole["counts"][old] == first["counts"][old] + second["counts"][old]
+        assert whole["attrs"]["boundary_energy_total"] == second["attrs"][
+            "boundary_energy_total"]
+        rates = boundary_rates(
+            segments.combine([dict(second, t_span=(0.0, 40.0))] * 2, p | {"n_steps": 40000},
+                             2)["series"], 0)
+        key = "per_hit" if thermostat == "stochastic" else "per_contact_step"
+        assert rates[key] == pytest.approx(second["attrs"]["boundary_energy_total"]
+                                           / second["counts"][count], rel=1e-12)

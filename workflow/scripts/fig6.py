@@ -1,0 +1,74 @@
+"""Fig. 6: ln T against X/L at gamma = 0.01 for both thermostats, with least-squares lines
+over the left half (rule fig6).
+
+Profiles over each run's steady window as found for Fig. 5 (fig5.csv: t_steady, steady).
+Fit: granular1d.fit.fit_exponential_profile, T(X) = T0 exp(-X / l) on x = X/L in the
+configured range, weighted by the per-bin errors (sem over the window's segments,
+absolute_sigma): l_err from those errors; l_err_scaled = l_err x sqrt(max(chi2_red, 1))
+also allows for a misfit of the straight line. l is in units of L; l_abs = l L.
+"""
+import sys
+
+sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from granular1d.collect import runs_by_case  # noqa: E402
+from granular1d.fit import fit_exponential_profile  # noqa: E402
+from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.steady import steady_profiles  # noqa: E402
+
+sm = snakemake  # noqa: F821
+LABEL = {"wall_particle_nh": "wall particle + NH", "stochastic": "stochastic wall"}
+runs = runs_by_case(sm.input.runs)
+windows = pd.read_csv(sm.input.fig5).set_index("case")
+x_range = tuple(sm.params.x_range)
+
+rows, summaries = [], []
+fig, ax = plt.subplots(figsize=(6.5, 4.5), constrained_layout=True)
+for i, case in enumerate(sm.params.cases):
+    (series, attrs, params), = runs[case]
+    summaries.append(run_summary(attrs))
+    w = windows.loc[case]
+    first = int(np.searchsorted(series["segment_t_start"], w["t_steady"] * (1 - 1e-12)))
+    prof = steady_profiles(series, first, params["N"])
+    x, T, T_err = prof["x"], prof["T"], prof["T_err"]
+    L = params["N"] / params["rho"]
+    row = {"case": case, "thermostat": params["thermostat"], "gamma": params["gamma"],
+           "N": params["N"], "steady": bool(w["steady"]), "t_steady": w["t_steady"],
+           "x_min": x_range[0], "x_max": x_range[1]}
+    try:
+        f = fit_exponential_profile(x, T, T_err, x_range=x_range)
+        row.update({"l": f["l"], "l_err": f["l_err"],
+                    "l_err_scaled": f["l_err"] * np.sqrt(max(f["chi2_red"], 1.0)),
+                    "l_abs": f["l"] * L, "l_abs_err": f["l_err"] * L,
+                    "T0": f["T0"], "T0_err": f["T0_err"], "chi2_red": f["chi2_red"],
+                    "n_points": f["n_points"], "fit_error": ""})
+        xs = np.linspace(*x_range, 50)
+        ax.plot(xs, np.log(f["T0"]) - xs / f["l"], f"C{i}--", lw=1,
+                label=f"fit: l = {f['l']:.3f} +- {f['l_err']:.3f} L")
+    except ValueError as err:  # e.g. a profile that does not decay: no length, say why
+        row.update({"l": np.nan, "l_err": np.nan, "fit_error": str(err)})
+    rows.append(row)
+    ok = T > 0
+    ax.errorbar(x[ok], np.log(T[ok]), yerr=(T_err / T)[ok], fmt="o", ms=3, color=f"C{i}",
+                label=LABEL[params["thermostat"]] + ("" if w["steady"] else " (NOT STEADY)"))
+ax.axvspan(*x_range, color="0.9", zorder=0)
+ax.set_xlabel("X / L")
+ax.set_ylabel("ln T")
+ax.set_title(f"Fig. 6: gamma = {rows[0]['gamma']:g}, N = {rows[0]['N']} "
+             f"({sm.params.fidelity}); shaded: fit range", fontsize=9)
+ax.legend(fontsize=8)
+
+table = pd.DataFrame(rows)
+prov = {"fidelity": sm.params.fidelity, "runs": summaries, "paper": sm.params.paper,
+        "fit": "T = T0 exp(-X / l), granular1d.fit.fit_exponential_profile, weighted by "
+               "the per-bin sem over the steady window's segments"}
+write_table(table, sm.output.csv, sm.output.meta, artifact="fig6", **prov)
+save_figure(fig, sm.output.png, sm.output.pdf, artifact="fig6", **prov)
+print(table.to_string())
