@@ -1,5 +1,6 @@
 """Checkpointed segments: a segmented run equals one long run, and a run killed after a
 checkpoint resumes and ends bit-identical to one never killed."""
+import functools
 import os
 import signal
 import subprocess
@@ -61,6 +62,7 @@ def test_resume_after_an_exception_and_stale_checkpoints(tmp_path):
                        log=lambda *_: None)
     calls = []
 
+    @functools.wraps(soft.simulate)  # the same engine (its source is in the fingerprint)
     def dying(*args, **kw):
         if len(calls) == 3:
             raise Interrupt
@@ -144,3 +146,25 @@ def test_segment_parameters_are_checked():
         segments.split(p, 0)
     with pytest.raises(ConfigError, match="engine 'rigid' cannot continue"):
         check_segments("rigid", {"N": 10, "t_end": 10.0, "sample_dt": 1.0}, 2)
+
+
+def test_snapshot_of_an_unfinished_run_is_its_first_segments(tmp_path):
+    p = params("stochastic", n_steps=12000)
+    calls = []
+
+    @functools.wraps(soft.simulate)  # the same engine (its source is in the fingerprint)
+    def dying(*args, **kw):
+        if len(calls) == 2:
+            raise Interrupt
+        calls.append(1)
+        return soft.simulate(*args, **kw)
+
+    assert segments.snapshot(tmp_path / "ck") is None
+    with pytest.raises(Interrupt):
+        segments.run(dying, p, OBS, np.random.default_rng(4), 6, tmp_path / "ck",
+                     log=lambda *_: None)
+    part = segments.snapshot(tmp_path / "ck")
+    two = segments.run(soft.simulate, dict(p, n_steps=4000), OBS, np.random.default_rng(4), 2,
+                       tmp_path / "two", log=lambda *_: None)
+    np.testing.assert_array_equal(part["series"]["T"], two["series"]["T"])
+    assert part["attrs"]["segments"] == 2

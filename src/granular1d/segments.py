@@ -8,10 +8,10 @@ segment k the checkpoint directory (`checkpoint_dir(out)`, beside the run file) 
 `segment_<k>.pkl`, that segment's recordings, and then `progress.pkl`: the engine state
 after segment k, the rng's bit_generator state and k + 1. Each file is written under a
 temporary name and renamed, so a kill at any moment leaves the last complete checkpoint.
-A rerun with the same fingerprint (parameters, observables, n, the rng's starting state)
-loads them and goes on with the same state and random stream; any other fingerprint
-discards the directory and starts afresh. The caller writes the run file (atomically)
-only from the complete result and then removes the directory.
+A rerun with the same fingerprint (parameters, observables, n, the rng's starting state,
+the engine module's source) loads them and goes on with the same state and random stream;
+any other fingerprint discards the directory and starts afresh. The caller writes the run
+file (atomically) only from the complete result and then removes the directory.
 
 Combined result. Time series (`TIME_SERIES`, sampled on one grid across segments when the
 segment length is a multiple of the sampling interval) are concatenated; every other
@@ -24,6 +24,7 @@ rerun); "segment_t_start" and "segment_t_end" hold each segment's time span.
 """
 
 import hashlib
+import inspect
 import json
 import os
 import pickle
@@ -89,11 +90,16 @@ def checkpoint_dir(out):
     return out.with_name(out.name + ".segments")
 
 
-def fingerprint(params, observables, n, rng):
-    """Hash of what a checkpoint belongs to (parameters, observables, n, rng start)."""
+def fingerprint(params, observables, n, rng, simulate=None):
+    """Hash of what a checkpoint belongs to: parameters, observables, n, the rng's start
+    and the source of the engine's module (edited code does not continue old segments)."""
+    source = ""
+    if simulate is not None:
+        path = Path(inspect.getsourcefile(inspect.unwrap(simulate)))
+        source = hashlib.sha256(path.read_bytes()).hexdigest()
     text = json.dumps({"format": FORMAT, "params": params, "observables": list(observables),
-                       "segments": n, "rng": rng.bit_generator.state}, sort_keys=True,
-                      default=str)
+                       "segments": n, "rng": rng.bit_generator.state, "engine": source},
+                      sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()
 
 
@@ -131,7 +137,7 @@ def run(simulate, params, observables, rng, n, directory, log=print):
     `rng` is advanced exactly as one uninterrupted run would advance it."""
     seg_params = split(params, n)
     directory = Path(directory)
-    key = fingerprint(params, observables, n, rng)
+    key = fingerprint(params, observables, n, rng, simulate)
     loaded = _load(directory, key, log)
     if loaded is None:
         shutil.rmtree(directory, ignore_errors=True)
@@ -159,6 +165,23 @@ def run(simulate, params, observables, rng, n, directory, log=print):
         log(f"segment {k + 1}/{n} ({(k + 1) / n:.0%}) t = {state['t']:.6g}: "
             f"{rate:.3g} steps/s, ETA {eta:.0f} s")
     return combine(results, params, n)
+
+
+def snapshot(directory):
+    """The combined result of the segments a (running or interrupted) run has finished, to
+    look at before it ends: the same as the first k segments of the whole run would give.
+    None when no segment is finished."""
+    directory = Path(directory)
+    progress = directory / "progress.pkl"
+    if not progress.exists():
+        return None
+    with progress.open("rb") as f:
+        done = pickle.load(f)["done"]
+    results = []
+    for k in range(done):
+        with (directory / f"segment_{k}.pkl").open("rb") as f:
+            results.append(pickle.load(f))
+    return combine(results, {}, done)
 
 
 def combine(results, params, n):
