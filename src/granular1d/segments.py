@@ -9,7 +9,7 @@ segment k the checkpoint directory (`checkpoint_dir(out)`, beside the run file) 
 after segment k, the rng's bit_generator state and k + 1. Each file is written under a
 temporary name and renamed, so a kill at any moment leaves the last complete checkpoint.
 A rerun with the same fingerprint (parameters, observables, n, the rng's starting state,
-the engine module's source) loads them and goes on with the same state and random stream;
+the engine package's source) loads them and goes on with the same state and random stream;
 any other fingerprint discards the directory and starts afresh. The caller writes the run
 file (atomically) only from the complete result and then removes the directory.
 
@@ -92,11 +92,15 @@ def checkpoint_dir(out):
 
 def fingerprint(params, observables, n, rng, simulate=None):
     """Hash of what a checkpoint belongs to: parameters, observables, n, the rng's start
-    and the source of the engine's module (edited code does not continue old segments)."""
+    and the source of the engine's package (every .py file beside the engine's module:
+    conservative, so edited code never continues segments of the old code)."""
     source = ""
     if simulate is not None:
-        path = Path(inspect.getsourcefile(inspect.unwrap(simulate)))
-        source = hashlib.sha256(path.read_bytes()).hexdigest()
+        folder = Path(inspect.getsourcefile(inspect.unwrap(simulate))).parent
+        code = hashlib.sha256()
+        for path in sorted(folder.glob("*.py")):
+            code.update(path.name.encode() + path.read_bytes())
+        source = code.hexdigest()
     text = json.dumps({"format": FORMAT, "params": params, "observables": list(observables),
                        "segments": n, "rng": rng.bit_generator.state, "engine": source},
                       sort_keys=True, default=str)
