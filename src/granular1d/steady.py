@@ -148,8 +148,10 @@ def energy_balance(series, first):
     sampling error of D alone, estimated per segment from the two interleaved half-grids of
     samples: delta_k = (D_k(even samples) - D_k(odd samples)) / 2, error sqrt(sum delta_k^2).
     Rates: input (ratio estimator, `boundary_rates`) and dissipation (blocking error of the
-    sampled power, the physical fluctuation of the rate). Returns dict(input, input_err,
-    dissipation, dissipation_err, dE_dt, residual, residual_err, z, n_segments), rates per
+    sampled power, the physical fluctuation of the rate); dE_dt_err = sqrt(2) x the rms
+    of the particles' energy over the window / its duration (two end samples further apart
+    than the energy's correlation time). Returns dict(input, input_err, dissipation,
+    dissipation_err, dE_dt, dE_dt_err, residual, residual_err, z, n_segments), rates per
     unit time.
     """
     starts = np.asarray(series["segment_t_start"], dtype=float)
@@ -171,6 +173,7 @@ def energy_balance(series, first):
     return {"input": rates["rate"], "input_err": rates["rate_err"],
             "dissipation": power["mean"], "dissipation_err": power["err"],
             "dE_dt": float((total[b] - total[a]) / duration),
+            "dE_dt_err": float(math.sqrt(2.0) * np.std(total[a:b + 1]) / duration),
             "residual": float(resid), "residual_err": float(err),
             "z": float(resid / err) if err > 0 else math.nan,
             "n_segments": int(starts.size - 1 - first)}

@@ -6,7 +6,9 @@ the wall particle, the paper's "per step") and per contact with the wall particl
 collision, many steps), each with its error (ratio estimators over the window's
 segments, granular1d.steady.boundary_rates); events are counted over the same steps as
 the energy. The energy balance (input = dissipation + dE/dt, granular1d.steady.
-energy_balance) checks the bookkeeping. Ratios stochastic / NH with propagated errors.
+energy_balance) checks the bookkeeping; once it holds, dissipation + dE/dt is a second,
+less noisy measure of the input per unit time (input_per_time_balance). Ratios
+stochastic / NH with propagated errors.
 """
 import sys
 
@@ -47,9 +49,13 @@ for case, reps in runs.items():
         "per_contact": r["per_contact"], "per_contact_err": r["per_contact_err"],
         "n_contacts": r["n_contacts"],
         "dissipation_per_time": b["dissipation"], "dissipation_per_time_err":
-            b["dissipation_err"], "dE_dt": b["dE_dt"],
+            b["dissipation_err"], "dE_dt": b["dE_dt"], "dE_dt_err": b["dE_dt_err"],
         "balance_residual": b["residual"], "balance_residual_err": b["residual_err"],
         "balance_z": b["z"],
+        # the same input per unit time from the balance: dissipation + dE/dt, less noisy
+        # than the boundary's own lumps of energy in a steady window
+        "input_per_time_balance": b["dissipation"] + b["dE_dt"],
+        "input_per_time_balance_err": np.hypot(b["dissipation_err"], b["dE_dt_err"]),
     })
 table = pd.DataFrame(rows).sort_values(["gamma", "thermostat"])
 
@@ -65,6 +71,8 @@ for gamma, grp in table.groupby("gamma"):
     nh = grp[grp.thermostat == "wall_particle_nh"].iloc[0]
     out = {"gamma": gamma, "steady_both": bool(st.steady and nh.steady)}
     for name, col, nh_col in (("per_time", "input_per_time", "input_per_time"),
+                              ("per_time_balance", "input_per_time_balance",
+                               "input_per_time_balance"),
                               ("per_event", "per_event", "per_event"),
                               ("hit_per_contact", "per_event", "per_contact")):
         q, dq = ratio(st[col], st[f"{col}_err"], nh[nh_col], nh[f"{nh_col}_err"])

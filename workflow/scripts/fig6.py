@@ -5,7 +5,8 @@ Profiles over each run's steady window as found for Fig. 5 (fig5.csv: t_steady, 
 Fit: granular1d.fit.fit_exponential_profile, T(X) = T0 exp(-X / l) on x = X/L in the
 configured range, weighted by the per-bin errors (sem over the window's segments,
 absolute_sigma): l_err from those errors; l_err_scaled = l_err x sqrt(max(chi2_red, 1))
-also allows for a misfit of the straight line. l is in units of L; l_abs = l L.
+also allows for a misfit of the straight line. l is in units of L; l_abs = l L; slope =
+d ln T / d(X/L) = -1/l (the line's slope, with a symmetric error where l is large).
 """
 import sys
 
@@ -44,7 +45,8 @@ for i, case in enumerate(sm.params.cases):
            "x_min": x_range[0], "x_max": x_range[1]}
     try:
         f = fit_exponential_profile(x, T, T_err, x_range=x_range)
-        row.update({"l": f["l"], "l_err": f["l_err"],
+        row.update({"slope": -1.0 / f["l"], "slope_err": f["l_err"] / f["l"] ** 2,
+                    "l": f["l"], "l_err": f["l_err"],
                     "l_err_scaled": f["l_err"] * np.sqrt(max(f["chi2_red"], 1.0)),
                     "l_abs": f["l"] * L, "l_abs_err": f["l_err"] * L,
                     "T0": f["T0"], "T0_err": f["T0_err"], "chi2_red": f["chi2_red"],
@@ -53,7 +55,7 @@ for i, case in enumerate(sm.params.cases):
         ax.plot(xs, np.log(f["T0"]) - xs / f["l"], f"C{i}--", lw=1,
                 label=f"fit: l = {f['l']:.3f} +- {f['l_err']:.3f} L")
     except ValueError as err:  # e.g. a profile that does not decay: no length, say why
-        row.update({"l": np.nan, "l_err": np.nan, "fit_error": str(err)})
+        row.update({"slope": np.nan, "l": np.nan, "l_err": np.nan, "fit_error": str(err)})
     rows.append(row)
     ok = T > 0
     ax.errorbar(x[ok], np.log(T[ok]), yerr=(T_err / T)[ok], fmt="o", ms=3, color=f"C{i}",
