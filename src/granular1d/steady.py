@@ -54,7 +54,10 @@ def steady_window(t, T, seg_start, z_max=3.0, min_segments=4):
     drift = b["mean"] - a["mean"]
     drift_z = drift / math.hypot(a["err"], b["err"]) if a["err"] or b["err"] else math.inf
     if not abs(drift_z) < z_max:
-        reasons.append(f"drift: second-half mean differs by {drift_z:.1f} sigma")
+        short = "" if a["plateau"] and b["plateau"] else (
+            " (blocking errors without a plateau, lower bounds: the window is short for the"
+            " correlation time of T)")
+        reasons.append(f"drift: second-half mean differs by {drift_z:.1f} sigma{short}")
     whole = block_average(window)
     return {
         "steady": not reasons,
