@@ -42,7 +42,7 @@ def test_segmented_run_equals_one_long_run(thermostat, tmp_path):
     # one float sum against a sum of eight partial sums: equal to rounding
     assert s8["segment_boundary_energy_total"].sum() == pytest.approx(
         one["attrs"]["boundary_energy_total"], rel=1e-10, abs=1e-12)
-    assert seg["params"]["n_steps"] == p["n_steps"] and seg["params"]["segments"] == 8
+    assert seg["params"]["n_steps"] == p["n_steps"] and seg["attrs"]["segments"] == 8
     np.testing.assert_allclose(s8["segment_t_end"], np.arange(1, 9) * 5000 * 0.002, rtol=1e-14)
     if thermostat == "wall_particle_nh":
         assert one["counts"]["boundary_contacts"] > 10  # the contact counter was exercised

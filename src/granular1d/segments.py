@@ -17,10 +17,11 @@ Combined result. Time series (`TIME_SERIES`, sampled on one grid across segments
 segment length is a multiple of the sampling interval) are concatenated; every other
 series is kept per segment as "segment_<name>" with shape (n, ...), since averages over a
 chosen part of the run (a steady window) are sums over its segments. Counts are summed
-and also kept per segment as series "segment_count_<name>"; numeric attributes of each
-segment as "segment_<name>" (the last segment's attributes are the run's, wall time
-summed; timings per segment go to the attributes, so the series are the same on every
-rerun); "segment_t_start" and "segment_t_end" hold each segment's time span.
+and also kept per segment as series "segment_count_<name>"; the attributes that change
+from segment to segment (`PER_SEGMENT_ATTRS`) as "segment_<name>" (the last segment's
+attributes are the run's, wall time summed; timings per segment go to the attributes, so
+the series are the same on every rerun); "segment_t_start" and "segment_t_end" hold each
+segment's time span.
 """
 
 import hashlib
@@ -42,6 +43,11 @@ TIME_SERIES = ("t", "h", "T", "com", "kinetic", "potential", "total", "particle_
                "dissipation")
 # Attributes that time the run, not the physics: per segment in attrs, not in the series.
 TIMINGS = ("wall_time_s", "ns_per_particle_step")
+# Attributes that differ from segment to segment: kept per segment as series.
+PER_SEGMENT_ATTRS = ("boundary_energy_total", "boundary_energy_abs_total", "boundary_time",
+                     "boundary_energy_per_step", "boundary_energy_abs_per_step",
+                     "boundary_energy_per_time", "boundary_energy_abs_per_time",
+                     "zeta_final", "h_final")
 FORMAT = 1  # checkpoint layout version, part of the fingerprint
 
 
@@ -206,7 +212,7 @@ def combine(results, params, n):
     for name, value in results[0]["attrs"].items():
         if name in TIMINGS:
             attrs[f"segment_{name}"] = [r["attrs"][name] for r in results]
-        elif isinstance(value, (int, float)) and not isinstance(value, bool):
+        elif name in PER_SEGMENT_ATTRS:
             series[f"segment_{name}"] = np.array([r["attrs"][name] for r in results])
     if "wall_time_s" in attrs:
         attrs["wall_time_s"] = float(sum(r["attrs"]["wall_time_s"] for r in results))
@@ -221,5 +227,4 @@ def combine(results, params, n):
             resolved["n_steps"] = resolved["n_steps"] * n
     elif "n_steps" in params:
         resolved["n_steps"] = params["n_steps"]
-    return {"series": series, "counts": counts, "attrs": attrs,
-            "params": {**resolved, "segments": n}}
+    return {"series": series, "counts": counts, "attrs": attrs, "params": resolved}

@@ -52,6 +52,17 @@ DATASETS = {
     "profile_T": ("temperature", "local temperature: mean m v^2 / kB of the particles in the "
                   "bin (0 where empty)"),
     "profile_counts": ("count", "particle samples per bin after eq_steps"),
+    "particle_energy": ("energy", "kinetic + pair energy of the particles alone (no wall "
+                        "particle): what the boundary input and the dissipation change"),
+    "dissipation": ("power", "power removed by the contact friction, sum gamma D^(1/2) "
+                    "(v_i - v_j)^2 over pairs in contact"),
+    # run attributes kept per segment by granular1d.segments (series segment_<name>)
+    "boundary_energy_total": ("energy", "net energy the boundary handed to the particles"),
+    "boundary_energy_abs_total": ("energy", "sum of abs(energy) the boundary exchanged"),
+    "boundary_time": ("time", "time over which the boundary energy was summed"),
+    "boundary_energy_per_step": ("energy", "net boundary energy per step"),
+    "boundary_energy_abs_per_step": ("energy", "abs(boundary energy) per step"),
+    "zeta_final": ("1 / time", "Nose-Hoover friction of the wall particle at the end"),
 }
 
 # run parameters (params.RIGID / params.SOFT): dimension
@@ -68,8 +79,10 @@ PARAMETERS = {
 
 def unit(engine, dimension):
     """The unit of a dimension ('time', 'velocity', ...) in an engine's unit system."""
-    if dimension == "1 / length":
-        return f"1 / {unit(engine, 'length')}"
+    if dimension in ("1 / length", "1 / time"):
+        return f"1 / {unit(engine, dimension[4:])}"
+    if dimension == "power":
+        return f"{unit(engine, 'energy')} / {unit(engine, 'time')}"
     if dimension == "energy/length^2":
         return f"{unit(engine, 'energy')} / {unit(engine, 'length')}^2"
     if dimension == "gamma":  # F_dis = -gamma D^(1/2) dD/dt is a force (other p: sigma^(1+p))
@@ -105,8 +118,8 @@ OBSERVABLES = {
     "temperature": (("t", "T"), "the kinetic temperature at every sample (soft adaptive: "
                     "and the step h)"),
     "com": (("t", "com"), "the centre of mass at every sample"),
-    "energy": (("t", "kinetic", "potential", "total"), "soft: kinetic, potential and total "
-               "energy at every sample"),
+    "energy": (("t", "kinetic", "potential", "total", "particle_energy"), "soft: kinetic, "
+               "potential and total energy at every sample, and the particles' own"),
     "particle_ke": (("particle_ke",), "each particle's mean kinetic energy after t_eq"),
     "speed_hist": (("speed_hist", "speed_hist_edges"), "velocity histogram after t_eq"),
     "wall_energy": (("t", "wall_energy"), "rigid: energy given by the left wall, cumulative"),
@@ -115,7 +128,10 @@ OBSERVABLES = {
     "wall_v_hist": (("wall_v_hist", "wall_v_hist_edges"), "soft: the wall particle's "
                     "velocity histogram"),
     "boundary_energy": ((), "soft: attributes boundary_energy_per_step (net energy the "
-                        "boundary gives per step) and boundary_energy_abs_per_step"),
+                        "boundary gives per step), boundary_energy_abs_per_step, their totals "
+                        "and counts boundary_* over the same steps"),
+    "dissipation": (("t", "dissipation"), "soft: the power the contact friction removes at "
+                    "every sample"),
     "profiles": (("profile_x", "profile_density", "profile_T", "profile_counts"),
                  "soft: density and temperature profiles across the box"),
 }

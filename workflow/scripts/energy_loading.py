@@ -26,7 +26,7 @@ from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E4
 from granular1d.steady import boundary_rates, energy_balance  # noqa: E402
 
 sm = snakemake  # noqa: F821
-runs = runs_by_case(sm.input.runs)
+runs = runs_by_case(sm.input.runs, sm.config)
 windows = pd.read_csv(sm.input.fig5).set_index("case")
 EVENT = {"stochastic": ("wall hit", "hit"), "wall_particle_nh": ("contact step", "contact_step")}
 

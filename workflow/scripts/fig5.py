@@ -29,7 +29,7 @@ sm = snakemake  # noqa: F821
 PAPER_T = {"b": "nh_gamma_0.01_T", "e": "stochastic_gamma_0.01_T"}
 LABEL = {"wall_particle_nh": "wall particle + NH", "stochastic": "stochastic wall"}
 rule = sm.params.steady
-runs = runs_by_case(sm.input.runs)
+runs = runs_by_case(sm.input.runs, sm.config)
 
 rows, profile_rows, summaries = [], [], []
 fig, axes = plt.subplots(2, 3, figsize=(12, 6.5), constrained_layout=True, sharex=True)

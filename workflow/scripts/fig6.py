@@ -26,7 +26,7 @@ from granular1d.steady import steady_profiles  # noqa: E402
 
 sm = snakemake  # noqa: F821
 LABEL = {"wall_particle_nh": "wall particle + NH", "stochastic": "stochastic wall"}
-runs = runs_by_case(sm.input.runs)
+runs = runs_by_case(sm.input.runs, sm.config)
 windows = pd.read_csv(sm.input.fig5).set_index("case")
 x_range = tuple(sm.params.x_range)
 
