@@ -134,3 +134,58 @@ def test_rigid_cooling_exponent_tends_to_two():
     sem = np.std(alphas, ddof=1) / np.sqrt(len(alphas))
     assert sem < 0.005
     assert abs(np.mean(alphas) - 2.0) < 4 * sem
+
+
+def test_profile_is_normalised_and_uniform_for_an_elastic_gas():
+    """Elastic gas, reflecting walls, uniform random start: the quasi-particles move freely,
+    so the density is uniform at all times. 16 replicas (t_end = 50, 20 bins): every bin of
+    the replica-mean rho(X)/rho within the two-sided t(15) quantile at 1e-3 / 20 (Bonferroni:
+    a false alarm once in 1000 runs) of 1, with a standard error below 0.05 (the test can
+    see a 15 % deviation); the profile sums to N particles per sample exactly."""
+    nb, R = 20, 16
+    prof = []
+    for seed in range(R):
+        r = run(np.random.default_rng(seed), thermostat="reflecting", hist_bins=nb,
+                observables=("profiles",))
+        s = r["series"]
+        assert s["profile_counts"].sum() == 100 * r["counts"]["samples_averaged"]
+        assert r["counts"]["samples_averaged"] == 101  # t = 0, 0.5, ..., 50
+        assert np.isclose(s["profile_density"].mean(), 1.0, rtol=1e-12)
+        prof.append(s["profile_density"])
+    mean = np.mean(prof, axis=0)
+    sem = np.std(prof, axis=0, ddof=1) / np.sqrt(R)
+    assert np.all(sem < 0.05)
+    limit = stats.t.ppf(1 - 1e-3 / (2 * nb), R - 1)
+    assert np.all(np.abs(mean - 1.0) <= limit * sem), (mean, sem)
+    np.testing.assert_allclose(s["profile_x"], np.linspace(-0.475, 0.475, nb))
+
+
+def test_profile_first_moment_is_the_time_averaged_centre_of_mass(rng):
+    """An exact law of the binning: each particle sits within half a bin of its bin centre,
+    so the profile's mean X/L and the time average of <x> over the same samples (t >= t_eq)
+    differ by at most half a bin width. Checked in the clumped state of Fig. 4(b)
+    (e = 0.005, stochastic wall) where <x> is far from 0, with 100 bins."""
+    r = run(rng, e=0.005, thermostat="stochastic", t_end=300.0, t_eq=150.0, hist_bins=100,
+            observables=("com", "profiles"))
+    s = r["series"]
+    com = s["com"][s["t"] >= 150.0].mean()
+    first_moment = np.sum(s["profile_x"] * s["profile_counts"]) / s["profile_counts"].sum()
+    assert abs(first_moment - com) <= 0.5 / 100
+    assert com > 0.3
+
+
+def test_stochastic_wall_e_0005_clumps_at_the_right_wall(rng):
+    """Fig. 4(b): N = 100, e = 0.005, stochastic wall at T_wall = 1. After t = 200 the
+    majority of the particles sits in the right-most tenth of the box (measured: 99 of
+    100 from t ~ 100 on) and the gas is cold (T well below T_wall), while at e = 1e-7 (Fig.
+    4(c)) the right-most tenth holds its uniform share 0.1 and T stays near T_wall."""
+    fractions, temps = {}, {}
+    for e in (0.005, 1e-7):
+        r = run(rng, e=e, thermostat="stochastic", t_end=400.0, t_eq=200.0, hist_bins=10,
+                observables=("temperature", "profiles"))
+        s = r["series"]
+        fractions[e] = s["profile_counts"][-1] / s["profile_counts"].sum()
+        temps[e] = s["T"][s["t"] >= 200.0].mean()
+    assert fractions[0.005] > 0.5 and temps[0.005] < 0.1
+    # uniform share: a snapshot's fraction has sd sqrt(0.09 / 100) = 0.03, time averages less
+    assert abs(fractions[1e-7] - 0.1) < 0.09 and abs(temps[1e-7] - 1.0) < 0.3

@@ -24,7 +24,7 @@ RIGID = {
     "t_eq": (0.0, 0.0, INF, False, "start of the time averages"),
     "sample_dt": (None, 0.0, INF, True, "time between samples"),
     "tc": (0.0, 0.0, INF, False, "TC model: collisions within tc of a previous one are elastic"),
-    "hist_bins": (100, 1, INF, False, "bins of the velocity histogram"),
+    "hist_bins": (100, 1, INF, False, "bins of the velocity histogram and the profiles"),
     "hist_vmax": (4.0, 0.0, INF, True, "histogram range [-vmax, vmax] (units of sqrt(T_wall))"),
     "wall_record_max": (100000, 0, INF, False, "most wall-emitted speeds recorded"),
     "samples_per_decade": (100, 1, INF, False, "sample_grid log: samples per decade of t"),
@@ -37,7 +37,7 @@ RIGID_CHOICES = {
 }
 RIGID_OBSERVABLES = (
     "temperature", "com", "particle_ke", "speed_hist", "wall_energy", "final_state",
-    "wall_speeds",
+    "wall_speeds", "profiles",
 )
 SOFT = {
     "N": (None, 2, 10_000_000, False, "number of particles"),

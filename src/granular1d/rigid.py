@@ -23,6 +23,11 @@ relative speeds are then legitimate).
 
 Timed events (samples on a fixed grid, frequency-thermostat draws) are kept outside
 the tree; the loop compares the tree's minimum with the next timed event.
+
+Profiles (observable `profiles`): at every sample time from t_eq on, each particle's
+position is binned in `hist_bins` bins of X/L over [-1/2, 1/2] with its v^2; the run
+returns rho(X)/rho (bin mean 1: counts x bins / (N x samples)) and the local T (mean
+v^2 of the particles found in a bin).
 """
 
 import math
@@ -40,7 +45,7 @@ OK = 0
 COLLAPSE_SLOW_APPROACH = 1
 COLLAPSE_RATE = 2
 
-SAMPLED = ("temperature", "com", "particle_ke", "speed_hist", "wall_energy")
+SAMPLED = ("temperature", "com", "particle_ke", "speed_hist", "wall_energy", "profiles")
 
 
 @numba.njit(cache=True, inline="always")
@@ -117,7 +122,7 @@ def _tree_build(tt, ti, P, x, v, tl, N, xl, xr):
 @numba.njit(cache=True)
 def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times,
           t_eq, rng, rec_T, rec_com, rec_ke, rec_hist, rec_wall, T_out, com_out, ke_sum, hist,
-          hist_vmax, wall_out, wall_speeds, counts, sums):
+          hist_vmax, wall_out, wall_speeds, counts, sums, rec_prof, prof_n, prof_v2):
     """The compiled event loop. Returns (status, time reached).
 
     counts: [pair collisions, left-wall hits, right-wall hits, thermostat draws,
@@ -142,6 +147,7 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times
     freq = wall_kind == walls.FREQUENCY
     t_freq = period if freq else np.inf
     nbins = hist.shape[0]
+    nprof = prof_n.shape[0]
     sqrtT = math.sqrt(T_wall)
 
     window = 1000 * N
@@ -234,7 +240,7 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times
                         com_out[k_sample] = sx / N
                 if rec_wall:
                     wall_out[k_sample] = sums[1]
-                if ts >= t_eq and (rec_ke or rec_hist):
+                if ts >= t_eq and (rec_ke or rec_hist or rec_prof):
                     counts[4] += 1
                     for m in range(N):
                         if rec_ke:
@@ -243,6 +249,11 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times
                             b = int((v[m] + hist_vmax) / (2.0 * hist_vmax) * nbins)
                             if 0 <= b < nbins:
                                 hist[b] += 1
+                        if rec_prof:
+                            # a particle at the right wall (x = L/2) counts in the last bin
+                            b = min(int((x[m] + v[m] * (ts - tl[m]) - xl) / L * nprof), nprof - 1)
+                            prof_n[b] += 1
+                            prof_v2[b] += v[m] * v[m]
                 k_sample += 1
                 t_sample = sample_times[k_sample] if k_sample < n_samples else np.inf
         else:
@@ -309,6 +320,9 @@ def simulate(params, observables, rng):
     wall_speeds = np.zeros(p["wall_record_max"] if "wall_speeds" in obs else 0)
     counts = np.zeros(6, dtype=np.int64)
     sums = np.zeros(2)
+    n_prof = p["hist_bins"] if "profiles" in obs else 1
+    prof_n = np.zeros(n_prof, dtype=np.int64)
+    prof_v2 = np.zeros(n_prof)
     wall_kind = walls.code(p["thermostat"], walls.RIGID_THERMOSTATS)
 
     start = time.perf_counter()
@@ -318,6 +332,7 @@ def simulate(params, observables, rng):
         "temperature" in obs, "com" in obs, "particle_ke" in obs, "speed_hist" in obs,
         "wall_energy" in obs, T_out, com_out, ke_sum,
         hist, p["hist_vmax"], wall_out, wall_speeds, counts, sums,
+        "profiles" in obs, prof_n, prof_v2,
     )
     wall_s = time.perf_counter() - start
     if status != OK:
@@ -344,6 +359,12 @@ def simulate(params, observables, rng):
         series["speed_hist"] = hist
         series["speed_hist_edges"] = np.linspace(-p["hist_vmax"], p["hist_vmax"],
                                                  p["hist_bins"] + 1)
+    if "profiles" in obs:
+        nb = p["hist_bins"]
+        series["profile_x"] = (np.arange(nb) + 0.5) / nb - 0.5  # bin centres of X/L
+        series["profile_counts"] = prof_n
+        series["profile_density"] = prof_n * nb / (p["N"] * max(n_avg, 1))  # rho(X)/rho
+        series["profile_T"] = np.divide(prof_v2, prof_n, out=np.zeros(nb), where=prof_n > 0)
     if "final_state" in obs:
         series["x_final"] = x
         series["v_final"] = v
