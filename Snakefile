@@ -17,6 +17,7 @@ include: "workflow/rules/fig2.smk"
 include: "workflow/rules/table1.smk"
 include: "workflow/rules/cooling.smk"
 include: "workflow/rules/wall_particle.smk"
+include: "workflow/rules/fig4.smk"
 
 
 rule all:
@@ -31,3 +32,4 @@ rule all:
         rules.eq17.output,
         rules.velocity_dist.output,
         rules.wall_particle.output,
+        rules.fig4.output,

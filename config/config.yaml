@@ -132,3 +132,30 @@ scenes:
       quick:
         N100: {alpha: 2.0, err: 0.0}
         N200: {alpha: 2.0, err: 0.0}
+
+  # Fig. 4: rigid, inelastic, N = 100, box [-0.5, 0.5], t up to 5x10^4: <x>(t), the
+  # density profile and T, averaged over t >= t_eq = t_end / 2 (MSER on <x>(t) checks that
+  # the transient ended before t_eq). Collapse detector on (collapse: error): N = 100 is
+  # below the clustering threshold N_min = 599 of e = 0.005, and no replica collapses
+  # (a collapse would fail its job). The variant (text): as (c), evenly spaced start with
+  # only the left-most particle moving. c and the variant are sampled finely (the <x>
+  # oscillation has a period ~ 2 time units), a and b coarsely (smaller files).
+  fig4:
+    engine: rigid
+    observables: [temperature, com, profiles]
+    params: {N: 100, L: 1.0, T0: 1.0, T_wall: 1.0, init: random, hist_bins: 100}
+    cases:
+      a_reflecting: {e: 0.005, thermostat: reflecting}
+      b_stochastic: {e: 0.005, thermostat: stochastic}
+      c_stochastic: {e: 1.0e-7, thermostat: stochastic}
+      variant: {e: 1.0e-7, thermostat: stochastic, init: lattice_one_moving}
+    lengths:
+      paper:
+        t_end: 50000.0
+        t_eq: 25000.0
+        sample_dt: 0.1
+        replicas: 4
+        per_case:
+          a_reflecting: {sample_dt: 1.0}
+          b_stochastic: {sample_dt: 1.0}
+      quick: {t_end: 1000.0, t_eq: 500.0, sample_dt: 0.1, replicas: 2}

@@ -26,3 +26,12 @@ fig2:
 fig5:
   stochastic_gamma_0.01_T: {value: 0.427, err: 0.006}
   nh_gamma_0.01_T: {value: 0.28, err: 0.01}
+fig4:
+  # Fig. 4 and its text print no numbers but the variant's period; `clump` is the paper's
+  # reading of each panel, compared with the table's verdict.
+  a_reflecting: {clump: false, reads: "stays near 0 (particles uniformly distributed)"}
+  b_stochastic: {clump: true, reads: "moves to the right and stays: the extraordinary state"}
+  c_stochastic: {clump: false, reads: "fluctuates about the centre, homogeneous density"}
+  variant: {clump: false, reads: "oscillates with a greater amplitude and a long period (about 16 collision times), denser on the right, no clear clump; smaller velocities"}
+  variant_period_collision_times: 16
+  clustering_N_min_e0.005: 599  # McNamara & Young, quoted in the text

@@ -22,7 +22,9 @@ ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figure
              "figures/fig3.png", "figures/fig3.pdf", "figures/local_slope.png",
              "figures/eq17.png", "figures/velocity_dist.png", "figures/wall_particle.png",
              "tables/wall_particle.csv", "tables/table1.csv",
-             "tables/table2.csv", "tables/eq17.csv", "tables/velocity_dist.csv"]
+             "tables/table2.csv", "tables/eq17.csv", "tables/velocity_dist.csv",
+             "figures/fig4.png", "figures/fig4.pdf", "tables/fig4.csv",
+             "tables/fig4.provenance.json"]
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
 N_SIGMA = 4.0
@@ -63,7 +65,7 @@ def test_quick_profile_builds_every_artifact(results):
     for name in ARTIFACTS:
         assert (results / name).stat().st_size > 0, name
     assert not list(results.rglob("*.part*"))
-    for rule in ("fig1", "fig2", "fig3", "table1", "table2", "eq17", "local_slope"):
+    for rule in ("fig1", "fig2", "fig3", "table1", "table2", "eq17", "local_slope", "fig4"):
         assert (results / "benchmarks" / f"{rule}.tsv").exists()
         assert (results / "logs" / f"{rule}.log").exists()
 
@@ -139,3 +141,24 @@ def test_simulate_logs_parameters_start_and_summary(results):
                     r"case=gaussian replica=0 fidelity=quick", log)
     assert '"n_steps": 100000' in log and "work: 1e+05 steps" in log
     assert re.search(r"done in [0-9.e+-]+ s, [0-9.e+-]+ steps/s in the engine loop", log)
+
+
+@pytest.mark.pipeline
+def test_fig4_clump_only_with_the_stochastic_wall_at_e_0005(results):
+    """Fig. 4 (quick: t = 1000, 2 replicas, fixed seeds): the clump verdict (majority in
+    the right-most tenth) in panel (b) only, as the paper reads its panels; (c) keeps the
+    density uniform at T near T_wall (4 standard errors); the variant row says whether its
+    <x> oscillates more than (c)'s, and the table carries its rules and runs."""
+    table = pd.read_csv(results / "tables/fig4.csv").set_index("panel")
+    assert list(table.index) == ["a", "b", "c", "variant"]
+    assert list(table.verdict) == ["no clump", "clump", "no clump", "no clump"]
+    assert table.agrees.all()
+    assert table.loc["b", "frac_right"] > 0.5 and table.loc["b", "com_mean"] > 0.3
+    c = table.loc["c"]
+    assert c.uniform and abs(c["T"] - 1.0) < 4 * c.T_err + 0.05
+    assert table.loc["variant", "larger_oscillation"] in ("yes", "no")
+    assert np.isfinite(table.loc["variant", ["osc_ratio_to_c", "period", "collision_time"]]
+                       .astype(float)).all()
+    meta = json.loads((results / "tables/fig4.provenance.json").read_text())
+    assert {"clump", "uniform", "larger_oscillation"} <= set(meta["rules"])
+    assert len(meta["runs"]) == 4 * CONFIG["scenes"]["fig4"]["lengths"]["quick"]["replicas"]
