@@ -18,6 +18,8 @@ include: "workflow/rules/table1.smk"
 include: "workflow/rules/cooling.smk"
 include: "workflow/rules/wall_particle.smk"
 include: "workflow/rules/fig4.smk"
+include: "workflow/rules/onset_space.smk"
+include: "workflow/rules/onset.smk"
 
 
 rule all:

@@ -159,3 +159,21 @@ scenes:
           a_reflecting: {sample_dt: 1.0}
           b_stochastic: {sample_dt: 1.0}
       quick: {t_end: 1000.0, t_eq: 500.0, sample_dt: 0.1, replicas: 2}
+
+# Beyond the paper: onset of inelastic collapse of the freely cooling rigid gas at
+# e = 0.005 as N grows (the paper quotes N_min = 599 below which e = 0.005 does not
+# cluster), swept with snakemake.utils.Paramspace over the cartesian product of `space`
+# (rule onset, not in `all`: `snakemake --cores 2 onset`). collapse_tol is the detector's
+# tolerance; the second value checks that a detected collapse is not its artefact.
+onset:
+  params: {e: 0.005, L: 1.0, T0: 1.0, thermostat: reflecting, init: random}
+  space:
+    paper:
+      N: [100, 200, 300, 350, 400, 450, 500, 600, 800, 1000, 1500, 2000]
+      collapse_tol: [1.0e-9, 1.0e-13]
+    quick:
+      N: [100, 1000]
+      collapse_tol: [1.0e-9]
+  lengths:
+    paper: {t_end: 1000000.0, replicas: 16}
+    quick: {t_end: 10000.0, replicas: 3}

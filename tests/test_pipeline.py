@@ -162,3 +162,19 @@ def test_fig4_clump_only_with_the_stochastic_wall_at_e_0005(results):
     meta = json.loads((results / "tables/fig4.provenance.json").read_text())
     assert {"clump", "uniform", "larger_oscillation"} <= set(meta["rules"])
     assert len(meta["runs"]) == 4 * CONFIG["scenes"]["fig4"]["lengths"]["quick"]["replicas"]
+
+
+@pytest.mark.pipeline
+def test_onset_sweep_collapses_above_and_not_below(workdir, results):
+    """The Paramspace sweep beyond the paper (target onset, not in `all`; quick: N = 100
+    and 1000, 3 replicas, t_end = 1e4, e = 0.005): at N = 100 no replica collapses, at
+    N = 1000 every one does (measured with other seeds: 0 of 8 at N = 100 to t = 1e5,
+    8 of 8 at N = 1000 before t = 210)."""
+    out = snakemake(workdir, "--profile", "profiles/quick", "onset")
+    assert out.returncode == 0, out.stdout[-4000:]
+    table = pd.read_csv(results / "tables/onset.csv").set_index("N")
+    assert table.loc[100, "n_collapsed"] == 0 and table.loc[1000, "fraction"] == 1.0
+    assert table.loc[1000, "t_collapse_max"] < table.loc[1000, "t_end"]
+    assert (results / "figures/onset.png").stat().st_size > 0
+    meta = json.loads((results / "tables/onset.provenance.json").read_text())
+    assert meta["onset"]["paper_N_min"] == 599 and len(meta["points"]) == 2

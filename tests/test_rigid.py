@@ -189,3 +189,19 @@ def test_stochastic_wall_e_0005_clumps_at_the_right_wall(rng):
     assert fractions[0.005] > 0.5 and temps[0.005] < 0.1
     # uniform share: a snapshot's fraction has sd sqrt(0.09 / 100) = 0.03, time averages less
     assert abs(fractions[1e-7] - 0.1) < 0.09 and abs(temps[1e-7] - 1.0) < 0.3
+
+
+def test_collapse_time_does_not_depend_on_the_detector_tolerance():
+    """A true inelastic collapse piles up infinitely many collisions before a finite time,
+    so lowering the detector's tolerance 1e4-fold (there the collision-rate backstop fires
+    instead) finds it at the same time: N = 600, e = 0.005, cooling, 3 seeds, to 1e-3."""
+    for seed in range(3):
+        found = []
+        for tol in (1e-9, 1e-13):
+            with pytest.raises(CollapseError) as info:
+                run(np.random.default_rng(seed), N=600, e=0.005, thermostat="reflecting",
+                    t_end=1e4, sample_dt=1e4, collapse_tol=tol, observables=())
+            found.append(info.value)
+        assert found[0].cause == "slow_approach" and found[1].cause == "collision_rate"
+        assert abs(found[1].time - found[0].time) < 1e-3 * found[0].time
+        assert found[1].counts["collisions"] > found[0].counts["collisions"]

@@ -24,6 +24,8 @@ RIGID = {
     "t_eq": (0.0, 0.0, INF, False, "start of the time averages"),
     "sample_dt": (None, 0.0, INF, True, "time between samples"),
     "tc": (0.0, 0.0, INF, False, "TC model: collisions within tc of a previous one are elastic"),
+    "collapse_tol": (1e-9, 0.0, 1e-3, True, "collapse detector: approach speed below this "
+                     "fraction of the pair's speeds"),
     "hist_bins": (100, 1, INF, False, "bins of the velocity histogram and the profiles"),
     "hist_vmax": (4.0, 0.0, INF, True, "histogram range [-vmax, vmax] (units of sqrt(T_wall))"),
     "wall_record_max": (100000, 0, INF, False, "most wall-emitted speeds recorded"),

@@ -12,14 +12,15 @@ Collision of neighbours with friction parameter e (SPEC):
 which conserves momentum and dissipates e (1 - e) (v_i - v_j)^2 of kinetic energy.
 
 Inelastic collapse (infinitely many collisions in finite time) is detected two ways:
-an inelastic collision whose approach speed is below 1e-9 of the pair's speeds (the
-pair moves as one: the geometric rattling of collapse; in a gas the chance of this is
-~1e-18 per collision), or a collision rate, checked every 1000 N events, above 1e6
-times the gas estimate N^2 sqrt(T) / L. Either stops the run with CollapseError naming
-e, N and the time. With `collapse: tc` the TC model is applied instead: a collision
-within `tc` of either particle's previous collision is elastic; that bounds the
-sequences of inelastic collisions, so neither check applies (dense clusters with tiny
-relative speeds are then legitimate).
+an inelastic collision whose approach speed is below `collapse_tol` (default 1e-9) of
+the pair's speeds (the pair moves as one: the geometric rattling of collapse; in a gas
+the chance of this is ~1e-18 per collision), or a collision rate, checked every 1000 N
+events, above 1e6 times the gas estimate N^2 sqrt(T) / L. Either stops the run with
+CollapseError naming e, N and the time (also its attributes time, cause and counts).
+With `collapse: tc` the TC model is applied instead: a collision within `tc` of either
+particle's previous collision is elastic; that bounds the sequences of inelastic
+collisions, so neither check applies (dense clusters with tiny relative speeds are then
+legitimate).
 
 Timed events (samples on a fixed grid, frequency-thermostat draws) are kept outside
 the tree; the loop compares the tree's minimum with the next timed event.
@@ -120,7 +121,7 @@ def _tree_build(tt, ti, P, x, v, tl, N, xl, xr):
 
 
 @numba.njit(cache=True)
-def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times,
+def _loop(x, v, L, e, tc, use_tc, collapse_tol, wall_kind, T_wall, period, t_end, sample_times,
           t_eq, rng, rec_T, rec_com, rec_ke, rec_hist, rec_wall, T_out, com_out, ke_sum, hist,
           hist_vmax, wall_out, wall_speeds, counts, sums, rec_prof, prof_n, prof_v2):
     """The compiled event loop. Returns (status, time reached).
@@ -198,7 +199,7 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times
                     tlast[j] = t
                 if ee > 0.0:
                     du = ui - uj
-                    if not use_tc and du < 1e-9 * (abs(ui) + abs(uj)):
+                    if not use_tc and du < collapse_tol * (abs(ui) + abs(uj)):
                         return COLLAPSE_SLOW_APPROACH, t
                     sums[0] += ee * (1.0 - ee) * du * du
                 v[i], v[j] = collide(ui, uj, ee)
@@ -327,8 +328,8 @@ def simulate(params, observables, rng):
 
     start = time.perf_counter()
     status, t_reached = _loop(
-        x, v, p["L"], p["e"], p["tc"], p["collapse"] == "tc", wall_kind, p["T_wall"],
-        p["period"], p["t_end"], t_grid if sampled else t_grid[:0], p["t_eq"], rng,
+        x, v, p["L"], p["e"], p["tc"], p["collapse"] == "tc", p["collapse_tol"], wall_kind,
+        p["T_wall"], p["period"], p["t_end"], t_grid if sampled else t_grid[:0], p["t_eq"], rng,
         "temperature" in obs, "com" in obs, "particle_ke" in obs, "speed_hist" in obs,
         "wall_energy" in obs, T_out, com_out, ke_sum,
         hist, p["hist_vmax"], wall_out, wall_speeds, counts, sums,
@@ -336,12 +337,16 @@ def simulate(params, observables, rng):
     )
     wall_s = time.perf_counter() - start
     if status != OK:
-        why = ("approach speed below 1e-9 of the pair's speeds" if status == COLLAPSE_SLOW_APPROACH
+        slow = status == COLLAPSE_SLOW_APPROACH
+        why = (f"approach speed below {p['collapse_tol']:g} of the pair's speeds" if slow
                else "collision rate above 1e6 x the gas estimate")
-        raise CollapseError(
+        err = CollapseError(
             f"inelastic collapse at t = {t_reached:.6g} (e = {p['e']}, N = {p['N']}): {why}. "
             "Use a smaller e or N, or set collapse: tc with a tc > 0 (TC model)."
         )
+        err.time, err.cause = t_reached, ("slow_approach" if slow else "collision_rate")
+        err.counts = dict(zip(("collisions", "wall_left", "wall_right"), map(int, counts[:3])))
+        raise err
 
     series = {}
     if obs & {"temperature", "com", "wall_energy"}:

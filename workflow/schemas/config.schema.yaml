@@ -21,8 +21,44 @@ properties:
     type: object
     minProperties: 1
     additionalProperties: {$ref: "#/$defs/scene"}
+  onset:
+    type: object
+    description: >
+      Beyond the paper: collapse onset of the cooling rigid gas, a Paramspace sweep
+      (rule onset, not in `all`); `space` lists values per parameter and fidelity, the
+      sweep is their cartesian product
+    additionalProperties: false
+    required: [params, space, lengths]
+    properties:
+      params: {$ref: "#/$defs/run_params"}
+      space:
+        type: object
+        additionalProperties: false
+        required: [paper, quick]
+        properties:
+          paper: {$ref: "#/$defs/space"}
+          quick: {$ref: "#/$defs/space"}
+      lengths:
+        type: object
+        additionalProperties: false
+        required: [paper, quick]
+        properties:
+          paper: {$ref: "#/$defs/sweep_lengths"}
+          quick: {$ref: "#/$defs/sweep_lengths"}
 
 $defs:
+  space:
+    type: object
+    description: parameter name -> list of values (run parameters of the rigid engine)
+    minProperties: 1
+    additionalProperties: {type: array, minItems: 1, items: {type: number}}
+  sweep_lengths:
+    type: object
+    additionalProperties: false
+    required: [t_end, replicas]
+    properties:
+      t_end: {type: number, exclusiveMinimum: 0, description: simulated time per replica}
+      replicas: {type: integer, minimum: 1, description: independent replicas per point}
   scene:
     type: object
     additionalProperties: false
@@ -103,6 +139,7 @@ $defs:
       nh_tau: {type: number, exclusiveMinimum: 0, description: Nose-Hoover time constant}
       tether_k: {type: number, exclusiveMinimum: 0, description: wall-particle tether spring}
       tc: {type: number, minimum: 0, description: TC-model time (rigid)}
+      collapse_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "collapse detector: relative approach speed (rigid)"}
       collapse: {type: string, enum: [error, tc], description: on inelastic collapse}
       init: {type: string, enum: [random, lattice, lattice_one_moving], description: initial positions}
       hist_bins: {type: integer, minimum: 1, description: histogram bins}

@@ -1,0 +1,85 @@
+"""Collapse onset of the freely cooling rigid gas against N (beyond the paper): onset.csv
+and the figure, with the paper's quoted clustering threshold N_min = 599 for e = 0.005.
+
+Per point of the space (N, collapse_tol): the fraction of replicas in which the engine
+detects inelastic collapse before t_end, with its Clopper-Pearson 68 % interval (scipy),
+and the collapse times of those that did (median, range; also in units of the Haff time
+1 / C, C = 4 rho e (1 - e) sqrt(T0 / pi), rho = N / L). The detector's tolerance is a
+column of the space: a collapse found at the same time with a tolerance 1e4 times
+smaller (where the collision-rate backstop fires instead) is not an artefact of it.
+Measured onset: the largest N with no collapse and the smallest N where at least half of
+the replicas collapse (at the engine's default tolerance).
+"""
+import json
+import sys
+
+sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from scipy import stats  # noqa: E402
+
+from granular1d.outputs import save_figure, write_table  # noqa: E402
+
+sm = snakemake  # noqa: F821
+docs = [json.loads(open(path).read()) for path in sm.input.runs]
+rows, times = [], []
+for doc in docs:
+    p, reps = doc["params"], doc["replicas"]
+    n = len(reps)
+    k = sum(r["collapsed"] for r in reps)
+    ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.6827, method="exact")
+    t = np.array([r["t"] for r in reps if r["collapsed"]])
+    C = 4 * p["N"] / p["L"] * p["e"] * (1 - p["e"]) * np.sqrt(p["T0"] / np.pi)
+    rows.append({
+        "N": p["N"], "e": p["e"], "collapse_tol": p["collapse_tol"], "n_replicas": n,
+        "n_collapsed": k, "fraction": k / n, "fraction_lo": ci.low, "fraction_hi": ci.high,
+        "t_collapse_median": np.median(t) if k else np.nan,
+        "t_collapse_min": t.min() if k else np.nan, "t_collapse_max": t.max() if k else np.nan,
+        "Ct_collapse_median": C * np.median(t) if k else np.nan, "t_end": p["t_end"],
+        "above_paper_N_min": p["N"] > sm.params.N_min,
+        "wall_s": sum(r["wall_s"] for r in reps),
+    })
+    times += [(p["N"], p["collapse_tol"], r["t"]) for r in reps if r["collapsed"]]
+table = pd.DataFrame(rows).sort_values(["collapse_tol", "N"], ascending=[False, True])
+default = table[table.collapse_tol == table.collapse_tol.max()]
+never = default.N[default.n_collapsed == 0]
+half = default.N[default.fraction >= 0.5]
+onset = {"largest_N_without_collapse": int(never.max()) if len(never) else None,
+         "smallest_N_half_collapsed": int(half.min()) if len(half) else None,
+         "paper_N_min": sm.params.N_min, "t_end": float(table.t_end.iloc[0])}
+prov = {"artifact": "onset", "fidelity": sm.params.fidelity, "onset": onset,
+        "points": [{"point": d["point"], "base_seed": d["base_seed"],
+                    "git_commit": d["git_commit"], "package_version": d["package_version"]}
+                   for d in docs]}
+write_table(table, sm.output.csv, sm.output.meta, **prov)
+print(table.to_string())
+print(onset)
+
+fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
+for (tol, group), marker in zip(table.groupby("collapse_tol", sort=False), "os^"):
+    ax0.errorbar(group.N, group.fraction, marker=marker, capsize=2, lw=0.8,
+                 yerr=[group.fraction - group.fraction_lo, group.fraction_hi - group.fraction],
+                 label=f"detector tolerance {tol:g}")
+    pts = [(N, t) for N, tl, t in times if tl == tol]
+    if pts:
+        ax1.plot(*zip(*pts), marker, ms=3, alpha=0.6, label=f"tolerance {tol:g}")
+for ax in (ax0, ax1):
+    ax.axvline(sm.params.N_min, color="k", ls="--", lw=0.8,
+               label=f"paper: N_min = {sm.params.N_min}")
+    ax.set_xscale("log")
+    ax.set_xlabel("N")
+ax0.set_ylabel(f"fraction collapsed before t = {onset['t_end']:g}")
+ax0.legend(fontsize=7)
+ax1.axhline(onset["t_end"], color="0.5", lw=0.8, label="t_end (no collapse above)")
+ax1.set_yscale("log")
+ax1.set_ylabel("time of collapse")
+ax1.legend(fontsize=7)
+fig.suptitle(f"Collapse onset of the cooling rigid gas, e = {table.e.iloc[0]} "
+             f"({sm.params.fidelity} fidelity, {int(table.n_replicas.iloc[0])} replicas "
+             "per point)", fontsize=10)
+save_figure(fig, sm.output.png, sm.output.pdf, **prov)
