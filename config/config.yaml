@@ -134,12 +134,13 @@ scenes:
         N200: {alpha: 2.0, err: 0.0}
 
   # Fig. 4: rigid, inelastic, N = 100, box [-0.5, 0.5], t up to 5x10^4: <x>(t), the
-  # density profile and T, averaged over t >= t_eq = t_end / 2 (MSER on <x>(t) checks that
-  # the transient ended before t_eq). Collapse detector on (collapse: error): N = 100 is
+  # density profile and T, averaged over t >= t_eq = t_end / 2 (a drift test on the
+  # window's two halves checks it is stationary; workflow/scripts/fig4.py). Collapse detector on (collapse: error): N = 100 is
   # below the clustering threshold N_min = 599 of e = 0.005, and no replica collapses
   # (a collapse would fail its job). The variant (text): as (c), evenly spaced start with
   # only the left-most particle moving. c and the variant are sampled finely (the <x>
-  # oscillation has a period ~ 2 time units), a and b coarsely (smaller files).
+  # oscillation has a period ~ 2 time units), a and b coarsely (smaller files). 8 paper
+  # replicas: the slowly frozen <x> of (a) differs by ~0.045 (rms) between replicas.
   fig4:
     engine: rigid
     observables: [temperature, com, profiles]
@@ -154,7 +155,7 @@ scenes:
         t_end: 50000.0
         t_eq: 25000.0
         sample_dt: 0.1
-        replicas: 4
+        replicas: 8
         per_case:
           a_reflecting: {sample_dt: 1.0}
           b_stochastic: {sample_dt: 1.0}

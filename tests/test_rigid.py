@@ -205,3 +205,18 @@ def test_collapse_time_does_not_depend_on_the_detector_tolerance():
         assert found[0].cause == "slow_approach" and found[1].cause == "collision_rate"
         assert abs(found[1].time - found[0].time) < 1e-3 * found[0].time
         assert found[1].counts["collisions"] > found[0].counts["collisions"]
+
+
+def test_reflecting_walls_mirror_symmetry_is_exact(rng, monkeypatch):
+    """Reflecting walls treat both sides alike: the mirrored start (x -> -x, v -> -v, order
+    reversed) gives <x>(t) -> -<x>(t) to round-off, here for a cooling gas (e = 0.005,
+    t = 1000, ~1e5 collisions), so a mean <x> away from 0 in Fig. 4(a) is a fluctuation."""
+    x, v = rigid.initial_state({"N": 100, "L": 1.0, "T0": 1.0, "init": "random"}, rng)
+    coms = []
+    for start in ((x, v), (-x[::-1], -v[::-1])):
+        monkeypatch.setattr(rigid, "initial_state", lambda p, r, s=start: (s[0].copy(),
+                                                                           s[1].copy()))
+        r = run(rng, e=0.005, thermostat="reflecting", t_end=1000.0, observables=("com",))
+        coms.append(r["series"]["com"])
+    assert np.abs(coms[0]).max() > 0.01
+    np.testing.assert_allclose(coms[1], -coms[0], rtol=0, atol=1e-12)

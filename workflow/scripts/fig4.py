@@ -12,9 +12,13 @@ Per replica, over the averaging window t >= t_eq (the scene sets t_eq = t_end / 
   period     mean-crossing period of <x>(t): 2 x window / number of crossings of its mean
              (given for (c) and the variant, whose oscillations the text compares);
   t_coll     mean time between two collisions of one particle, N t_end / (2 collisions).
+  drift      com_mean over the first half of the window minus that over the second half.
 Every value is the mean over independent replicas with the replica standard error
-(ddof = 1). t_transient: where MSER-5 puts the end of the transient of <x>(t) (largest
-over the replicas); steady = t_transient <= t_eq.
+(ddof = 1); steady = |drift| <= 3 standard errors (a drift test on the two half-window
+means). MSER is not used here: the clump of (b) breaks up now and then (<x> dips to
+~0.3 for a few time units, ~1/40 of the time) and MSER then puts the end of the
+"transient" after the last dip, beyond half of the run, although <x> reached its level by
+t ~ 300.
 
 Rules of the verdicts (stated in the provenance as well):
   clump:   frac_right >= 0.5 (the majority of the particles in the right-most tenth,
@@ -39,7 +43,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from scipy import signal  # noqa: E402
 
-from granular1d.analysis import NotEquilibratedError, equilibration_index, replica_mean  # noqa: E402
+from granular1d.analysis import replica_mean  # noqa: E402
 from granular1d.collect import runs_by_case, wall_seconds  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 
@@ -52,7 +56,7 @@ RULES = {
     "clump": f"frac_right >= {CLUMP_FRACTION} (majority in the right-most tenth)",
     "uniform": f"every tenth's fraction within {N_SIGMA} x max(err, sqrt(0.09 / (N R))) of 0.1",
     "larger_oscillation": f"com_rms(variant) / com_rms(c) - 1 > {N_SIGMA} err of the ratio",
-    "steady": "MSER-5 end of the <x>(t) transient (max over replicas) <= t_eq",
+    "steady": f"|drift| <= {N_SIGMA} err: replica-mean <x> over the two halves of the window",
     "errors": "replica standard error (ddof = 1) of per-replica time averages over t >= t_eq",
 }
 runs = runs_by_case(sm.input.runs)
@@ -65,16 +69,10 @@ def crossing_period(t, x):
     return 2.0 * (t[-1] - t[0]) / n if n else np.nan
 
 
-def transient_end(t, com):
-    try:
-        return float(t[equilibration_index(com)])
-    except NotEquilibratedError:
-        return np.inf  # MSER: the transient has not clearly ended
-
-
 def replica_values(series, attrs, params):
     t, com = series["t"], series["com"]
     keep = t >= params["t_eq"]
+    mid = 0.5 * (params["t_eq"] + params["t_end"])
     right = series["profile_x"] > 0.4
     counts = series["profile_counts"]
     tenths = counts.reshape(10, -1).sum(axis=1) / counts.sum()
@@ -85,7 +83,7 @@ def replica_values(series, attrs, params):
         "T_mean": series["T"][keep].mean(),
         "period": crossing_period(t[keep], com[keep]),
         "t_coll": params["N"] * params["t_end"] / (2.0 * attrs["count_collisions"]),
-        "t_transient": transient_end(t, com),
+        "drift": com[keep & (t < mid)].mean() - com[t >= mid].mean(),
         **{f"tenth{k}": tenths[k] for k in range(10)},
     }
 
@@ -94,10 +92,9 @@ def summary(case):
     reps = runs[case]
     values = pd.DataFrame([replica_values(*rep) for rep in reps])
     out = {}
-    for name in ("com_mean", "com_rms", "frac_right", "T_mean", "period", "t_coll",
+    for name in ("com_mean", "com_rms", "frac_right", "T_mean", "period", "t_coll", "drift",
                  *(f"tenth{k}" for k in range(10))):
         out[name], out[f"{name}_err"], _ = replica_mean(values[name])
-    out["t_transient"] = float(values["t_transient"].max())
     return out
 
 
@@ -128,7 +125,8 @@ for panel, case in PANELS.items():
         "osc_ratio_to_c": np.nan, "osc_ratio_err": np.nan, "larger_oscillation": "",
         "paper_period_in_collision_times": np.nan,
         "t_avg_start": params["t_eq"], "t_end": params["t_end"],
-        "t_transient": s["t_transient"], "steady": bool(s["t_transient"] <= params["t_eq"]),
+        "drift": s["drift"], "drift_err": s["drift_err"],
+        "steady": bool(abs(s["drift"]) <= N_SIGMA * s["drift_err"]),
         "collapse": params["collapse"], "n_replicas": len(runs[case]),
         "wall_s": wall_seconds(runs[case]), "paper_reads": PAPER[case]["reads"],
     }
