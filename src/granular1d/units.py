@@ -47,18 +47,19 @@ DATASETS = {
     "wall_v_hist": ("count", "histogram of the wall particle's velocity after eq_steps; bins "
                     "in wall_v_hist_edges"),
     "wall_v_hist_edges": ("velocity", "bin edges of wall_v_hist"),
-    "profile_x": ("1", "bin centres of X / L across the box"),
-    "profile_density": ("1", "local density rho(X) / rho, time average after eq_steps"),
+    "profile_x": ("1", "bin centres of X / L across the box (rigid [-1/2, 1/2], soft [0, 1])"),
+    "profile_density": ("1", "local density rho(X) / rho, time average after t_eq (eq_steps)"),
     "profile_T": ("temperature", "local temperature: mean m v^2 / kB of the particles in the "
                   "bin (0 where empty)"),
-    "profile_counts": ("count", "particle samples per bin after eq_steps"),
+    "profile_counts": ("count", "particle samples per bin after t_eq (eq_steps)"),
 }
 
 # run parameters (params.RIGID / params.SOFT): dimension
 PARAMETERS = {
     "N": "1", "L": "length", "rho": "1 / length", "e": "1", "T0": "temperature",
     "T_wall": "temperature", "period": "time", "t_end": "time", "t_eq": "time",
-    "sample_dt": "time", "tc": "time", "hist_bins": "1", "hist_vmax": "velocity",
+    "sample_dt": "time", "tc": "time", "collapse_tol": "1", "hist_bins": "1",
+    "hist_vmax": "velocity",
     "wall_record_max": "1", "samples_per_decade": "1", "gamma": "gamma", "dis_exponent": "1",
     "h": "time", "h_max": "time", "period_steps": "steps", "nh_tau": "time",
     "tether_k": "energy/length^2", "n_steps": "steps", "sample_every": "steps",
@@ -117,5 +118,5 @@ OBSERVABLES = {
     "boundary_energy": ((), "soft: attributes boundary_energy_per_step (net energy the "
                         "boundary gives per step) and boundary_energy_abs_per_step"),
     "profiles": (("profile_x", "profile_density", "profile_T", "profile_counts"),
-                 "soft: density and temperature profiles across the box"),
+                 "density and temperature profiles across the box"),
 }

@@ -59,7 +59,7 @@ RULES = {
     "steady": f"|drift| <= {N_SIGMA} err: replica-mean <x> over the two halves of the window",
     "errors": "replica standard error (ddof = 1) of per-replica time averages over t >= t_eq",
 }
-runs = runs_by_case(sm.input.runs)
+runs = runs_by_case(sm.input.runs, sm.config)
 
 
 def crossing_period(t, x):
