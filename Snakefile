@@ -18,6 +18,9 @@ include: "workflow/rules/table1.smk"
 include: "workflow/rules/cooling.smk"
 include: "workflow/rules/wall_particle.smk"
 include: "workflow/rules/soft_steady.smk"
+include: "workflow/rules/fig4.smk"
+include: "workflow/rules/onset_space.smk"
+include: "workflow/rules/onset.smk"
 
 
 rule all:
@@ -35,3 +38,4 @@ rule all:
         rules.fig5.output,
         rules.fig6.output,
         rules.energy_loading.output,
+        rules.fig4.output,

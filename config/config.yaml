@@ -165,3 +165,49 @@ scenes:
           stochastic_gamma0.01: {n_steps: 15000000, segments: 30}
           stochastic_gamma0.1: {n_steps: 5000000, segments: 20}
       quick: {N: 100, n_steps: 1000000, sample_every: 100, segments: 20}
+
+  # Fig. 4: rigid, inelastic, N = 100, box [-0.5, 0.5], t up to 5x10^4: <x>(t), the
+  # density profile and T, averaged over t >= t_eq = t_end / 2 (a drift test on the
+  # window's two halves checks it is stationary; workflow/scripts/fig4.py). Collapse detector on (collapse: error): N = 100 is
+  # below the clustering threshold N_min = 599 of e = 0.005, and no replica collapses
+  # (a collapse would fail its job). The variant (text): as (c), evenly spaced start with
+  # only the left-most particle moving. c and the variant are sampled finely (the <x>
+  # oscillation has a period ~ 2 time units), a and b coarsely (smaller files). 8 paper
+  # replicas: the slowly frozen <x> of (a) differs by ~0.045 (rms) between replicas.
+  fig4:
+    engine: rigid
+    observables: [temperature, com, profiles]
+    params: {N: 100, L: 1.0, T0: 1.0, T_wall: 1.0, init: random, hist_bins: 100}
+    cases:
+      a_reflecting: {e: 0.005, thermostat: reflecting}
+      b_stochastic: {e: 0.005, thermostat: stochastic}
+      c_stochastic: {e: 1.0e-7, thermostat: stochastic}
+      variant: {e: 1.0e-7, thermostat: stochastic, init: lattice_one_moving}
+    lengths:
+      paper:
+        t_end: 50000.0
+        t_eq: 25000.0
+        sample_dt: 0.1
+        replicas: 8
+        per_case:
+          a_reflecting: {sample_dt: 1.0}
+          b_stochastic: {sample_dt: 1.0}
+      quick: {t_end: 1000.0, t_eq: 500.0, sample_dt: 0.1, replicas: 2}
+
+# Beyond the paper: onset of inelastic collapse of the freely cooling rigid gas at
+# e = 0.005 as N grows (the paper quotes N_min = 599 below which e = 0.005 does not
+# cluster), swept with snakemake.utils.Paramspace over the cartesian product of `space`
+# (rule onset, not in `all`: `snakemake --cores 2 onset`). collapse_tol is the detector's
+# tolerance; the second value checks that a detected collapse is not its artefact.
+onset:
+  params: {e: 0.005, L: 1.0, T0: 1.0, thermostat: reflecting, init: random}
+  space:
+    paper:
+      N: [100, 200, 300, 350, 400, 450, 500, 600, 800, 1000, 1500, 2000]
+      collapse_tol: [1.0e-9, 1.0e-13]
+    quick:
+      N: [100, 1000]
+      collapse_tol: [1.0e-9]
+  lengths:
+    paper: {t_end: 1000000.0, replicas: 16}
+    quick: {t_end: 10000.0, replicas: 3}

@@ -26,7 +26,9 @@ ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figure
              "figures/fig5.png", "figures/fig5.pdf", "figures/fig5_running_T.png",
              "tables/fig5.csv", "tables/fig5_profiles.csv", "figures/fig6.png",
              "tables/fig6.csv", "figures/energy_loading.png", "tables/energy_loading.csv",
-             "tables/energy_loading_ratio.csv"]
+             "tables/energy_loading_ratio.csv",
+             "figures/fig4.png", "figures/fig4.pdf", "tables/fig4.csv",
+             "tables/fig4.provenance.json"]
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
 N_SIGMA = 4.0
@@ -67,8 +69,8 @@ def test_quick_profile_builds_every_artifact(results):
     for name in ARTIFACTS:
         assert (results / name).stat().st_size > 0, name
     assert not list(results.rglob("*.part*"))
-    for rule in ("fig1", "fig2", "fig3", "table1", "table2", "eq17", "local_slope", "fig5", "fig6",
-                 "energy_loading"):
+    for rule in ("fig1", "fig2", "fig3", "table1", "table2", "eq17", "local_slope", "fig4",
+                 "fig5", "fig6", "energy_loading"):
         assert (results / "benchmarks" / f"{rule}.tsv").exists()
         assert (results / "logs" / f"{rule}.log").exists()
 
@@ -170,3 +172,40 @@ def test_fig5_fig6_energy_loading_tables(results):
     assert set(fig6.thermostat) == {"stochastic", "wall_particle_nh"}
     meta = json.loads((results / "tables/fig5.provenance.json").read_text())
     assert meta["fidelity"] == "quick" and meta["steady_rule"] and meta["runs"]
+
+
+@pytest.mark.pipeline
+def test_fig4_clump_only_with_the_stochastic_wall_at_e_0005(results):
+    """Fig. 4 (quick: t = 1000, 2 replicas, fixed seeds): the clump verdict (majority in
+    the right-most tenth) in panel (b) only, as the paper reads its panels; (c) keeps the
+    density uniform at T near T_wall (4 standard errors); the variant row says whether its
+    <x> oscillates more than (c)'s, and the table carries its rules and runs."""
+    table = pd.read_csv(results / "tables/fig4.csv").set_index("panel")
+    assert list(table.index) == ["a", "b", "c", "variant"]
+    assert list(table.verdict) == ["no clump", "clump", "no clump", "no clump"]
+    assert table.agrees.all()
+    assert table.loc["b", "frac_right"] > 0.5 and table.loc["b", "com_mean"] > 0.3
+    c = table.loc["c"]
+    assert c.uniform and abs(c["T"] - 1.0) < 4 * c.T_err + 0.05
+    assert table.loc["variant", "larger_oscillation"] in ("yes", "no")
+    assert np.isfinite(table.loc["variant", ["osc_ratio_to_c", "period", "collision_time"]]
+                       .astype(float)).all()
+    meta = json.loads((results / "tables/fig4.provenance.json").read_text())
+    assert {"clump", "uniform", "larger_oscillation"} <= set(meta["rules"])
+    assert len(meta["runs"]) == 4 * CONFIG["scenes"]["fig4"]["lengths"]["quick"]["replicas"]
+
+
+@pytest.mark.pipeline
+def test_onset_sweep_collapses_above_and_not_below(workdir, results):
+    """The Paramspace sweep beyond the paper (target onset, not in `all`; quick: N = 100
+    and 1000, 3 replicas, t_end = 1e4, e = 0.005): at N = 100 no replica collapses, at
+    N = 1000 every one does (measured with other seeds: 0 of 8 at N = 100 to t = 1e5,
+    8 of 8 at N = 1000 before t = 210)."""
+    out = snakemake(workdir, "--profile", "profiles/quick", "onset")
+    assert out.returncode == 0, out.stdout[-4000:]
+    table = pd.read_csv(results / "tables/onset.csv").set_index("N")
+    assert table.loc[100, "n_collapsed"] == 0 and table.loc[1000, "fraction"] == 1.0
+    assert table.loc[1000, "t_collapse_max"] < table.loc[1000, "t_end"]
+    assert (results / "figures/onset.png").stat().st_size > 0
+    meta = json.loads((results / "tables/onset.provenance.json").read_text())
+    assert meta["onset"]["paper_N_min"] == 599 and len(meta["points"]) == 2

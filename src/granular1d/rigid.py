@@ -12,17 +12,23 @@ Collision of neighbours with friction parameter e (SPEC):
 which conserves momentum and dissipates e (1 - e) (v_i - v_j)^2 of kinetic energy.
 
 Inelastic collapse (infinitely many collisions in finite time) is detected two ways:
-an inelastic collision whose approach speed is below 1e-9 of the pair's speeds (the
-pair moves as one: the geometric rattling of collapse; in a gas the chance of this is
-~1e-18 per collision), or a collision rate, checked every 1000 N events, above 1e6
-times the gas estimate N^2 sqrt(T) / L. Either stops the run with CollapseError naming
-e, N and the time. With `collapse: tc` the TC model is applied instead: a collision
-within `tc` of either particle's previous collision is elastic; that bounds the
-sequences of inelastic collisions, so neither check applies (dense clusters with tiny
-relative speeds are then legitimate).
+an inelastic collision whose approach speed is below `collapse_tol` (default 1e-9) of
+the pair's speeds (the pair moves as one: the geometric rattling of collapse; in a gas
+the chance of this is ~1e-18 per collision), or a collision rate, checked every 1000 N
+events, above 1e6 times the gas estimate N^2 sqrt(T) / L. Either stops the run with
+CollapseError naming e, N and the time (also its attributes time, cause and counts).
+With `collapse: tc` the TC model is applied instead: a collision within `tc` of either
+particle's previous collision is elastic; that bounds the sequences of inelastic
+collisions, so neither check applies (dense clusters with tiny relative speeds are then
+legitimate).
 
 Timed events (samples on a fixed grid, frequency-thermostat draws) are kept outside
 the tree; the loop compares the tree's minimum with the next timed event.
+
+Profiles (observable `profiles`): at every sample time from t_eq on, each particle's
+position is binned in `hist_bins` bins of X/L over [-1/2, 1/2] with its v^2; the run
+returns rho(X)/rho (bin mean 1: counts x bins / (N x samples)) and the local T (mean
+v^2 of the particles found in a bin).
 """
 
 import math
@@ -40,7 +46,7 @@ OK = 0
 COLLAPSE_SLOW_APPROACH = 1
 COLLAPSE_RATE = 2
 
-SAMPLED = ("temperature", "com", "particle_ke", "speed_hist", "wall_energy")
+SAMPLED = ("temperature", "com", "particle_ke", "speed_hist", "wall_energy", "profiles")
 
 
 @numba.njit(cache=True, inline="always")
@@ -115,9 +121,9 @@ def _tree_build(tt, ti, P, x, v, tl, N, xl, xr):
 
 
 @numba.njit(cache=True)
-def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times,
+def _loop(x, v, L, e, tc, use_tc, collapse_tol, wall_kind, T_wall, period, t_end, sample_times,
           t_eq, rng, rec_T, rec_com, rec_ke, rec_hist, rec_wall, T_out, com_out, ke_sum, hist,
-          hist_vmax, wall_out, wall_speeds, counts, sums):
+          hist_vmax, wall_out, wall_speeds, counts, sums, rec_prof, prof_n, prof_v2):
     """The compiled event loop. Returns (status, time reached).
 
     counts: [pair collisions, left-wall hits, right-wall hits, thermostat draws,
@@ -142,6 +148,7 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times
     freq = wall_kind == walls.FREQUENCY
     t_freq = period if freq else np.inf
     nbins = hist.shape[0]
+    nprof = prof_n.shape[0]
     sqrtT = math.sqrt(T_wall)
 
     window = 1000 * N
@@ -192,7 +199,7 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times
                     tlast[j] = t
                 if ee > 0.0:
                     du = ui - uj
-                    if not use_tc and du < 1e-9 * (abs(ui) + abs(uj)):
+                    if not use_tc and du < collapse_tol * (abs(ui) + abs(uj)):
                         return COLLAPSE_SLOW_APPROACH, t
                     sums[0] += ee * (1.0 - ee) * du * du
                 v[i], v[j] = collide(ui, uj, ee)
@@ -234,7 +241,7 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times
                         com_out[k_sample] = sx / N
                 if rec_wall:
                     wall_out[k_sample] = sums[1]
-                if ts >= t_eq and (rec_ke or rec_hist):
+                if ts >= t_eq and (rec_ke or rec_hist or rec_prof):
                     counts[4] += 1
                     for m in range(N):
                         if rec_ke:
@@ -243,6 +250,11 @@ def _loop(x, v, L, e, tc, use_tc, wall_kind, T_wall, period, t_end, sample_times
                             b = int((v[m] + hist_vmax) / (2.0 * hist_vmax) * nbins)
                             if 0 <= b < nbins:
                                 hist[b] += 1
+                        if rec_prof:
+                            # a particle at the right wall (x = L/2) counts in the last bin
+                            b = min(int((x[m] + v[m] * (ts - tl[m]) - xl) / L * nprof), nprof - 1)
+                            prof_n[b] += 1
+                            prof_v2[b] += v[m] * v[m]
                 k_sample += 1
                 t_sample = sample_times[k_sample] if k_sample < n_samples else np.inf
         else:
@@ -309,24 +321,32 @@ def simulate(params, observables, rng):
     wall_speeds = np.zeros(p["wall_record_max"] if "wall_speeds" in obs else 0)
     counts = np.zeros(6, dtype=np.int64)
     sums = np.zeros(2)
+    n_prof = p["hist_bins"] if "profiles" in obs else 1
+    prof_n = np.zeros(n_prof, dtype=np.int64)
+    prof_v2 = np.zeros(n_prof)
     wall_kind = walls.code(p["thermostat"], walls.RIGID_THERMOSTATS)
 
     start = time.perf_counter()
     status, t_reached = _loop(
-        x, v, p["L"], p["e"], p["tc"], p["collapse"] == "tc", wall_kind, p["T_wall"],
-        p["period"], p["t_end"], t_grid if sampled else t_grid[:0], p["t_eq"], rng,
+        x, v, p["L"], p["e"], p["tc"], p["collapse"] == "tc", p["collapse_tol"], wall_kind,
+        p["T_wall"], p["period"], p["t_end"], t_grid if sampled else t_grid[:0], p["t_eq"], rng,
         "temperature" in obs, "com" in obs, "particle_ke" in obs, "speed_hist" in obs,
         "wall_energy" in obs, T_out, com_out, ke_sum,
         hist, p["hist_vmax"], wall_out, wall_speeds, counts, sums,
+        "profiles" in obs, prof_n, prof_v2,
     )
     wall_s = time.perf_counter() - start
     if status != OK:
-        why = ("approach speed below 1e-9 of the pair's speeds" if status == COLLAPSE_SLOW_APPROACH
+        slow = status == COLLAPSE_SLOW_APPROACH
+        why = (f"approach speed below {p['collapse_tol']:g} of the pair's speeds" if slow
                else "collision rate above 1e6 x the gas estimate")
-        raise CollapseError(
+        err = CollapseError(
             f"inelastic collapse at t = {t_reached:.6g} (e = {p['e']}, N = {p['N']}): {why}. "
             "Use a smaller e or N, or set collapse: tc with a tc > 0 (TC model)."
         )
+        err.time, err.cause = t_reached, ("slow_approach" if slow else "collision_rate")
+        err.counts = dict(zip(("collisions", "wall_left", "wall_right"), map(int, counts[:3])))
+        raise err
 
     series = {}
     if obs & {"temperature", "com", "wall_energy"}:
@@ -344,6 +364,12 @@ def simulate(params, observables, rng):
         series["speed_hist"] = hist
         series["speed_hist_edges"] = np.linspace(-p["hist_vmax"], p["hist_vmax"],
                                                  p["hist_bins"] + 1)
+    if "profiles" in obs:
+        nb = p["hist_bins"]
+        series["profile_x"] = (np.arange(nb) + 0.5) / nb - 0.5  # bin centres of X/L
+        series["profile_counts"] = prof_n
+        series["profile_density"] = prof_n * nb / (p["N"] * max(n_avg, 1))  # rho(X)/rho
+        series["profile_T"] = np.divide(prof_v2, prof_n, out=np.zeros(nb), where=prof_n > 0)
     if "final_state" in obs:
         series["x_final"] = x
         series["v_final"] = v
