@@ -10,6 +10,9 @@ configfile: "config/config.yaml"
 validate(config, "workflow/schemas/config.schema.yaml")
 
 
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/fig1.smk"
@@ -17,6 +20,7 @@ include: "workflow/rules/fig2.smk"
 include: "workflow/rules/table1.smk"
 include: "workflow/rules/cooling.smk"
 include: "workflow/rules/wall_particle.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:
@@ -31,3 +35,6 @@ rule all:
         rules.eq17.output,
         rules.velocity_dist.output,
         rules.wall_particle.output,
+        rules.gaussian_wall.output,
+        rules.table2_windows.output,
+        rules.report.output,

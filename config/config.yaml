@@ -82,6 +82,9 @@ scenes:
     fit:
       quick: {window_gamma_t: [3.0, 10.0]}
       paper: {fallback: last_decade}
+      # The report's common windows in gamma t (rule table2_windows): every case fitted
+      # over the same windows, so alpha's dependence on the window is visible.
+      window_grid_gamma_t: [[1, 3], [3, 10], [10, 30], [30, 100], [100, 300], [300, 1000]]
     # CI: quick-profile alphas recorded with fixed seeds (4 replicas, window gamma t
     # [3, 10]; err = replica standard error); tests/test_pipeline.py
     expect:
@@ -94,7 +97,7 @@ scenes:
         rho0.83_gamma0.1: {alpha: 1.03513, err: 0.00235}
     lengths:
       paper:
-        replicas: 4
+        replicas: 8
         gamma_sample_dt: 0.01
         gamma_t_end: 1000.0
         per_case:

@@ -1,12 +1,16 @@
 # The paper's published numbers (PRE 57, 1998), as restated in shared/paper/SPEC.md.
-# value +- err as printed; `doubtful` marks entries the scan may have misread.
+# value +- err as printed; `doubtful` marks entries the scan may have misread and
+# `alternatives` the readings it may hide (the report calls a match 'ambiguous in scan').
 table1:
   soft_average_steps: 500000  # "averaged over 5x10^5 steps after equilibration"
   rigid:
     gaussian: {value: 0.15, err: 0.05}
-    stochastic: {value: 1.08, err: 0.14, doubtful: "1.08 may be 1.00 or 1.03 misread"}
-    constant: {value: 1.08, err: 0.03, doubtful: "1.08 may be 1.00 or 1.03 misread"}
-    frequency_a: {value: 1.08, err: 0.13, doubtful: "1.08 may be 1.00 or 1.03 misread"}
+    stochastic: {value: 1.08, err: 0.14, doubtful: "1.08 may be 1.00 or 1.03 misread",
+                  alternatives: [1.00, 1.03]}
+    constant: {value: 1.08, err: 0.03, doubtful: "1.08 may be 1.00 or 1.03 misread",
+                  alternatives: [1.00, 1.03]}
+    frequency_a: {value: 1.08, err: 0.13, doubtful: "1.08 may be 1.00 or 1.03 misread",
+                  alternatives: [1.00, 1.03]}
     frequency_b: {value: 1.02, err: 0.09}
   soft:
     gaussian: {value: 0.62, err: 0.02}

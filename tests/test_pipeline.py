@@ -12,6 +12,8 @@ import pandas as pd
 import pytest
 import yaml
 
+from granular1d import report
+
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "config/config.yaml").read_text())
 TABLE1_COLUMNS = ["system", "thermostat", "paper", "paper_err", "ours", "ours_err", "z",
@@ -22,7 +24,10 @@ ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figure
              "figures/fig3.png", "figures/fig3.pdf", "figures/local_slope.png",
              "figures/eq17.png", "figures/velocity_dist.png", "figures/wall_particle.png",
              "tables/wall_particle.csv", "tables/table1.csv",
-             "tables/table2.csv", "tables/eq17.csv", "tables/velocity_dist.csv"]
+             "tables/table2.csv", "tables/eq17.csv", "tables/velocity_dist.csv",
+             "tables/fig1.csv", "tables/fig2.csv", "tables/gaussian_wall.csv",
+             "figures/gaussian_wall.png", "tables/table2_windows.csv", "tables/table2_slope.csv",
+             "report/report.md", "report/report.html"]
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
 N_SIGMA = 4.0
@@ -63,7 +68,8 @@ def test_quick_profile_builds_every_artifact(results):
     for name in ARTIFACTS:
         assert (results / name).stat().st_size > 0, name
     assert not list(results.rglob("*.part*"))
-    for rule in ("fig1", "fig2", "fig3", "table1", "table2", "eq17", "local_slope"):
+    for rule in ("fig1", "fig2", "fig3", "table1", "table2", "eq17", "local_slope",
+                 "gaussian_wall", "table2_windows", "report"):
         assert (results / "benchmarks" / f"{rule}.tsv").exists()
         assert (results / "logs" / f"{rule}.log").exists()
 
@@ -139,3 +145,49 @@ def test_simulate_logs_parameters_start_and_summary(results):
                     r"case=gaussian replica=0 fidelity=quick", log)
     assert '"n_steps": 100000' in log and "work: 1e+05 steps" in log
     assert re.search(r"done in [0-9.e+-]+ s, [0-9.e+-]+ steps/s in the engine loop", log)
+
+
+def paper_keys(node, prefix=""):
+    """Every published number of config/paper.yaml as a dotted key (walked here, not by
+    the report): an entry is a dict with a value, a list item a Table II row."""
+    if isinstance(node, list):
+        return [f"{prefix}.rho{r['rho']}_gamma{r['gamma']}" for r in node]
+    if isinstance(node, dict) and "value" not in node:
+        return [k for name, sub in node.items()
+                for k in paper_keys(sub, f"{prefix}.{name}" if prefix else name)]
+    return [prefix]
+
+
+@pytest.mark.pipeline
+def test_report_lists_every_published_number_with_a_verdict(results):
+    md = (results / "report/report.md").read_text()
+    paper = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
+    verdicts = "|".join(map(re.escape, (report.AGREES, report.DISAGREES, report.AMBIGUOUS,
+                                        report.MISSING)))
+    for key in paper_keys(paper):
+        assert re.search(rf"^\| {re.escape(key)} .*\| ({verdicts}) +\|", md, re.M), key
+    assert "profile: quick" in md and "git commit:" in md and "total wall time" in md
+    html = (results / "report/report.html").read_text()
+    assert html.count("data:image/png;base64,") >= 8 and "../figures" not in html
+
+
+@pytest.mark.pipeline
+def test_report_marks_a_removed_table_as_not_yet_run(results, tmp_path):
+    copy = tmp_path / "quick"
+    shutil.copytree(results, copy, ignore=shutil.ignore_patterns("runs"))
+    paper = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
+    full = report.report_rows(report.load_results(copy), paper).set_index("key")
+    (copy / "tables/table2_slope.csv").unlink()
+    rows = report.report_rows(report.load_results(copy), paper).set_index("key")
+    table2 = rows[rows.index.str.startswith("table2.")]
+    assert len(table2) == 4 and (table2.verdict == report.MISSING).all()
+    assert (full.loc[table2.index, "verdict"] != report.MISSING).all()
+    others = rows.drop(table2.index)
+    assert (others.verdict == full.loc[others.index, "verdict"]).all()
+
+
+@pytest.mark.pipeline
+def test_snakemake_report_builds(workdir, results):
+    out = snakemake(workdir, "--profile", "profiles/quick", "--report", "snakemake_report.zip")
+    assert out.returncode == 0, out.stdout[-4000:]
+    assert (workdir / "snakemake_report.zip").stat().st_size > 0

@@ -48,3 +48,8 @@ def run_summary(attrs):
     keys = ("scene", "case", "replica", "base_seed", "spawn_key", "git_commit",
             "package_version", "wall_s", "params_json")
     return {k: attrs[k] for k in keys if k in attrs}
+
+
+def write_text(text, path):
+    """Write a text file (a report page) atomically."""
+    _atomic(path, lambda p: Path(p).write_text(text))

@@ -6,7 +6,7 @@ rule table2:
     input:
         runs=run_files("cooling_soft"),
     output:
-        csv=out("tables/table2.csv"),
+        csv=report(out("tables/table2.csv"), caption="../report/table2.rst", category="Tables"),
         meta=out("tables/table2.provenance.json"),
     log:
         out("logs/table2.log"),
@@ -18,6 +18,28 @@ rule table2:
         fidelity=FIDELITY,
     script:
         "../scripts/table2.py"
+
+
+rule table2_windows:
+    input:
+        runs=run_files("cooling_soft"),
+    output:
+        windows=report(out("tables/table2_windows.csv"), caption="../report/table2_windows.rst",
+                       category="Tables"),
+        windows_meta=out("tables/table2_windows.provenance.json"),
+        slope=report(out("tables/table2_slope.csv"), caption="../report/table2_slope.rst",
+                     category="Tables"),
+        slope_meta=out("tables/table2_slope.provenance.json"),
+    log:
+        out("logs/table2_windows.log"),
+    benchmark:
+        out("benchmarks/table2_windows.tsv")
+    params:
+        paper=PAPER["table2"],
+        grid=config["scenes"]["cooling_soft"]["fit"]["window_grid_gamma_t"],
+        fidelity=FIDELITY,
+    script:
+        "../scripts/table2_windows.py"
 
 
 rule fig3:
@@ -59,7 +81,8 @@ rule velocity_dist:
         soft=run_files("cooling_soft"),
         rigid=run_files("cooling_rigid"),
     output:
-        csv=out("tables/velocity_dist.csv"),
+        csv=report(out("tables/velocity_dist.csv"), caption="../report/velocity_dist_table.rst",
+                   category="Tables"),
         meta=out("tables/velocity_dist.provenance.json"),
         png=report(out("figures/velocity_dist.png"), caption="../report/velocity_dist.rst",
                    category="Figures"),
@@ -81,7 +104,7 @@ rule eq17:
     input:
         runs=run_files("cooling_rigid"),
     output:
-        csv=out("tables/eq17.csv"),
+        csv=report(out("tables/eq17.csv"), caption="../report/eq17_table.rst", category="Tables"),
         meta=out("tables/eq17.provenance.json"),
         png=report(out("figures/eq17.png"), caption="../report/eq17.rst", category="Figures"),
         pdf=out("figures/eq17.pdf"),

@@ -8,6 +8,8 @@ rule fig1:
     output:
         png=report(out("figures/fig1.png"), caption="../report/fig1.rst", category="Figures"),
         pdf=out("figures/fig1.pdf"),
+        csv=report(out("tables/fig1.csv"), caption="../report/fig1_table.rst", category="Tables"),
+        meta=out("tables/fig1.provenance.json"),
     log:
         out("logs/fig1.log"),
     benchmark:

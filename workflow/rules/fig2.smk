@@ -7,6 +7,8 @@ rule fig2:
     output:
         png=report(out("figures/fig2.png"), caption="../report/fig2.rst", category="Figures"),
         pdf=out("figures/fig2.pdf"),
+        csv=report(out("tables/fig2.csv"), caption="../report/fig2_table.rst", category="Tables"),
+        meta=out("tables/fig2.provenance.json"),
     log:
         out("logs/fig2.log"),
     benchmark:

@@ -5,7 +5,8 @@ rule wall_particle:
     input:
         runs=run_files("table1_soft"),
     output:
-        csv=out("tables/wall_particle.csv"),
+        csv=report(out("tables/wall_particle.csv"), caption="../report/wall_particle_table.rst",
+                   category="Tables"),
         meta=out("tables/wall_particle.provenance.json"),
         png=report(out("figures/wall_particle.png"), caption="../report/wall_particle.rst",
                    category="Figures"),

@@ -2,6 +2,7 @@
 
 Plotted as the per-particle temperature 2<KE_i>, so the system mean is T (paper: 0.62).
 Averages start at eq_steps; MSER checks that the transient ended before that.
+fig2.csv: the system mean T and the wall particle's T_1, each replica mean +- standard error.
 """
 import sys
 
@@ -12,10 +13,11 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
 
-from granular1d.analysis import NotEquilibratedError, equilibration_index  # noqa: E402
-from granular1d.outputs import run_summary, save_figure  # noqa: E402
+from granular1d.analysis import NotEquilibratedError, equilibration_index, replica_mean  # noqa: E402
 from granular1d.collect import runs_by_case  # noqa: E402
+from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
 runs = [run for reps in runs_by_case(sm.input.runs, sm.config).values() for run in reps]
@@ -45,7 +47,14 @@ if not all(equilibrated):
     ax.text(0.5, 0.5, "WARNING: transient longer than eq_steps", transform=ax.transAxes,
             color="red", ha="center")
 ax.legend(fontsize=8)
+prov = {"runs": [run_summary(a) for _, a, _ in runs]}
 save_figure(fig, sm.output.png, sm.output.pdf, artifact="fig2",
             system_mean_T=float(mean_i.mean()), first_particle_T=float(mean_i[0]),
-            equilibrated_by_mser=all(equilibrated), runs=[run_summary(a) for _, a, _ in runs])
+            equilibrated_by_mser=all(equilibrated), **prov)
+mean_T, mean_T_err, n = replica_mean(per_particle.mean(axis=1))
+first_T, first_T_err, _ = replica_mean(per_particle[:, 0])
+write_table(pd.DataFrame([{"mean_T": mean_T, "mean_T_err": mean_T_err, "first_T": first_T,
+                           "first_T_err": first_T_err, "n_replicas": n, "N": mean_i.size,
+                           "equilibrated_by_mser": all(equilibrated)}]),
+            sm.output.csv, sm.output.meta, artifact="fig2", **prov)
 print("system mean", mean_i.mean(), "first particle", mean_i[0], "equilibrated", equilibrated)

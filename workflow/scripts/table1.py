@@ -5,7 +5,9 @@ Gaussian wall has no steady state, so its number depends on the run length), sof
 5e5 steps from the end of the transient found by MSER-5 (analysis.equilibration_index).
 ours = mean over independent replicas, ours_err its standard error; block_err is the
 Flyvbjerg-Petersen error of the same mean from within-replica blocking, a cross-check.
-z = (ours - paper) / sqrt(ours_err^2 + paper_err^2), the paper's +- taken as its error.
+z = (ours - paper) / sqrt(ours_err^2 + paper_err^2), the paper's +- taken as its error
+(the report's verdict uses our error only for the rigid column, whose +- is an rms: `rms`
+is the fluctuation of the instantaneous T within a replica's averaging span).
 """
 import sys
 
@@ -33,7 +35,7 @@ def rigid_average(series, params):
     speed = np.abs(series["v_final"])
     unit = np.isclose(speed, np.sqrt(params["T_wall"]), rtol=1e-12, atol=0.0).mean()
     return {"mean": T.mean(), "block_err": block_average(T)["err"], "avg_from_t": params["t_eq"],
-            "unit_speed_fraction": unit, "equilibrated": True}
+            "unit_speed_fraction": unit, "equilibrated": True, "var": T.var()}
 
 
 def soft_average(series, params):
@@ -47,7 +49,7 @@ def soft_average(series, params):
     T = T[start: start + sm.params.soft_average_steps // params["sample_every"]]
     return {"mean": T.mean(), "block_err": block_average(T)["err"],
             "avg_from_t": series["t"][start], "equilibrated": equilibrated,
-            "avg_steps": T.size * params["sample_every"]}
+            "avg_steps": T.size * params["sample_every"], "var": T.var()}
 
 
 def rows(system, runs, paper, average):
@@ -71,6 +73,9 @@ def rows(system, runs, paper, average):
             "unit_speed_fraction": (np.mean([s["unit_speed_fraction"] for s in stats])
                                     if case == "constant" and system == "rigid" else np.nan),
             "paper_doubtful": ref.get("doubtful", ""),
+            # rms fluctuation of the instantaneous T about each replica's mean: what the
+            # rigid column's printed +- is (SPEC), to set beside it.
+            "rms": np.sqrt(np.mean([s["var"] for s in stats])),
         }
         if system == "soft":
             row["avg_steps_min"] = min(s["avg_steps"] for s in stats)

@@ -1,0 +1,136 @@
+"""How a cooling exponent depends on its fit window, and how a decay without a steady
+state reaches a published value.
+
+The soft gas's local slope -d ln T / d ln t never stays flat (Table II), so an exponent is
+a property of its window. Two views make that visible:
+- ``alpha_window_grid``: every case fitted over the SAME windows in gamma t (the curves
+  collapse onto T = f(gamma t)), alpha per replica by ``fit.fit_power_law``, the replica
+  mean with its standard error and a Student-t 68 % half-width (honest with few replicas);
+- ``slope_crossing``: the gamma t at which the local slope of the replica-mean curve first
+  equals a target alpha (linear interpolation between grid points in ln gamma t), or the
+  largest slope reached when it never does.
+``inverse_log_decay``: the rigid Gaussian wall has no steady state, 1/T grows like ln t; a
+least-squares line 1/T = a + b ln t and the time at which it gives a target T.
+Pure functions returning DataFrames or dicts.
+"""
+
+import math
+
+import numpy as np
+import pandas as pd
+from scipy import stats
+
+from .analysis import replica_mean
+from .fit import fit_power_law, local_slope
+
+__all__ = ["alpha_window_grid", "inverse_log_decay", "inverse_log_decay_replicas",
+           "slope_crossing", "t_quantile_err"]
+
+
+def t_quantile_err(sem, n, level=0.6827):
+    """Half-width of the two-sided `level` interval of a mean of n replicas: sem times the
+    Student-t quantile with n - 1 degrees of freedom (1.20 sem for n = 4, 1.08 for n = 8)."""
+    if n < 2 or not np.isfinite(sem):
+        return float("nan")
+    return float(sem * stats.t.ppf(0.5 + level / 2, n - 1))
+
+
+def alpha_window_grid(curves, gamma, windows_gamma_t, min_points=5):
+    """alpha of T ~ t^-alpha over each window [g0, g1] in gamma t, for one case.
+
+    curves: [(t, T), ...] independent replicas. A window extending past the shortest
+    replica (or holding fewer than `min_points` samples) is reported with covered = False
+    and NaN alpha, never fitted on a part. Returns a DataFrame with one row per window:
+    gt_min, gt_max, covered, alpha, alpha_err (replica sem), alpha_ci68 (t-quantile
+    half-width), n_replicas.
+    """
+    t_end = min(float(np.max(t)) for t, _ in curves)
+    rows = []
+    for g0, g1 in windows_gamma_t:
+        lo, hi = g0 / gamma, g1 / gamma
+        n_in = min(int(np.sum((t >= lo) & (t <= hi))) for t, _ in curves)
+        covered = hi <= t_end * (1 + 1e-9) and n_in >= min_points
+        alpha = sem = ci = float("nan")
+        n = len(curves)
+        if covered:
+            alphas = [fit_power_law(t, T, window=(lo, hi))["alpha"] for t, T in curves]
+            alpha, sem, n = replica_mean(alphas)
+            ci = t_quantile_err(sem, n)
+        rows.append({"gt_min": g0, "gt_max": g1, "covered": covered, "alpha": alpha,
+                     "alpha_err": sem, "alpha_ci68": ci, "n_replicas": n})
+    return pd.DataFrame(rows)
+
+
+def slope_crossing(t, T, gamma, target, **slope_kw):
+    """Where the local slope of (t, T) first reaches `target`, in gamma t.
+
+    Returns dict(reached, gt_cross, slope_max, gt_at_max, gt_end): gt_cross by linear
+    interpolation in ln gamma t between the two grid points that bracket the target (the
+    slope rising through it or falling through it, whichever comes first); NaN when the
+    slope never reaches it on the run's span. slope_kw go to ``fit.local_slope``.
+    """
+    tc, s = local_slope(t, T, **slope_kw)
+    gt = gamma * tc
+    k = int(np.argmax(s))
+    out = {"slope_max": float(s[k]), "gt_at_max": float(gt[k]),
+           "gt_end": float(gamma * np.max(t)), "reached": False, "gt_cross": float("nan")}
+    d = s - target
+    hits = np.flatnonzero((d[:-1] == 0) | (np.sign(d[:-1]) != np.sign(d[1:])))
+    if hits.size:
+        i = int(hits[0])
+        f = 0.0 if d[i] == d[i + 1] else d[i] / (d[i] - d[i + 1])
+        lg = math.log(gt[i]) + f * (math.log(gt[i + 1]) - math.log(gt[i]))
+        out.update(reached=True, gt_cross=float(math.exp(lg)))
+    return out
+
+
+def inverse_log_decay(t, T, target, t_min):
+    """Fit 1/T = a + b ln t over t >= t_min and solve for the time where T = target.
+
+    The elastic rigid gas next to a Gaussian wall has no steady state: its temperature
+    keeps falling, and 1/T grows about linearly in ln t. Returns dict(a, a_err, b, b_err,
+    t_min, t_max, t_target (exp((1/target - a) / b), extrapolated beyond t_max when
+    larger), t_target_err (from the errors of a and b, their covariance neglected),
+    observed (T of the data reaches target inside the fit range), T_end (mean T over the
+    last tenth of the span)).
+    """
+    t = np.asarray(t, dtype=float)
+    T = np.asarray(T, dtype=float)
+    sel = (t >= t_min) & (t > 0) & (T > 0)
+    if sel.sum() < 3:
+        raise ValueError(f"fewer than 3 points with t >= {t_min:g}")
+    x, y = np.log(t[sel]), 1.0 / T[sel]
+    res = stats.linregress(x, y)
+    a, b = float(res.intercept), float(res.slope)
+    lt = (1.0 / target - a) / b if b > 0 else float("nan")
+    t_target = math.exp(lt) if np.isfinite(lt) and lt < 700 else float("inf")
+    # d ln t* = -(da + ln t* db) / b
+    lt_err = math.hypot(res.intercept_stderr, lt * res.stderr) / b if b > 0 else float("nan")
+    last = t[sel] >= t[sel][0] + 0.9 * (t[sel][-1] - t[sel][0])
+    return {"a": a, "a_err": float(res.intercept_stderr), "b": b, "b_err": float(res.stderr),
+            "t_min": float(t[sel][0]), "t_max": float(t[sel][-1]), "t_target": t_target,
+            "t_target_err": t_target * lt_err if np.isfinite(t_target) else float("nan"),
+            "observed": bool(np.any(T[sel] <= target)), "T_end": float(T[sel][last].mean())}
+
+
+def inverse_log_decay_replicas(curves, target, t_min):
+    """``inverse_log_decay`` of the replica-mean curve, with errors from the replicas.
+
+    One replica's residuals are correlated in time, so linregress's errors are too small;
+    here a_err, b_err and t_target_err come from the spread of the same fit on each
+    independent replica (standard error of a, b; t_target_err from the s.e. of
+    ln t_target, t_target_err = t_target x s.e.(ln t*)). Returns the dict of
+    ``inverse_log_decay`` plus n_replicas.
+    """
+    t = curves[0][0]
+    T_mean = np.mean([T for _, T in curves], axis=0)
+    out = inverse_log_decay(t, T_mean, target, t_min)
+    fits = [inverse_log_decay(tt, TT, target, t_min) for tt, TT in curves]
+    _, a_err, n = replica_mean([f["a"] for f in fits])
+    _, b_err, _ = replica_mean([f["b"] for f in fits])
+    _, lt_err, _ = replica_mean([math.log(f["t_target"]) for f in fits
+                                 if 0 < f["t_target"] < math.inf])
+    out.update(a_err=a_err, b_err=b_err, n_replicas=n,
+               t_target_err=out["t_target"] * lt_err if np.isfinite(out["t_target"])
+               else float("nan"))
+    return out
