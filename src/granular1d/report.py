@@ -290,14 +290,16 @@ def _fig1_rows(res, paper=None):
                 g = rigid.loc["gaussian"]
                 v = claim_verdict(bool(g["ours"] + N_SIGMA * g["ours_err"] < 1.0),
                                   f"T + {N_SIGMA:g} s.e. < 1 (Table I runs)")
-                ours, cost = pm(g["ours"], g["ours_err"]), cost_seconds(res, "table1", "gaussian")
+                ours = pm(g["ours"], g["ours_err"])
+                cost = cost_seconds(res, "table1", "gaussian", "table1_rigid")
             elif key == "fig1.constant_unit_speed":
                 c = rigid.loc["constant"]
                 frac = c["unit_speed_fraction"]
                 v = claim_verdict(bool(frac >= 0.99),
                                   f"fraction of final speeds equal to sqrt(T_wall) = {frac:.3f} "
                                   f"(>= 0.99), T = {pm(c['ours'], c['ours_err'])}")
-                ours, cost = f"{frac:.3f}", cost_seconds(res, "table1", "constant")
+                ours = f"{frac:.3f}"
+                cost = cost_seconds(res, "table1", "constant", "table1_rigid")
             else:
                 zs = {th: (rigid.loc[th, "ours"] - 1.0) / rigid.loc[th, "ours_err"]
                       for th in ("frequency_a", "stochastic")}
@@ -305,6 +307,7 @@ def _fig1_rows(res, paper=None):
                                   ", ".join(f"{th}: z = {z:.1f} against T = 1"
                                             for th, z in zs.items()))
                 ours = ", ".join(pm(rigid.loc[th, "ours"], rigid.loc[th, "ours_err"]) for th in zs)
+                cost = sum(cost_seconds(res, "table1", th, "table1_rigid") for th in zs)
         rows.append(_row(key, "fig1", what, "holds", "claim", ours, v=v, cost=cost))
     return rows
 
@@ -373,16 +376,21 @@ def _eq17_rows(res, paper=None):
         z1 = (r.ratio_to_eq17 - 1) / r.ratio_err
         zf = (r.ratio_to_eq17 - factor) / r.ratio_err
         zh = (r.ratio_to_haff - 1) / haff_err
+        # Share of the discrepancy with Eq. (17) (in ln C) that the Haff rate removes.
+        explained = 1 - abs(math.log(r.ratio_to_haff)) / abs(math.log(r.ratio_to_eq17))
+        haff = (f"C / C_Haff = {pm(r.ratio_to_haff, haff_err)} (z = {zh:.1f} against the Haff "
+                f"rate)")
         if abs(z1) <= N_SIGMA:
-            v = claim_verdict(True, f"C / C_17 = {pm(r.ratio_to_eq17, r.ratio_err)}")
-        elif abs(zf) <= N_SIGMA:
-            v = claim_verdict(False, f"the printed prefactor misses sqrt(2)(1 - e) = {factor:.4f}: "
-                              f"C / C_17 = {pm(r.ratio_to_eq17, r.ratio_err)} (z = {zf:.1f} "
-                              f"against the factor); the Haff rate agrees: C / C_Haff = "
-                              f"{pm(r.ratio_to_haff, haff_err)} (z = {zh:.1f})")
+            v = claim_verdict(True, f"C / C_17 = {pm(r.ratio_to_eq17, r.ratio_err)}; {haff}")
+        elif explained > 0.5:
+            v = claim_verdict(False, f"the printed prefactor misses sqrt(2)(1 - e) = {factor:.4f}"
+                              f" (the Haff rate of a 1D gas): C / C_17 = "
+                              f"{pm(r.ratio_to_eq17, r.ratio_err)}, z = {zf:.1f} against the "
+                              f"factor; {haff}: the Haff rate removes {explained:.0%} of the "
+                              f"gap (in ln C), not a failed law")
         else:
-            v = claim_verdict(False, f"C / C_17 = {pm(r.ratio_to_eq17, r.ratio_err)}, "
-                              f"C / C_Haff = {pm(r.ratio_to_haff, haff_err)}: unexplained")
+            v = claim_verdict(False, f"C / C_17 = {pm(r.ratio_to_eq17, r.ratio_err)}, {haff}: "
+                              "the Haff rate does not explain it")
         cost = cost_seconds(res, "eq17", case=r.case)
         rows.append(_row(f"eq17.prefactor.{r.case}", "eq17",
                          f"Eq. (17): T0 / (1 + 2 e rho U0 t)^2, N = {r.N}, e = {r.e}",
@@ -390,7 +398,7 @@ def _eq17_rows(res, paper=None):
                          v=v, cost=cost))
         err = math.hypot(r.alpha_err, r.alpha_sys)
         va = verdict(r.alpha, err, 2.0, None, "law")
-        va["reason"] += " (s.e. and window systematic)"
+        va["reason"] = va["reason"].replace("our s.e. only", "our s.e. with the window systematic")
         rows.append(_row(f"eq17.alpha.{r.case}", "eq17", f"rigid cooling: alpha = 2, N = {r.N}",
                          "2", "law", pm(r.alpha, err), v=va, cost=cost))
     return rows

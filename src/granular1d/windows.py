@@ -49,7 +49,8 @@ def alpha_window_grid(curves, gamma, windows_gamma_t, min_points=5):
     for g0, g1 in windows_gamma_t:
         lo, hi = g0 / gamma, g1 / gamma
         n_in = min(int(np.sum((t >= lo) & (t <= hi))) for t, _ in curves)
-        covered = hi <= t_end * (1 + 1e-9) and n_in >= min_points
+        # A run sampled up to the window's end (within 1 %, the sampling grid) covers it.
+        covered = hi <= t_end * 1.01 and n_in >= min_points
         alpha = sem = ci = float("nan")
         n = len(curves)
         if covered:
@@ -67,13 +68,16 @@ def slope_crossing(t, T, gamma, target, **slope_kw):
     Returns dict(reached, gt_cross, slope_max, gt_at_max, gt_end): gt_cross by linear
     interpolation in ln gamma t between the two grid points that bracket the target (the
     slope rising through it or falling through it, whichever comes first); NaN when the
-    slope never reaches it on the run's span. slope_kw go to ``fit.local_slope``.
+    slope never reaches it on the run's span (or the target is None / NaN: only the
+    maximum). slope_kw go to ``fit.local_slope``.
     """
     tc, s = local_slope(t, T, **slope_kw)
     gt = gamma * tc
     k = int(np.argmax(s))
     out = {"slope_max": float(s[k]), "gt_at_max": float(gt[k]),
            "gt_end": float(gamma * np.max(t)), "reached": False, "gt_cross": float("nan")}
+    if target is None or not np.isfinite(target):
+        return out
     d = s - target
     hits = np.flatnonzero((d[:-1] == 0) | (np.sign(d[:-1]) != np.sign(d[1:])))
     if hits.size:
@@ -91,7 +95,7 @@ def inverse_log_decay(t, T, target, t_min):
     keeps falling, and 1/T grows about linearly in ln t. Returns dict(a, a_err, b, b_err,
     t_min, t_max, t_target (exp((1/target - a) / b), extrapolated beyond t_max when
     larger), t_target_err (from the errors of a and b, their covariance neglected),
-    observed (T of the data reaches target inside the fit range), T_end (mean T over the
+    observed (t_target inside the fitted span, not extrapolated), T_end (mean T over the
     last tenth of the span)).
     """
     t = np.asarray(t, dtype=float)
@@ -110,7 +114,7 @@ def inverse_log_decay(t, T, target, t_min):
     return {"a": a, "a_err": float(res.intercept_stderr), "b": b, "b_err": float(res.stderr),
             "t_min": float(t[sel][0]), "t_max": float(t[sel][-1]), "t_target": t_target,
             "t_target_err": t_target * lt_err if np.isfinite(t_target) else float("nan"),
-            "observed": bool(np.any(T[sel] <= target)), "T_end": float(T[sel][last].mean())}
+            "observed": bool(t_target <= t[sel][-1]), "T_end": float(T[sel][last].mean())}
 
 
 def inverse_log_decay_replicas(curves, target, t_min):

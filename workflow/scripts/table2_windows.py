@@ -25,8 +25,7 @@ for case, reps in runs.items():
     key = {"case": case, "rho": p["rho"], "gamma": p["gamma"]}
     grids.append(alpha_window_grid(curves, p["gamma"], sm.params.grid).assign(**key))
     target = paper.get((p["rho"], p["gamma"]), np.nan)
-    cross = (slope_crossing(*mean_curve(curves), p["gamma"], target) if np.isfinite(target)
-             else {})
+    cross = slope_crossing(*mean_curve(curves), p["gamma"], target)
     crossings.append({**key, "paper_alpha": target, **cross, "n_replicas": len(reps)})
 grid = pd.concat(grids, ignore_index=True).sort_values(["rho", "gamma", "gt_min"])
 grid = grid[["case", "rho", "gamma"] + [c for c in grid.columns if c not in key]]
