@@ -28,6 +28,9 @@ ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figure
              "tables/fig1.csv", "tables/fig2.csv", "tables/gaussian_wall.csv",
              "figures/gaussian_wall.png", "tables/table2_windows.csv", "tables/table2_slope.csv",
              "report/report.md", "report/report.html"]
+# A guard against a hung run, not a speed check (benchmarks do that): the quick profile takes
+# under 3 minutes on an idle 2-core machine and over 15 on this shared one at peak load.
+PIPELINE_TIMEOUT_S = 3600
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
 N_SIGMA = 4.0
@@ -36,7 +39,7 @@ N_SIGMA = 4.0
 def snakemake(workdir, *args):
     return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=workdir,
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=900)
+                          timeout=PIPELINE_TIMEOUT_S)
 
 
 @pytest.fixture(scope="module")
@@ -149,10 +152,10 @@ def test_simulate_logs_parameters_start_and_summary(results):
 
 def paper_keys(node, prefix=""):
     """Every published number of config/paper.yaml as a dotted key (walked here, not by
-    the report): an entry is a dict with a value, a list item a Table II row."""
+    the report): an entry is a dict with a value (clump, claim), a list item a Table II row."""
     if isinstance(node, list):
         return [f"{prefix}.rho{r['rho']}_gamma{r['gamma']}" for r in node]
-    if isinstance(node, dict) and "value" not in node:
+    if isinstance(node, dict) and not ({"value", "clump", "claim"} & node.keys()):
         return [k for name, sub in node.items()
                 for k in paper_keys(sub, f"{prefix}.{name}" if prefix else name)]
     return [prefix]

@@ -16,10 +16,10 @@ PAPER = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
 
 def leaf_keys(node, prefix=""):
     """Every published number of paper.yaml as a dotted key, walked independently of the
-    report: an entry is a dict with a value (or alpha), a list item is a Table II row."""
+    report: an entry is a dict with a value (clump, claim), a list item is a Table II row."""
     if isinstance(node, list):
         return [f"{prefix}.rho{r['rho']}_gamma{r['gamma']}" for r in node]
-    if isinstance(node, dict) and "value" not in node:
+    if isinstance(node, dict) and not ({"value", "clump", "claim"} & node.keys()):
         return [k for name, sub in node.items()
                 for k in leaf_keys(sub, f"{prefix}.{name}" if prefix else name)]
     return [prefix]
@@ -129,3 +129,25 @@ def test_benchmarks_sum_into_the_cost_of_their_artifact(tmp_path):
     assert res.benchmarks.s.sum() == pytest.approx(23.5)
     assert report.cost_seconds(res, "fig2") == pytest.approx(11.5)  # replica 1 not listed
     assert math.isnan(report.cost_seconds(res, "table1"))
+
+
+def test_fig4_claims_follow_the_table_verdicts(tmp_path):
+    (tmp_path / "tables").mkdir()
+    base = {"frac_right": 0.1, "frac_right_err": 0.01, "com_mean": 0.0, "com_err": 0.01,
+            "osc_ratio_to_c": float("nan"), "osc_ratio_err": float("nan"),
+            "larger_oscillation": "", "period": float("nan"), "period_err": float("nan"),
+            "period_in_collision_times": float("nan")}
+    rows = [{**base, "case": "a_reflecting", "verdict": "no clump"},
+            {**base, "case": "b_stochastic", "verdict": "no clump"},  # paper: clump
+            {**base, "case": "c_stochastic", "verdict": "no clump"},
+            {**base, "case": "variant", "verdict": "no clump", "larger_oscillation": "yes",
+             "osc_ratio_to_c": 2.0, "osc_ratio_err": 0.2, "period": 10.0, "period_err": 1.0,
+             "period_in_collision_times": 15.0}]
+    pd.DataFrame(rows).to_csv(tmp_path / "tables" / "fig4.csv", index=False)
+    paper = {**PAPER, "fig4": {**report.FIG4_PANELS, "variant_period_collision_times": 16}}
+    got = report.report_rows(report.load_results(tmp_path), paper).set_index("key")
+    assert got.loc["fig4.a_reflecting", "verdict"] == AGREES
+    assert got.loc["fig4.b_stochastic", "verdict"] == DISAGREES
+    assert got.loc["fig4.variant", "verdict"] == AGREES
+    # 15 +- 1.5 collision times against the printed 16 (no error printed): z = -0.67
+    assert got.loc["fig4.variant_period_collision_times", "verdict"] == AGREES

@@ -189,13 +189,17 @@ def cost_seconds(res, artifact, case=None, scene=None):
 
 # --------------------------------------------------------------------------- rows
 
+ENTRY_FIELDS = {"value", "alpha", "clump", "claim"}
+
+
 def paper_keys(paper):
-    """Every published number of config/paper.yaml as a dotted key (Table II rows as
-    table2.rho{rho}_gamma{gamma})."""
+    """Every published number or claim of config/paper.yaml as a dotted key: a dict with a
+    value, alpha, clump or claim field is one entry, a list item is a Table II row
+    (table2.rho{rho}_gamma{gamma}), any other scalar is an entry of its own."""
     keys = []
 
     def walk(prefix, node):
-        if isinstance(node, dict) and not ({"value", "alpha"} & node.keys()):
+        if isinstance(node, dict) and not (ENTRY_FIELDS & node.keys()):
             for k, v in node.items():
                 walk(f"{prefix}.{k}" if prefix else k, v)
         elif isinstance(node, list):
@@ -424,24 +428,60 @@ def _flag(value):
     return str(value).strip().lower() in ("true", "1", "yes", "clump")
 
 
+# Fig. 4's panels as config/paper.yaml states them (used until it does).
+FIG4_PANELS = {"a_reflecting": {"clump": False, "reads": "stays near 0"},
+               "b_stochastic": {"clump": True, "reads": "moves right and stays: a clump"},
+               "c_stochastic": {"clump": False, "reads": "fluctuates about 0, uniform"},
+               "variant": {"clump": False, "reads": "larger oscillation, no clear clump"}}
+
+
 def _fig4_rows(res, paper=None):
+    """Clump / no clump per panel from fig4.csv's own verdict (its rule: the majority of the
+    particles in the right-most tenth), and the variant's larger oscillation and period."""
     f4 = res.table("fig4")
-    claims = [("a", False, "Fig. 4(a): e = 0.005, reflecting walls: no clump"),
-              ("b", True, "Fig. 4(b): e = 0.005, stochastic wall: a clump at the right"),
-              ("c", False, "Fig. 4(c): e = 1e-7, stochastic wall: no clump")]
+    entries = (paper or {}).get("fig4", FIG4_PANELS)
     rows = []
-    for panel, clump, what in claims:
-        r = _get(f4, panel=panel) if f4 is not None and "panel" in f4 else None
+    for case, ref in entries.items():
+        if not isinstance(ref, dict):
+            continue
+        paper_says = "clump" if ref["clump"] else "no clump"
+        what = f"Fig. 4 {case}: {ref.get('reads', paper_says)}"
+        r = _get(f4, case=case)
         if r is None:
-            v, ours = claim_verdict(None, "fig4.csv not yet run"), "-"
+            rows.append(_row(f"fig4.{case}", "fig4", what, paper_says, "claim",
+                             v=claim_verdict(None, "fig4.csv not yet run")))
+            continue
+        holds = r["verdict"] == paper_says
+        evidence = (f"{r['verdict']}: right-most tenth holds "
+                    f"{pm(r['frac_right'], r['frac_right_err'])} of the particles (clump rule "
+                    f">= 0.5), <x> = {pm(r['com_mean'], r['com_err'])}")
+        if case == "variant":
+            larger = str(r.get("larger_oscillation", "")).strip().lower() == "yes"
+            holds = holds and larger
+            evidence += (f"; rms of <x> {pm(r['osc_ratio_to_c'], r['osc_ratio_err'])} times "
+                         f"panel (c)'s: larger oscillation {'yes' if larger else 'no'}")
+        rows.append(_row(f"fig4.{case}", "fig4", what, paper_says, "claim", r["verdict"],
+                         v=claim_verdict(bool(holds), evidence),
+                         cost=cost_seconds(res, "fig4", case=case)))
+    period = (paper or {}).get("fig4", {}).get("variant_period_collision_times")
+    if period is not None:
+        r = _get(f4, case="variant")
+        what = "Fig. 4 variant: period of <x> in collision times"
+        if r is None:
+            rows.append(_row("fig4.variant_period_collision_times", "fig4", what, f"{period}",
+                             "none", v=claim_verdict(None, "fig4.csv not yet run")))
         else:
-            ours_clump = _flag(r["clump"])
-            v = claim_verdict(ours_clump == clump, ", ".join(
-                f"{c} = {r[c]:.3g}" for c in r.index
-                if c not in ("panel", "clump") and isinstance(r[c], (float, np.floating))))
-            ours = "clump" if ours_clump else "no clump"
-        rows.append(_row(f"fig4.{panel}", "fig4", what, "clump" if clump else "no clump",
-                         "claim", ours, v=v, cost=cost_seconds(res, "fig4")))
+            err = r["period_in_collision_times"] * r["period_err"] / r["period"]
+            rows.append(_row("fig4.variant_period_collision_times", "fig4", what, f"{period}",
+                             "none", pm(r["period_in_collision_times"], err),
+                             v=verdict(r["period_in_collision_times"], err, period, None, "none"),
+                             cost=cost_seconds(res, "fig4", case="variant")))
+    n_min = [k for k in (paper or {}).get("fig4", {}) if k.startswith("clustering_N_min")]
+    for key in n_min:
+        rows.append(_row(f"fig4.{key}", "fig4", "N_min of clustering at e = 0.005 "
+                         "(McNamara & Young, quoted)", f"{paper['fig4'][key]}", "none",
+                         v=claim_verdict(None, "quoted from McNamara & Young; no run here "
+                                         "scans N (N = 100 is below it)")))
     return rows
 
 
