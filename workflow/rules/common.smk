@@ -84,14 +84,10 @@ wildcard_constraints:
 # Rules whose outputs the report reads, when the workflow has them.
 REPORT_SOURCES = ("fig1", "fig2", "table1", "gaussian_wall", "table2", "table2_windows", "fig3",
                   "local_slope", "eq17", "velocity_dist", "wall_particle", "fig4", "fig5",
-                  "fig6", "energy_loading")
-# Costly sections run by the paper profile; read whenever present, waited for in paper only.
-PAPER_SECTIONS = ("error_vs_cost", "stability")
+                  "fig6", "energy_loading", "error_vs_cost", "stability")
 
 
 def report_inputs(wildcards):
     """Outputs of every artifact rule the workflow has (see REPORT_SOURCES)."""
     names = [n for n in REPORT_SOURCES if rules.has(n)]
-    if FIDELITY == "paper":
-        names += [n for n in PAPER_SECTIONS if rules.has(n)]
     return [path for n in names for path in getattr(rules, n).output]

@@ -21,7 +21,7 @@ from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E4
 from granular1d.windows import inverse_log_decay_replicas  # noqa: E402
 
 sm = snakemake  # noqa: F821
-reps = runs_by_case(sm.input.runs)[sm.params.case]
+reps = runs_by_case(sm.input.runs, sm.config)[sm.params.case]
 p = reps[0][2]
 target = sm.params.paper["value"]
 curves = [(s["t"], s["T"]) for s, _, _ in reps]

@@ -18,7 +18,7 @@ from granular1d.windows import alpha_window_grid, slope_crossing  # noqa: E402
 sm = snakemake  # noqa: F821
 paper = {(row["rho"], row["gamma"]): row["alpha"] for row in sm.params.paper}
 grids, crossings = [], []
-runs = runs_by_case(sm.input.runs)
+runs = runs_by_case(sm.input.runs, sm.config)
 for case, reps in runs.items():
     p = reps[0][2]
     curves = cooling_curves(reps)
