@@ -10,6 +10,9 @@ configfile: "config/config.yaml"
 validate(config, "workflow/schemas/config.schema.yaml")
 
 
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/fig1.smk"
@@ -21,6 +24,7 @@ include: "workflow/rules/soft_steady.smk"
 include: "workflow/rules/fig4.smk"
 include: "workflow/rules/onset_space.smk"
 include: "workflow/rules/onset.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:
@@ -39,3 +43,6 @@ rule all:
         rules.fig6.output,
         rules.energy_loading.output,
         rules.fig4.output,
+        rules.gaussian_wall.output,
+        rules.table2_windows.output,
+        rules.report.output,

@@ -12,6 +12,8 @@ import pandas as pd
 import pytest
 import yaml
 
+from granular1d import report
+
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "config/config.yaml").read_text())
 TABLE1_COLUMNS = ["system", "thermostat", "paper", "paper_err", "ours", "ours_err", "z",
@@ -28,7 +30,13 @@ ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figure
              "tables/fig6.csv", "figures/energy_loading.png", "tables/energy_loading.csv",
              "tables/energy_loading_ratio.csv",
              "figures/fig4.png", "figures/fig4.pdf", "tables/fig4.csv",
-             "tables/fig4.provenance.json"]
+             "tables/fig4.provenance.json",
+             "tables/fig1.csv", "tables/fig2.csv", "tables/gaussian_wall.csv",
+             "figures/gaussian_wall.png", "tables/table2_windows.csv", "tables/table2_slope.csv",
+             "report/report.md", "report/report.html"]
+# A guard against a hung run, not a speed check (benchmarks do that): the quick profile takes
+# under 3 minutes on an idle 2-core machine and over 15 on this shared one at peak load.
+PIPELINE_TIMEOUT_S = 3600
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
 N_SIGMA = 4.0
@@ -37,7 +45,7 @@ N_SIGMA = 4.0
 def snakemake(workdir, *args):
     return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=workdir,
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=900)
+                          timeout=PIPELINE_TIMEOUT_S)
 
 
 @pytest.fixture(scope="module")
@@ -70,7 +78,8 @@ def test_quick_profile_builds_every_artifact(results):
         assert (results / name).stat().st_size > 0, name
     assert not list(results.rglob("*.part*"))
     for rule in ("fig1", "fig2", "fig3", "table1", "table2", "eq17", "local_slope", "fig4",
-                 "fig5", "fig6", "energy_loading"):
+                 "fig5", "fig6", "energy_loading", "gaussian_wall", "table2_windows",
+                 "report"):
         assert (results / "benchmarks" / f"{rule}.tsv").exists()
         assert (results / "logs" / f"{rule}.log").exists()
 
@@ -209,3 +218,49 @@ def test_onset_sweep_collapses_above_and_not_below(workdir, results):
     assert (results / "figures/onset.png").stat().st_size > 0
     meta = json.loads((results / "tables/onset.provenance.json").read_text())
     assert meta["onset"]["paper_N_min"] == 599 and len(meta["points"]) == 2
+
+
+def paper_keys(node, prefix=""):
+    """Every published number of config/paper.yaml as a dotted key (walked here, not by
+    the report): an entry is a dict with a value (clump, claim), a list item a Table II row."""
+    if isinstance(node, list):
+        return [f"{prefix}.rho{r['rho']}_gamma{r['gamma']}" for r in node]
+    if isinstance(node, dict) and not ({"value", "clump", "claim"} & node.keys()):
+        return [k for name, sub in node.items()
+                for k in paper_keys(sub, f"{prefix}.{name}" if prefix else name)]
+    return [prefix]
+
+
+@pytest.mark.pipeline
+def test_report_lists_every_published_number_with_a_verdict(results):
+    md = (results / "report/report.md").read_text()
+    paper = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
+    verdicts = "|".join(map(re.escape, (report.AGREES, report.DISAGREES, report.AMBIGUOUS,
+                                        report.MISSING)))
+    for key in paper_keys(paper):
+        assert re.search(rf"^\| {re.escape(key)} .*\| ({verdicts}) +\|", md, re.M), key
+    assert "profile: quick" in md and "git commit:" in md and "total wall time" in md
+    html = (results / "report/report.html").read_text()
+    assert html.count("data:image/png;base64,") >= 8 and "../figures" not in html
+
+
+@pytest.mark.pipeline
+def test_report_marks_a_removed_table_as_not_yet_run(results, tmp_path):
+    copy = tmp_path / "quick"
+    shutil.copytree(results, copy, ignore=shutil.ignore_patterns("runs"))
+    paper = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
+    full = report.report_rows(report.load_results(copy), paper).set_index("key")
+    (copy / "tables/table2_slope.csv").unlink()
+    rows = report.report_rows(report.load_results(copy), paper).set_index("key")
+    table2 = rows[rows.index.str.startswith("table2.")]
+    assert len(table2) == 4 and (table2.verdict == report.MISSING).all()
+    assert (full.loc[table2.index, "verdict"] != report.MISSING).all()
+    others = rows.drop(table2.index)
+    assert (others.verdict == full.loc[others.index, "verdict"]).all()
+
+
+@pytest.mark.pipeline
+def test_snakemake_report_builds(workdir, results):
+    out = snakemake(workdir, "--profile", "profiles/quick", "--report", "snakemake_report.zip")
+    assert out.returncode == 0, out.stdout[-4000:]
+    assert (workdir / "snakemake_report.zip").stat().st_size > 0
