@@ -201,6 +201,8 @@ def fit_power_law(t, T, window=None, **window_kw):
         window = power_law_window(t, T, **window_kw)
         source = "auto"
     t_min, t_max = float(window[0]), float(window[1])
+    if not t_min < t_max:
+        raise ValueError(f"window [{t_min:g}, {t_max:g}]: start must be before end")
     sel = (t >= t_min) & (t <= t_max)
     if sel.sum() < 3:
         raise ValueError(f"fewer than 3 points in the window [{t_min:g}, {t_max:g}]")
@@ -219,6 +221,22 @@ def fit_power_law(t, T, window=None, **window_kw):
         "slope_spread": _slope_spread(t, T, t_min, t_max, window_kw),
         "window_source": source,
     }
+
+
+def check_window(key, window, run_end=None):
+    """Refuse a fit window that cannot give a fit, before any work: [start, end] with
+    0 <= start < end (<= run_end when given: the run's length in the window's units)."""
+    from .errors import ConfigError
+
+    try:
+        lo, hi = (float(w) for w in window)
+    except (TypeError, ValueError):
+        raise ConfigError(f"{key} = {window!r}: must be [start, end]") from None
+    if not (0 <= lo < hi and math.isfinite(hi)):
+        raise ConfigError(f"{key} = {list(window)}: needs 0 <= start < end (ordered window)")
+    if run_end is not None and hi > run_end * (1 + 1e-12):
+        raise ConfigError(f"{key} = {list(window)}: ends after the run ({run_end:g}); "
+                          f"allowed end <= {run_end:g}")
 
 
 def _mean_curve(curves):

@@ -24,13 +24,20 @@ def engine_function(name):
 
 
 def check_params(engine, run_params, observables=()):
-    """Completed, checked parameters of one run; ConfigError naming the bad key."""
+    """Completed, checked parameters of one run; ConfigError naming the bad key.
+
+    Besides the engine's own checks, the soft preflight refuses what is known to fail
+    before any work (lattice overlap, h too large for the temperature: soft.preflight):
+    the pipeline runs this for every run at parse time, and run_case before each run.
+    """
     if engine == "rigid":
         return param_checks.check_rigid(run_params, observables)
     if engine == "soft":
-        from .soft import resolve_params
+        from .soft import preflight, resolve_params
 
-        return resolve_params(run_params, observables)
+        q = resolve_params(run_params, observables)
+        preflight(q)
+        return q
     raise param_checks.ConfigError(f"engine: unknown {engine!r}; allowed: {', '.join(ENGINES)}")
 
 
@@ -56,6 +63,7 @@ def replica_seed(base_seed, scene_name, case, replica):
 def run_case(engine, run_params, observables, base_seed, scene_name, case, replica, out,
              extra_attrs=None):
     """Run one replica and write it to `out`; return the engine result."""
+    check_params(engine, run_params, observables)
     seed_seq = replica_seed(base_seed, scene_name, case, replica)
     rng = np.random.default_rng(seed_seq)
     start = time.perf_counter()

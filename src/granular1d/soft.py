@@ -112,6 +112,9 @@ Stability: the run stops with `InstabilityError` (cause and a smaller h) when a 
 below r_crit(h), where h * sqrt(2 U''(r)) = 1.5 (the collision is resolved by < ~4 steps
 per oscillation period; leap-frog diverges at 2), when particles pass through each other or
 leave the box, or when anything becomes non-finite. Nothing NaN is ever returned.
+`preflight` (run by the pipeline at parse time and by every runner.run_case) refuses in
+advance what is known to fail: rho > 1 (overlapping lattice) and h > h_limit(T) for the
+hottest expected temperature (a 25 kT collision must stay within the run-time limit).
 """
 
 import math
@@ -177,6 +180,54 @@ def suggest_h(h, gap=None, T=None):
         r = (4.0 / (12.0 * T)) ** (1.0 / 12.0) if 12.0 * T > 1.0 else 1.0
         cand.append(1.0 / math.sqrt(2.0 * wca_curvature(min(r, 1.0))))
     return float(f"{min(cand):.2g}")
+
+
+# A head-on pair collision in a 1D gas at temperature T has relative kinetic energy E with
+# P(> E) = exp(-E / T) (flux-weighted relative velocity). 25 kT: probability 1.4e-11 per
+# collision, so a run of 1e9 collisions meets it with probability ~1 %. Measured with the
+# 20 kT limit h20 (N = 100, rho = 0.83, stochastic wall, T0 = T_wall = T in 1..1000): h20
+# ran 1e5 steps at every T, 1.5 h20 tripped the run-time check within 1.1e4 steps; the
+# 25 kT limit is 0.88-0.89 h20.
+RARE_COLLISION_KT = 25.0
+
+
+def turning_gap(E):
+    """Closest approach of a head-on collision with relative energy E: U(r) = E, i.e.
+    (2 r^-6 - 1)^2 = E for r < rc."""
+    return ((1.0 + math.sqrt(E)) / 2.0) ** (-1.0 / 6.0)
+
+
+def h_limit(T):
+    """Largest step the run-time check tolerates for a rare (25 kT) collision at T:
+    h sqrt(2 U''(r)) = OMEGA_H_MAX at r = turning_gap(RARE_COLLISION_KT T)."""
+    r = turning_gap(RARE_COLLISION_KT * T)
+    return OMEGA_H_MAX / math.sqrt(2.0 * wca_curvature(r))
+
+
+def hottest_temperature(q):
+    """Highest temperature the run is expected to reach: T0, and T_wall unless both walls
+    only reflect (dissipation and the integrator's O(h^2) heating aside)."""
+    return max(q["T0"], q["T_wall"] if q["thermostat"] != "reflecting" else 0.0)
+
+
+def preflight(q):
+    """Refuse, before any work, a run that is known to fail: the lattice start overlaps
+    (rho > 1), or h is too large for the hottest expected collision (`h_limit`). The
+    run-time checks stay as the backstop for what cannot be known in advance."""
+    if q["rho"] > 1.0:
+        raise ConfigError(
+            f"rho = {q['rho']}: the lattice start puts neighbours 1/rho = {1 / q['rho']:.4g} "
+            f"apart, closer than sigma = 1 (overlapping cores); allowed range (0, 1]")
+    T = hottest_temperature(q)
+    limit = h_limit(T)
+    if q["h"] > limit:
+        unit = 10.0 ** (math.floor(math.log10(limit)) - 1)
+        hint = math.floor(limit / unit) * unit  # two digits, rounded down
+        raise ConfigError(
+            f"h = {q['h']}: too large for the WCA core at T = {T:.4g} (max of T0 and the wall's "
+            f"T_wall): a collision of {RARE_COLLISION_KT:.0f} kT comes within "
+            f"r = {turning_gap(RARE_COLLISION_KT * T):.4g}, where h*omega exceeds "
+            f"{OMEGA_H_MAX}; allowed range (0, {limit:.3g}], try h <= {hint:.2g}")
 
 
 # --------------------------------------------------------------------------- compiled parts

@@ -8,6 +8,7 @@ import yaml
 from snakemake.exceptions import WorkflowError
 from granular1d import params as param_checks
 from granular1d import scenes
+from granular1d.fit import check_window
 from granular1d.runner import check_params
 
 FIDELITY = config["fidelity"]
@@ -72,7 +73,39 @@ def check_all_runs():
                                         f"{err}") from None
 
 
+def fit_settings(name, fidelity=FIDELITY):
+    """A scene's fit block for a fidelity: its `quick`/`paper` entry, or the shared block."""
+    fit = config["scenes"][name].get("fit", {})
+    per_fidelity = {"quick", "paper"} & set(fit)
+    if not per_fidelity:
+        return fit
+    if fidelity not in fit:
+        raise WorkflowError(f"config: scenes.{name}.fit: has {', '.join(sorted(per_fidelity))} "
+                            f"but no {fidelity} block")
+    return fit[fidelity]
+
+
+def check_fit_blocks():
+    """Fit windows ordered and inside every case's run (schema: known keys and types)."""
+    for name, block in config["scenes"].items():
+        if "fit" not in block:
+            continue
+        for fidelity in block["lengths"]:
+            window = fit_settings(name, fidelity).get("window_gamma_t")
+            if window is None:
+                continue
+            for case in block["cases"]:
+                p = run_params(name, case, fidelity)
+                end = p["gamma"] * p["t_end"] if p.get("gamma", 0) > 0 and "t_end" in p else None
+                try:
+                    check_window("window_gamma_t", window, end)
+                except param_checks.ConfigError as err:
+                    raise WorkflowError(f"config: scenes.{name}.fit.{fidelity} (case {case}): "
+                                        f"{err}") from None
+
+
 check_all_runs()
+check_fit_blocks()
 
 
 wildcard_constraints:

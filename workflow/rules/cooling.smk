@@ -14,7 +14,7 @@ rule table2:
         out("benchmarks/table2.tsv")
     params:
         paper=PAPER["table2"],
-        fit=config["scenes"]["cooling_soft"]["fit"][FIDELITY],
+        fit=fit_settings("cooling_soft"),
         fidelity=FIDELITY,
     script:
         "../scripts/table2.py"
@@ -91,6 +91,6 @@ rule eq17:
         out("benchmarks/eq17.tsv")
     params:
         fidelity=FIDELITY,
-        fit=config["scenes"]["cooling_rigid"]["fit"],
+        fit=fit_settings("cooling_rigid"),
     script:
         "../scripts/eq17.py"

@@ -51,13 +51,43 @@ $defs:
           paper: {$ref: "#/$defs/lengths"}
           quick: {$ref: "#/$defs/lengths"}
       fit:
-        type: object
-        description: fit settings of the scene's aggregation step
+        description: >
+          fit settings of the scene's aggregation step, one block for all fidelities or
+          one per fidelity; windows are checked for order at parse time (common.smk)
+        allOf:
+          - {$ref: "#/$defs/fit_settings"}
+          - properties:
+              quick: {$ref: "#/$defs/fit_settings"}
+              paper: {$ref: "#/$defs/fit_settings"}
       expect:
         type: object
         description: >
           CI reference values of fitted exponents per fidelity and case
           ({alpha, err}); tests/test_pipeline.py fails when a value drifts out
+
+  fit_settings:
+    type: object
+    additionalProperties: false
+    properties:
+      quick: {type: object}
+      paper: {type: object}
+      window_gamma_t:
+        type: array
+        items: {type: number, minimum: 0}
+        minItems: 2
+        maxItems: 2
+        description: "fixed power-law window [start, end] in gamma t, start < end"
+      fallback: {type: string, enum: [last_decade], description: "when no flat local slope exists"}
+      haff_window: {type: number, exclusiveMinimum: 0, description: "rigid: Haff fit up to t = haff_window / C_haff"}
+      late_window: {type: number, exclusiveMinimum: 0, description: "rigid: late exponent from C t >= late_window"}
+      rel_tol: {type: number, exclusiveMinimum: 0, description: "automatic window: relative flatness of the local slope"}
+      min_decades: {type: number, exclusiveMinimum: 0, description: "automatic window: shortest span in decades"}
+      min_slope: {type: number, minimum: 0, description: "automatic window: smallest local slope counted as decay"}
+      n_sigma: {type: number, minimum: 0, description: "automatic window: noise allowance of each local slope"}
+      points_per_decade: {type: integer, minimum: 1, description: "local slope grid"}
+      window_decades: {type: number, exclusiveMinimum: 0, description: "local slope smoothing in decades"}
+      min_replicas: {type: integer, minimum: 1, description: "fewer replicas also get a block bootstrap error"}
+      n_boot: {type: integer, minimum: 1, description: "block bootstrap resamples"}
 
   lengths:
     type: object
@@ -82,9 +112,9 @@ $defs:
     type: object
     additionalProperties: false
     properties:
-      N: {type: integer, minimum: 2, description: number of particles}
+      N: {type: integer, minimum: 2, maximum: 10000000, description: number of particles}
       L: {type: number, exclusiveMinimum: 0, description: box length (rigid)}
-      rho: {type: number, exclusiveMinimum: 0, description: density N/L (soft)}
+      rho: {type: number, exclusiveMinimum: 0, maximum: 1, description: "density N/L (soft; the lattice start overlaps above 1)"}
       e: {type: number, minimum: 0, maximum: 0.5, description: "friction parameter (1-r)/2, [0, 0.5]"}
       gamma: {type: number, minimum: 0, description: dissipation coefficient (soft)}
       dis_exponent: {type: number, minimum: 0, description: "exponent of D in F_dis (SPEC: 1/2)"}
