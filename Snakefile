@@ -17,6 +17,8 @@ include: "workflow/rules/fig2.smk"
 include: "workflow/rules/table1.smk"
 include: "workflow/rules/cooling.smk"
 include: "workflow/rules/wall_particle.smk"
+include: "workflow/rules/stability.smk"
+include: "workflow/rules/error_vs_cost.smk"
 
 
 rule all:
@@ -31,3 +33,5 @@ rule all:
         rules.eq17.output,
         rules.velocity_dist.output,
         rules.wall_particle.output,
+        rules.stability.output,
+        rules.error_vs_cost.output,

@@ -132,3 +132,79 @@ scenes:
       quick:
         N100: {alpha: 2.0, err: 0.0}
         N200: {alpha: 2.0, err: 0.0}
+
+  # The soft engine's time-step error (rule error_vs_cost): energy drift with elastic
+  # particles between reflecting walls, and the mean T under the stochastic wall, against
+  # h (N = 100, rho = 0.83, Table I's system). Averages of T from t_eq on.
+  timestep_soft:
+    engine: soft
+    observables: [temperature, energy]
+    params: {N: 100, rho: 0.83, gamma: 0.0, T0: 1.0, T_wall: 1.0}
+    cases:
+      reflecting_h0.001: {thermostat: reflecting, h: 0.001}
+      reflecting_h0.002: {thermostat: reflecting, h: 0.002}
+      reflecting_h0.004: {thermostat: reflecting, h: 0.004}
+      reflecting_h0.008: {thermostat: reflecting, h: 0.008}
+      stochastic_h0.001: {thermostat: stochastic, h: 0.001}
+      stochastic_h0.002: {thermostat: stochastic, h: 0.002}
+      stochastic_h0.004: {thermostat: stochastic, h: 0.004}
+      stochastic_h0.008: {thermostat: stochastic, h: 0.008}
+    lengths:
+      paper: {t_end: 4000.0, t_eq: 200.0, sample_dt: 0.8, replicas: 4}
+      quick: {t_end: 200.0, t_eq: 40.0, sample_dt: 0.8, replicas: 1}
+
+# Numerical stability on stiff and extreme cases (rule stability -> tables/stability.csv).
+# Each case is run for real (granular1d.stability): `expect` is the outcome it must give,
+# "stable" or the exact error (ConfigError before any work, InstabilityError or
+# CollapseError during the run); `preflight: false` skips the checks made before any work,
+# to show the engine's own run-time detection. Same cases for every fidelity (~5 s CPU).
+stability:
+  soft_defaults: {N: 100, rho: 0.83, gamma: 0.0, T0: 1.0, thermostat: reflecting,
+                  n_steps: 20000, sample_every: 100}
+  rigid_defaults: {N: 100, L: 1.0, e: 0.0, T0: 1.0, thermostat: reflecting, t_end: 100.0,
+                   sample_dt: 1.0}
+  cases:
+    soft_gamma_1e-3: {engine: soft, params: {gamma: 0.001}, expect: stable}
+    soft_gamma_1e-1: {engine: soft, params: {gamma: 0.1}, expect: stable}
+    soft_gamma_1e1: {engine: soft, params: {gamma: 10.0}, expect: stable}
+    soft_gamma_1e3: {engine: soft, params: {gamma: 1000.0}, expect: stable}
+    soft_gamma_1e5: {engine: soft, params: {gamma: 100000.0}, expect: ConfigError}
+    soft_gamma_1e5_no_preflight: {engine: soft, params: {gamma: 100000.0}, preflight: false,
+                                  expect: InstabilityError}
+    soft_h_0.001: {engine: soft, params: {h: 0.001, n_steps: 40000, sample_every: 200}, expect: stable}
+    soft_h_0.002: {engine: soft, params: {h: 0.002}, expect: stable}
+    soft_h_0.005: {engine: soft, params: {h: 0.005, n_steps: 8000, sample_every: 40}, expect: stable}
+    soft_h_0.01: {engine: soft, params: {h: 0.01, n_steps: 4000, sample_every: 20}, expect: stable}
+    soft_h_0.012: {engine: soft, params: {h: 0.012, n_steps: 3334, sample_every: 20}, expect: stable}
+    soft_h_0.02: {engine: soft, params: {h: 0.02, n_steps: 2000, sample_every: 10}, expect: ConfigError}
+    soft_h_0.02_no_preflight: {engine: soft, params: {h: 0.02, n_steps: 20000, sample_every: 10},
+                               preflight: false, expect: InstabilityError}
+    soft_T_10: {engine: soft, params: {T0: 10.0, T_wall: 10.0, thermostat: stochastic}, expect: stable}
+    soft_T_100: {engine: soft, params: {T0: 100.0, T_wall: 100.0, thermostat: stochastic},
+                 expect: ConfigError}
+    soft_T_100_no_preflight: {engine: soft, params: {T0: 100.0, T_wall: 100.0,
+                              thermostat: stochastic}, preflight: false, expect: InstabilityError}
+    soft_T_100_h_0.00097: {engine: soft, params: {T0: 100.0, T_wall: 100.0, thermostat: stochastic,
+                           h: 0.00097}, expect: stable}
+    soft_T_wall_1000_h_0.00025: {engine: soft, params: {T_wall: 1000.0, thermostat: stochastic,
+                                 h: 0.00025}, expect: stable}
+    soft_rho_0.01: {engine: soft, params: {rho: 0.01}, expect: stable}
+    soft_rho_0.2: {engine: soft, params: {rho: 0.2}, expect: stable}
+    soft_rho_0.9: {engine: soft, params: {rho: 0.9}, expect: stable}
+    soft_rho_1.2: {engine: soft, params: {rho: 1.2}, expect: ConfigError}
+    soft_rho_1.2_no_preflight: {engine: soft, params: {rho: 1.2}, preflight: false,
+                                expect: InstabilityError}
+    rigid_e_1e-7: {engine: rigid, params: {e: 1.0e-7}, expect: stable}
+    rigid_e_1e-7_stochastic: {engine: rigid, params: {e: 1.0e-7, thermostat: stochastic}, expect: stable}
+    rigid_e_0.005_N_100: {engine: rigid, params: {e: 0.005, t_end: 1000.0, sample_dt: 10.0},
+                          expect: stable}
+    rigid_e_0.005_N_1000: {engine: rigid, params: {e: 0.005, N: 1000, t_end: 1000.0,
+                           sample_dt: 10.0}, expect: CollapseError}
+    rigid_e_0.005_N_1000_tc: {engine: rigid, params: {e: 0.005, N: 1000, t_end: 10.0,
+                              collapse: tc, tc: 1.0e-5}, expect: stable}
+    rigid_e_0.5: {engine: rigid, params: {e: 0.5}, expect: CollapseError}
+    rigid_e_0.5_tc: {engine: rigid, params: {e: 0.5, collapse: tc, tc: 1.0e-4,
+                     thermostat: stochastic}, expect: stable}
+    rigid_T_wall_1000: {engine: rigid, params: {T0: 1000.0, T_wall: 1000.0, thermostat: stochastic,
+                        t_end: 10.0}, expect: stable}
+    rigid_N_1e9: {engine: rigid, params: {N: 1000000000}, expect: ConfigError}

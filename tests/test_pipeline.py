@@ -22,7 +22,10 @@ ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figure
              "figures/fig3.png", "figures/fig3.pdf", "figures/local_slope.png",
              "figures/eq17.png", "figures/velocity_dist.png", "figures/wall_particle.png",
              "tables/wall_particle.csv", "tables/table1.csv",
-             "tables/table2.csv", "tables/eq17.csv", "tables/velocity_dist.csv"]
+             "tables/table2.csv", "tables/eq17.csv", "tables/velocity_dist.csv",
+             "tables/stability.csv", "tables/stability.provenance.json", "figures/stability.png",
+             "tables/error_vs_cost.csv", "tables/error_vs_cost.provenance.json",
+             "figures/error_vs_cost.png"]
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
 N_SIGMA = 4.0
@@ -139,3 +142,33 @@ def test_simulate_logs_parameters_start_and_summary(results):
                     r"case=gaussian replica=0 fidelity=quick", log)
     assert '"n_steps": 100000' in log and "work: 1e+05 steps" in log
     assert re.search(r"done in [0-9.e+-]+ s, [0-9.e+-]+ steps/s in the engine loop", log)
+
+
+@pytest.mark.pipeline
+def test_stability_cases_give_their_expected_outcome(results):
+    """Every configured stiff or extreme case ran and gave its expected outcome; a
+    completed run carries finite measures, a stopped one the exact error raised."""
+    table = pd.read_csv(results / "tables/stability.csv")
+    assert list(table.case) == list(CONFIG["stability"]["cases"])
+    assert table.as_expected.all(), table[~table.as_expected][["case", "status", "message"]]
+    assert "garbage" not in set(table.status)
+    done = table[table.status == "stable"]
+    assert done[["T_final", "event_rate", "cpu_s"]].notna().all().all()
+    assert done.order_kept.astype(bool).all()
+    assert table[table.status != "stable"].message.str.len().gt(0).all()
+    meta = json.loads((results / "tables/stability.provenance.json").read_text())
+    assert meta["fidelity"] == "quick" and meta["cases"] and meta["git_commit"]
+
+
+@pytest.mark.pipeline
+def test_error_vs_cost_table(results):
+    """Three statistical results and the two time-step quantities, each with a finite
+    error and cost; the error of the longest prefix below the shortest's."""
+    table = pd.read_csv(results / "tables/error_vs_cost.csv")
+    stat, step = table[table.study == "statistical"], table[table.study == "time_step"]
+    assert stat.quantity.nunique() == 3 and step.quantity.nunique() == 2
+    assert table[["value", "err", "sim_time", "cpu_s"]].notna().all().all()
+    assert (table.err > 0).all() and (table.cpu_s > 0).all()
+    for _, g in stat.groupby("quantity"):
+        assert g.err.iloc[-1] < g.err.iloc[0]
+    assert set(step.h) == {0.001, 0.002, 0.004, 0.008}

@@ -112,9 +112,14 @@ Stability: the run stops with `InstabilityError` (cause and a smaller h) when a 
 below r_crit(h), where h * sqrt(2 U''(r)) = 1.5 (the collision is resolved by < ~4 steps
 per oscillation period; leap-frog diverges at 2), when particles pass through each other or
 leave the box, or when anything becomes non-finite. Nothing NaN is ever returned.
-`preflight` (run by the pipeline at parse time and by every runner.run_case) refuses in
-advance what is known to fail: rho > 1 (overlapping lattice) and h > h_limit(T) for the
-hottest expected temperature (a 25 kT collision must stay within the run-time limit).
+It also stops when a pair in contact has h gamma D^p > DAMP_MAX = 3: the implicit midpoint
+step multiplies the pair's relative velocity by (1 - x)/(1 + x), which for x > 3 is below
+-1/2, a spurious reversal (the contact bounces instead of being overdamped; found at
+gamma = 1e5, h = 0.002, where the energy still fell but the wall-hit rate was 1000 times
+that of gamma = 1e3). `preflight` (run by the pipeline at parse time and by every
+runner.run_case) refuses in advance what is known to fail: rho > 1 (overlapping lattice),
+h > h_limit(T) for the hottest expected temperature (a 25 kT collision must stay within
+the run-time limit), and h gamma D^p > 3 at that collision's deformation.
 """
 
 import math
@@ -129,6 +134,9 @@ from .params import SOFT_OBSERVABLES, check_soft
 
 RC = 2.0 ** (1.0 / 6.0)
 OMEGA_H_MAX = 1.5  # stop when h * omega(closest gap) exceeds this
+# stop when a pair's h gamma D^p exceeds this: the implicit midpoint step multiplies the
+# pair's relative velocity by (1 - x) / (1 + x) < -1/2, a reversal instead of a decay
+DAMP_MAX = 3.0
 
 OBSERVABLES = SOFT_OBSERVABLES
 
@@ -137,7 +145,7 @@ F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF = (1 << k for k in range(8))
 _FLAG_OF = dict(zip(OBSERVABLES, (F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF)))
 
 # status codes of the kernel
-OK, ERR_GAP, ERR_BOX, ERR_NAN, ERR_BUDGET = 0, 1, 2, 3, 4
+OK, ERR_GAP, ERR_BOX, ERR_NAN, ERR_BUDGET, ERR_DAMP = 0, 1, 2, 3, 4, 5
 
 
 # --------------------------------------------------------------------------- physics helpers
@@ -219,6 +227,17 @@ def preflight(q):
             f"rho = {q['rho']}: the lattice start puts neighbours 1/rho = {1 / q['rho']:.4g} "
             f"apart, closer than sigma = 1 (overlapping cores); allowed range (0, 1]")
     T = hottest_temperature(q)
+    D = RC - turning_gap(RARE_COLLISION_KT * T)
+    h_top = max(q["h"], q["h_max"]) if q["h_mode"] == "adaptive" else q["h"]
+    Dp = D ** q["dis_exponent"]
+    x = h_top * q["gamma"] * Dp
+    if x > DAMP_MAX:
+        h_ok = float(f"{0.9 * DAMP_MAX / (q['gamma'] * Dp):.2g}")
+        raise ConfigError(
+            f"gamma = {q['gamma']}: h gamma D^p = {x:.3g} > {DAMP_MAX} at the deformation "
+            f"D = {D:.3g} of a {RARE_COLLISION_KT:.0f} kT collision (T = {T:.4g}, h = {h_top}): "
+            f"the implicit midpoint step would reverse relative velocities instead of damping "
+            f"them; allowed gamma <= {DAMP_MAX / (h_top * Dp):.3g} at this h, or h <= {h_ok}")
     limit = h_limit(T)
     if q["h"] > limit:
         unit = 10.0 ** (math.floor(math.log10(limit)) - 1)
@@ -446,6 +465,8 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
                     F = 24.0 * ir * ir6 * (2.0 * ir6 - 1.0)
                     if dissip:
                         gr = h2 * _g_of(RC - r, gamma, pmode, p)
+                        if gr > 0.5 * DAMP_MAX:
+                            return ERR_DAMP, step, i, 2.0 * gr
                     else:
                         gr = 0.0
                 else:
@@ -713,6 +734,13 @@ def _raise(status, step, index, value, h, T_last, t=None):
         raise ConfigError(
             f"n_steps = {step}: the step budget ran out at t = {value:.6g} before t_end "
             f"(h = {h:.3g} at the end); raise n_steps or leave it unset with h_mode adaptive"
+        )
+    if status == ERR_DAMP:
+        raise InstabilityError(
+            f"particles {index} and {index + 1} at step {step} (t = {t:.6g}): h gamma D^p = "
+            f"{value:.3g} > {DAMP_MAX}, the implicit midpoint step reverses their relative "
+            f"velocity (factor {(1 - value) / (1 + value):.2f}) instead of damping it; "
+            f"try h <= {float(f'{0.9 * DAMP_MAX / value * h:.2g}')}"
         )
     if status == ERR_GAP:
         if index < 0:

@@ -59,6 +59,12 @@ def run_files(name):
     )
 
 
+def case_files(name, case):
+    """Every replica file of one case of a scene (the case checked against the config)."""
+    return expand(out("runs/{scene}/{case}/seed{seed}.h5"), scene=name,
+                  case=case_of(name, case), seed=range(scene(name)["replicas"]))
+
+
 def check_all_runs():
     """Fail before any job with the first bad parameter, naming scene, case and key;
     both fidelities, so a broken quick block cannot hide behind a paper run."""

@@ -21,6 +21,30 @@ properties:
     type: object
     minProperties: 1
     additionalProperties: {$ref: "#/$defs/scene"}
+  stability:
+    type: object
+    additionalProperties: false
+    required: [cases]
+    description: stiff and extreme cases run by rule stability (granular1d.stability)
+    properties:
+      soft_defaults: {$ref: "#/$defs/run_params_unchecked"}
+      rigid_defaults: {$ref: "#/$defs/run_params_unchecked"}
+      cases:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [engine, params, expect]
+          properties:
+            engine: {type: string, enum: [rigid, soft]}
+            params: {$ref: "#/$defs/run_params_unchecked"}
+            preflight: {type: boolean, default: true, description: "false: skip the checks made before any work"}
+            expect:
+              type: string
+              enum: [stable, ConfigError, InstabilityError, CollapseError]
+              description: the outcome the case must give
+            note: {type: string}
 
 $defs:
   scene:
@@ -107,6 +131,13 @@ $defs:
         type: object
         description: case name -> lengths overriding the scene's for that case
         additionalProperties: {$ref: "#/$defs/lengths"}
+
+  run_params_unchecked:
+    type: object
+    description: >
+      run parameters of a stability case: the engine's own checks (and the preflight)
+      judge them, since some cases are out of range on purpose
+    additionalProperties: {type: [number, string]}
 
   run_params:
     type: object
