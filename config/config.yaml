@@ -135,17 +135,16 @@ scenes:
 
   # The soft engine's time-step error (rule error_vs_cost): energy drift with elastic
   # particles between reflecting walls, and the mean T under the stochastic wall, against
-  # h (N = 100, rho = 0.83, Table I's system). Averages of T from t_eq on.
+  # h (N = 100, rho = 0.83, Table I's system). Averages of T from t_eq on. Three steps
+  # keep the quick profile's share at ~10 s of CPU (6 jobs).
   timestep_soft:
     engine: soft
     observables: [temperature, energy]
     params: {N: 100, rho: 0.83, gamma: 0.0, T0: 1.0, T_wall: 1.0}
     cases:
-      reflecting_h0.001: {thermostat: reflecting, h: 0.001}
       reflecting_h0.002: {thermostat: reflecting, h: 0.002}
       reflecting_h0.004: {thermostat: reflecting, h: 0.004}
       reflecting_h0.008: {thermostat: reflecting, h: 0.008}
-      stochastic_h0.001: {thermostat: stochastic, h: 0.001}
       stochastic_h0.002: {thermostat: stochastic, h: 0.002}
       stochastic_h0.004: {thermostat: stochastic, h: 0.004}
       stochastic_h0.008: {thermostat: stochastic, h: 0.008}

@@ -171,4 +171,4 @@ def test_error_vs_cost_table(results):
     assert (table.err > 0).all() and (table.cpu_s > 0).all()
     for _, g in stat.groupby("quantity"):
         assert g.err.iloc[-1] < g.err.iloc[0]
-    assert set(step.h) == {0.001, 0.002, 0.004, 0.008}
+    assert set(step.h) == {0.002, 0.004, 0.008}

@@ -35,6 +35,17 @@ def test_lattice_overlap_refused_by_schema_and_preflight():
         check_params("soft", {**SOFT, "rho": 1.2})
 
 
+def test_cli_refuses_what_is_known_to_fail(tmp_path):
+    for extra, words in ((["rho=1.2", "T0=1"], "rho = 1.2: the lattice start"),
+                         (["rho=0.8", "T0=100"], "h = 0.002: too large")):
+        done = subprocess.run([sys.executable, "-m", "granular1d", "run", "soft",
+                               str(tmp_path / "r.h5"), "--set", "N=10", "gamma=0",
+                               "thermostat=reflecting", "n_steps=10", "sample_every=1", *extra],
+                              capture_output=True, text=True, timeout=120)
+        assert done.returncode == 2 and words in done.stderr, done.stderr
+        assert not (tmp_path / "r.h5").exists()
+
+
 def test_lattice_overlap_refused_by_dry_run(tmp_path):
     config = copy.deepcopy(CONFIG)
     config["scenes"]["table1_soft"]["params"]["rho"] = 1.2

@@ -46,5 +46,5 @@ def save_figure(fig, png_path, pdf_path, **extra):
 def run_summary(attrs):
     """The provenance of a run file worth repeating in a derived artifact."""
     keys = ("scene", "case", "replica", "base_seed", "spawn_key", "git_commit",
-            "package_version", "wall_s", "params_json")
+            "package_version", "wall_s", "cpu_s", "params_json")
     return {k: attrs[k] for k in keys if k in attrs}

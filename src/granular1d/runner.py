@@ -66,9 +66,10 @@ def run_case(engine, run_params, observables, base_seed, scene_name, case, repli
     check_params(engine, run_params, observables)
     seed_seq = replica_seed(base_seed, scene_name, case, replica)
     rng = np.random.default_rng(seed_seq)
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     result = engine_function(engine)(run_params, observables, rng)
     wall_s = time.perf_counter() - start
+    cpu_s = time.process_time() - cpu_start  # this process only: honest on a loaded machine
     attrs = {
         "engine": engine,
         "scene": scene_name,
@@ -78,6 +79,7 @@ def run_case(engine, run_params, observables, base_seed, scene_name, case, repli
         "spawn_key": list(seed_seq.spawn_key),
         "observables": list(observables),
         "wall_s": wall_s,
+        "cpu_s": cpu_s,
         **(extra_attrs or {}),
     }
     write_run(out, result, attrs)

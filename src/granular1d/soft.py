@@ -114,12 +114,14 @@ per oscillation period; leap-frog diverges at 2), when particles pass through ea
 leave the box, or when anything becomes non-finite. Nothing NaN is ever returned.
 It also stops when a pair in contact has h gamma D^p > DAMP_MAX = 3: the implicit midpoint
 step multiplies the pair's relative velocity by (1 - x)/(1 + x), which for x > 3 is below
--1/2, a spurious reversal (the contact bounces instead of being overdamped; found at
-gamma = 1e5, h = 0.002, where the energy still fell but the wall-hit rate was 1000 times
-that of gamma = 1e3). `preflight` (run by the pipeline at parse time and by every
-runner.run_case) refuses in advance what is known to fail: rho > 1 (overlapping lattice),
-h > h_limit(T) for the hottest expected temperature (a 25 kT collision must stay within
-the run-time limit), and h gamma D^p > 3 at that collision's deformation.
+-1/2, a spurious reversal (the contact bounces instead of being overdamped). Found by the
+stability table: gamma = 1e5, h = 0.002, N = 100, rho = 0.83, reflecting walls completed
+with T(t = 40) = 1.17e-3, 5.4 times the h-converged 2.18e-4 (h = 5e-4 and 2e-5 agree to
+0.1 %), the energy falling throughout, so nothing flagged it.
+`preflight` (run by the pipeline at parse time and by every runner.run_case) refuses in
+advance what is known to fail: rho > 1 (overlapping lattice), h > h_limit(T) for the
+hottest expected temperature (a 25 kT collision must stay within the run-time limit),
+and h gamma D^p > 3 at that collision's deformation.
 """
 
 import math

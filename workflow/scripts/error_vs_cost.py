@@ -1,14 +1,15 @@
 """Error against cost (rule error_vs_cost), from run files that exist anyway.
 
 study "statistical": the error of three results against the simulated time (all replicas,
-equilibration included) and the CPU seconds it cost (each run's wall_s, pro rata of the
+equilibration included) and the CPU seconds it cost (each run's cpu_s, pro rata of the
 simulated time used). Table I's stochastic-wall temperatures (rigid, soft): the replica
 mean of the time average over prefixes of the stationary part (rigid t >= t_eq; soft from
 the latest MSER-5 truncation of the replicas); err_block = Flyvbjerg-Petersen blocking
 within replicas combined over replicas (a lower bound at small n_over_tau), err_replica =
 standard error across replicas (itself uncertain by ~1/sqrt(2 (R - 1))), err = the larger
-of the two. CPU seconds are the engine calls' wall times (one core each; on a loaded
-machine they overstate the CPU time). Rigid
+of the two. CPU seconds: the process time of each run's engine call (`cpu_s`; `wall_s`
+for files written before it was recorded, which overstates it on a loaded machine),
+including ~0.3 s of loading the compiled kernel. Rigid
 cooling exponent (N = 100, as in rule eq17: C from the Haff fit, alpha the slope of ln T
 against ln(1 + C t) over C t >= late_window): err = the spread of the means of disjoint
 groups of n replicas, n = 1, 2, 4, ...
@@ -42,6 +43,11 @@ from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E4
 sm = snakemake  # noqa: F821
 
 
+def cpu_seconds(attrs):
+    """CPU seconds of a run's engine call (wall seconds for older run files)."""
+    return attrs.get("cpu_s", attrs["wall_s"])
+
+
 def run_length(params):
     """Simulated time of a run (rigid t_end; soft t_end or n_steps h)."""
     return params.get("t_end") or params["n_steps"] * params["h"]
@@ -52,7 +58,7 @@ def stationary_rows(quantity, reps, start_index):
     t = reps[0][0]["t"]
     dt = t[1] - t[0]
     t_run = run_length(reps[0][2])
-    wall = np.array([a["wall_s"] for _, a, _ in reps])
+    wall = np.array([cpu_seconds(a) for _, a, _ in reps])
     rows = []
     for r in error_vs_length([s["T"][start_index:] for s, _, _ in reps]):
         used = t[start_index] + r["n_samples"] * dt  # simulated per replica, transient included
@@ -92,7 +98,7 @@ def cooling_rows(reps, fit):
         t, T = s["t"][keep], s["T"][keep]
         C = fit_cooling_law(t, T, t_range=(0, fit["haff_window"] / C_haff))["C"]
         alphas.append(late_exponent(t, T, C, fit["late_window"]))
-    wall = np.mean([a["wall_s"] for _, a, _ in reps])
+    wall = np.mean([cpu_seconds(a) for _, a, _ in reps])
     return [{
         "study": "statistical", "quantity": f"rigid cooling exponent alpha (N = {p['N']})",
         "h": np.nan, "n_replicas": r["n_replicas"], "avg_time": p["t_end"],
@@ -108,7 +114,7 @@ def timestep_rows(runs):
     for case, reps in runs.items():
         p = reps[0][2]
         t_run = run_length(p)
-        wall = np.array([a["wall_s"] for _, a, _ in reps])
+        wall = np.array([cpu_seconds(a) for _, a, _ in reps])
         base = {"study": "time_step", "h": p["h"], "n_replicas": len(reps),
                 "avg_time": t_run, "sim_time": t_run * len(reps), "cpu_s": float(wall.sum()),
                 "cpu_s_per_unit_time": float(wall.mean() / t_run), "case": case}
@@ -153,7 +159,7 @@ for (quantity, g), marker in zip(stat.groupby("quantity", sort=False), "osD"):
         ax.loglog(g[x], rel.iloc[-1] * np.sqrt(g[x].iloc[-1] / g[x]), ":",
                   color=line.get_color(), lw=0.8)
 for ax, x in zip(axes[0], ("simulated time (all replicas, transient included)",
-                           "CPU seconds (run files' wall_s, pro rata)")):
+                           "CPU seconds (runs' engine process time, pro rata)")):
     ax.set_xlabel(x)
     ax.set_ylabel("relative statistical error")
 axes[0, 0].set_title("dotted: 1/sqrt(t) through the longest point", fontsize=9)
@@ -188,7 +194,7 @@ prov = {"fidelity": sm.params.fidelity, "fit": sm.params.fit,
             "avg_time": "simulated time per replica entering the estimate (averaging window, "
                         "or run length)",
             "sim_time": "simulated time of all replicas used, transient included",
-            "cpu_s": "CPU seconds of that simulated time (engine wall_s, pro rata)",
+            "cpu_s": "CPU seconds of that simulated time (engine process time, pro rata)",
             "err": "statistical error of value (method in err_method)",
             "n_over_tau": "averaging samples / integrated autocorrelation time; blocking "
                           "underestimates the error below ~100"}}
