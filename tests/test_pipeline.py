@@ -31,10 +31,15 @@ ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figure
 N_SIGMA = 4.0
 
 
+# A guard against a hang only: the quick profile takes ~3 min on 2 free cores, but on the
+# shared development machine (load ~20) it took 31 min; the CI budget is the CI's own.
+HANG_GUARD_S = 3600
+
+
 def snakemake(workdir, *args):
     return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=workdir,
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=900)
+                          timeout=HANG_GUARD_S)
 
 
 @pytest.fixture(scope="module")
