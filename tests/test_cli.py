@@ -40,7 +40,7 @@ def test_cli_bad_parameter_is_one_clear_line(tmp_path):
                            str(tmp_path / "r.h5"), "--set", "N=1", "t_end=5", "sample_dt=1"],
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 2
-    assert done.stderr.strip() == ("granular1d: N = 1: outside the allowed range [2, 10000000]")
+    assert done.stderr.strip() == ("granular1d: N = 1: outside the allowed range [2, inf)")
     assert not (tmp_path / "r.h5").exists()
 
 

@@ -62,7 +62,7 @@ BASE = {"N": 100, "t_end": 10.0, "sample_dt": 0.1}
 
 
 @pytest.mark.parametrize("override,pattern", [
-    ({"N": 1}, r"N = 1: outside the allowed range \[2, 10000000\]"),
+    ({"N": 1}, r"N = 1: outside the allowed range \[2, inf\)"),
     ({"e": 0.7}, r"e = 0.7: outside the allowed range \[0.0, 0.5\]"),
     ({"T_wall": 0.0}, r"T_wall = 0.0: outside the allowed range \(0.0, inf\)"),
     ({"t_end": -1.0}, r"t_end = -1.0: outside"),

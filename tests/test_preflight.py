@@ -11,7 +11,6 @@ from snakemake.utils import validate
 
 from granular1d import soft
 from granular1d.errors import ConfigError
-from granular1d.params import check_rigid
 from granular1d.runner import check_params
 from test_config import CONFIG, SCHEMA, snakemake_dry_run
 
@@ -93,18 +92,12 @@ def test_step_limit_dry_run(tmp_path):
 
 
 # ----------------------------------------------------------------------------- N bound
-def test_particle_number_bounded_everywhere(tmp_path):
+def test_particle_number_bounded_before_any_job(tmp_path):
+    """The CLI's memory and work bound (granular1d.cost) also runs at parse time."""
     config = copy.deepcopy(CONFIG)
     config["scenes"]["fig1"]["params"]["N"] = 10**9
-    with pytest.raises(Exception, match="maximum"):
-        validate(config, SCHEMA)
-    with pytest.raises(ConfigError, match=r"N = 1000000000: outside the allowed range"):
-        check_rigid({"N": 10**9, "t_end": 1.0, "sample_dt": 0.1})
-    done = subprocess.run([sys.executable, "-m", "granular1d", "run", "rigid",
-                           str(tmp_path / "r.h5"), "--set", "N=1000000000", "t_end=1",
-                           "sample_dt=0.1"], capture_output=True, text=True, timeout=60)
-    assert done.returncode == 2 and "N = 1000000000: outside" in done.stderr
-    assert not (tmp_path / "r.h5").exists()
+    refuses_before_any_job(snakemake_dry_run(tmp_path, config),
+                           r"scenes\.fig1\.cases\.\w+ \(\w+\): N = 1000000000: the run needs about")
 
 
 # ----------------------------------------------------------------------------- fit blocks

@@ -14,7 +14,7 @@ INF = math.inf
 
 # name: (default, lower, upper, lower_open, description); None default = required.
 RIGID = {
-    "N": (100, 2, 10_000_000, False, "number of particles"),
+    "N": (100, 2, INF, False, "number of particles"),
     "L": (1.0, 0.0, INF, True, "box length; the box is [-L/2, L/2]"),
     "e": (0.0, 0.0, 0.5, False, "friction parameter e = (1 - r)/2; 0 elastic, 1/2 inelastic"),
     "T0": (1.0, 0.0, INF, True, "initial Maxwell-Boltzmann temperature"),

@@ -2,9 +2,10 @@
 
 A case is plain data: {"engine", "params", "observables" (optional), "preflight" (default
 True), "expect"}. `run_stability_case` runs it the way a pipeline job would -- first the
-checks made before any work (`runner.check_params`, including the soft preflight; with
-``preflight: false`` only the engine's own parameter check, to exercise the run-time
-backstop), then the engine -- and returns one row:
+checks made before any work (`runner.check_params` with the soft preflight, and the
+memory and work bound `cost.check_cost`; with ``preflight: false`` only the engine's own
+parameter check, to exercise the run-time backstop), then the engine -- and returns one
+row:
 
 - status: "stable", or the exact error class raised (ConfigError before any work,
   InstabilityError / CollapseError during the run), with its message and the stage;
@@ -24,7 +25,8 @@ import zlib
 
 import numpy as np
 
-from . import runner
+from . import cost, runner
+from . import params as param_checks
 from .errors import CollapseError, ConfigError, InstabilityError
 
 STATUSES = ("stable", "ConfigError", "InstabilityError", "CollapseError", "garbage")
@@ -39,7 +41,7 @@ def _engine_check(engine, params, observables):
         from .soft import resolve_params
 
         return resolve_params(params, observables)
-    return runner.check_params(engine, params, observables)
+    return param_checks.check_rigid(params, observables)
 
 
 def measures(engine, q, result):
@@ -106,8 +108,11 @@ def run_stability_case(name, case, seed=0):
                                    "T_final", "event_rate", "sim_time")}
     start = time.process_time()
     try:
-        check = runner.check_params if use_preflight else _engine_check
-        q = check(engine, params, observables)
+        if use_preflight:  # as the pipeline and the CLI do before any work
+            q = runner.check_params(engine, params, observables)
+            cost.check_cost(engine, q)
+        else:
+            q = _engine_check(engine, params, observables)
     except ConfigError as err:
         row.update(stage="before any work", status="ConfigError", message=str(err),
                    order_kept=math.nan, cpu_s=time.process_time() - start, **empty)

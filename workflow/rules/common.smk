@@ -7,7 +7,7 @@ import granular1d
 import yaml
 from snakemake.exceptions import WorkflowError
 from granular1d import params as param_checks
-from granular1d import scenes
+from granular1d import cost, scenes
 from granular1d.fit import check_window
 from granular1d.runner import check_params
 
@@ -72,8 +72,9 @@ def check_all_runs():
         for fidelity in block["lengths"]:
             for case in block["cases"]:
                 try:
-                    check_params(block["engine"], run_params(name, case, fidelity),
-                                 block.get("observables", []))
+                    q = check_params(block["engine"], run_params(name, case, fidelity),
+                                     block.get("observables", []))
+                    cost.check_cost(block["engine"], q)  # the CLI's memory and work bound
                 except param_checks.ConfigError as err:
                     raise WorkflowError(f"config: scenes.{name}.cases.{case} ({fidelity}): "
                                         f"{err}") from None

@@ -143,7 +143,7 @@ $defs:
     type: object
     additionalProperties: false
     properties:
-      N: {type: integer, minimum: 2, maximum: 10000000, description: number of particles}
+      N: {type: integer, minimum: 2, description: "number of particles (upper bound: granular1d.cost, memory and work)"}
       L: {type: number, exclusiveMinimum: 0, description: box length (rigid)}
       rho: {type: number, exclusiveMinimum: 0, maximum: 1, description: "density N/L (soft; the lattice start overlaps above 1)"}
       e: {type: number, minimum: 0, maximum: 0.5, description: "friction parameter (1-r)/2, [0, 0.5]"}

@@ -139,7 +139,7 @@ def timestep_rows(runs):
     return sorted(rows, key=lambda r: (r["quantity"], r["h"]))
 
 
-inputs = {k: runs_by_case(getattr(sm.input, k)) for k in ("rigid", "soft", "cooling",
+inputs = {k: runs_by_case(getattr(sm.input, k), sm.config) for k in ("rigid", "soft", "cooling",
                                                            "timestep")}
 (rigid,), (soft,), (cooling,) = (list(inputs[k].values()) for k in ("rigid", "soft", "cooling"))
 t_eq = rigid[0][2]["t_eq"]
