@@ -8,7 +8,7 @@ import h5py
 import numpy as np
 import pytest
 
-from granular1d import cli, params
+from granular1d import cli, params, soft
 from granular1d.runner import run_case
 from granular1d.store import read_run
 
@@ -74,10 +74,13 @@ def test_unwritable_output_fails_before_the_run(capsys, tmp_path):
     assert "start" not in err  # refused before any work
 
 
-def test_numerical_failure_exits_3_with_cause_and_fix(capsys, tmp_path):
-    code, _, err = run(capsys, "run", "soft", str(tmp_path / "s.h5"), "--quiet", "--set",
-                       "N=20", "rho=0.83", "gamma=0", "T0=200", "thermostat=gaussian",
-                       "n_steps=10000")
+def test_numerical_failure_exits_3_with_cause_and_fix(capsys, tmp_path, monkeypatch):
+    args = ("run", "soft", str(tmp_path / "s.h5"), "--quiet", "--set", "N=20", "rho=0.83",
+            "gamma=0", "T0=200", "thermostat=gaussian", "n_steps=10000")
+    code, _, err = run(capsys, *args)  # known in advance: refused before any work
+    assert code == 2 and "h = 0.002: too large for the WCA core at T = 200" in err
+    monkeypatch.setattr(soft, "preflight", lambda q: None)  # what only the run can find
+    code, _, err = run(capsys, *args)
     assert code == 3 and "the collision is too hard for h = 0.002" in err
     assert re.search(r"try h <= [0-9.]+", err) and not (tmp_path / "s.h5").exists()
 
