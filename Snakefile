@@ -25,6 +25,8 @@ include: "workflow/rules/fig4.smk"
 include: "workflow/rules/onset_space.smk"
 include: "workflow/rules/onset.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/stability.smk"
+include: "workflow/rules/error_vs_cost.smk"
 
 
 rule all:
@@ -46,3 +48,5 @@ rule all:
         rules.gaussian_wall.output,
         rules.table2_windows.output,
         rules.report.output,
+        rules.stability.output,
+        rules.error_vs_cost.output,

@@ -33,19 +33,24 @@ ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figure
              "tables/fig4.provenance.json",
              "tables/fig1.csv", "tables/fig2.csv", "tables/gaussian_wall.csv",
              "figures/gaussian_wall.png", "tables/table2_windows.csv", "tables/table2_slope.csv",
-             "report/report.md", "report/report.html"]
-# A guard against a hung run, not a speed check (benchmarks do that): the quick profile takes
-# under 3 minutes on an idle 2-core machine and over 15 on this shared one at peak load.
-PIPELINE_TIMEOUT_S = 3600
+             "report/report.md", "report/report.html",
+             "tables/stability.csv", "tables/stability.provenance.json", "figures/stability.png",
+             "tables/error_vs_cost.csv", "tables/error_vs_cost.provenance.json",
+             "figures/error_vs_cost.png"]
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
 N_SIGMA = 4.0
 
 
+# A guard against a hang only: the quick profile takes ~3 min on 2 free cores, but on the
+# shared development machine (load ~20) it took 31 min; the CI budget is the CI's own.
+HANG_GUARD_S = 3600
+
+
 def snakemake(workdir, *args):
     return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=workdir,
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=PIPELINE_TIMEOUT_S)
+                          timeout=HANG_GUARD_S)
 
 
 @pytest.fixture(scope="module")
@@ -264,3 +269,33 @@ def test_snakemake_report_builds(workdir, results):
     out = snakemake(workdir, "--profile", "profiles/quick", "--report", "snakemake_report.zip")
     assert out.returncode == 0, out.stdout[-4000:]
     assert (workdir / "snakemake_report.zip").stat().st_size > 0
+
+
+@pytest.mark.pipeline
+def test_stability_cases_give_their_expected_outcome(results):
+    """Every configured stiff or extreme case ran and gave its expected outcome; a
+    completed run carries finite measures, a stopped one the exact error raised."""
+    table = pd.read_csv(results / "tables/stability.csv")
+    assert list(table.case) == list(CONFIG["stability"]["cases"])
+    assert table.as_expected.all(), table[~table.as_expected][["case", "status", "message"]]
+    assert "garbage" not in set(table.status)
+    done = table[table.status == "stable"]
+    assert done[["T_final", "event_rate", "cpu_s"]].notna().all().all()
+    assert done.order_kept.astype(bool).all()
+    assert table[table.status != "stable"].message.str.len().gt(0).all()
+    meta = json.loads((results / "tables/stability.provenance.json").read_text())
+    assert meta["fidelity"] == "quick" and meta["cases"] and meta["git_commit"]
+
+
+@pytest.mark.pipeline
+def test_error_vs_cost_table(results):
+    """Three statistical results and the two time-step quantities, each with a finite
+    error and cost; the error of the longest prefix below the shortest's."""
+    table = pd.read_csv(results / "tables/error_vs_cost.csv")
+    stat, step = table[table.study == "statistical"], table[table.study == "time_step"]
+    assert stat.quantity.nunique() == 3 and step.quantity.nunique() == 2
+    assert table[["value", "err", "sim_time", "cpu_s"]].notna().all().all()
+    assert (table.err > 0).all() and (table.cpu_s > 0).all()
+    for _, g in stat.groupby("quantity"):
+        assert g.err.iloc[-1] < g.err.iloc[0]
+    assert set(step.h) == {0.002, 0.004, 0.008}

@@ -26,13 +26,20 @@ def engine_function(name):
 
 
 def check_params(engine, run_params, observables=()):
-    """Completed, checked parameters of one run; ConfigError naming the bad key."""
+    """Completed, checked parameters of one run; ConfigError naming the bad key.
+
+    Besides the engine's own checks, the soft preflight refuses what is known to fail
+    before any work (lattice overlap, h too large for the temperature: soft.preflight):
+    the pipeline runs this for every run at parse time, and run_case before each run.
+    """
     if engine == "rigid":
         return param_checks.check_rigid(run_params, observables)
     if engine == "soft":
-        from .soft import resolve_params
+        from .soft import preflight, resolve_params
 
-        return resolve_params(run_params, observables)
+        q = resolve_params(run_params, observables)
+        preflight(q)
+        return q
     raise param_checks.ConfigError(f"engine: unknown {engine!r}; allowed: {', '.join(ENGINES)}")
 
 
@@ -72,10 +79,12 @@ def run_case(engine, run_params, observables, base_seed, scene_name, case, repli
 
     segments > 1: the run goes in checkpointed segments (granular1d.segments) kept beside
     `out` until the run file is written, so a rerun after a kill resumes; wall_s is then
-    the engine time summed over the segments, whichever invocation ran them."""
+    the engine time summed over the segments, whichever invocation ran them (cpu_s counts
+    this invocation only)."""
+    check_params(engine, run_params, observables)
     seed_seq = replica_seed(base_seed, scene_name, case, replica)
     rng = np.random.default_rng(seed_seq)
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     if segments > 1:
         from . import segments as seg
 
@@ -87,6 +96,7 @@ def run_case(engine, run_params, observables, base_seed, scene_name, case, repli
     else:
         result = engine_function(engine)(run_params, observables, rng)
         wall_s = time.perf_counter() - start
+    cpu_s = time.process_time() - cpu_start  # this process only: honest on a loaded machine
     attrs = {
         "engine": engine,
         "scene": scene_name,
@@ -96,6 +106,7 @@ def run_case(engine, run_params, observables, base_seed, scene_name, case, repli
         "spawn_key": list(seed_seq.spawn_key),
         "observables": list(observables),
         "wall_s": wall_s,
+        "cpu_s": cpu_s,
         **(extra_attrs or {}),
     }
     write_run(out, result, attrs)

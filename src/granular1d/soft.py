@@ -112,6 +112,16 @@ Stability: the run stops with `InstabilityError` (cause and a smaller h) when a 
 below r_crit(h), where h * sqrt(2 U''(r)) = 1.5 (the collision is resolved by < ~4 steps
 per oscillation period; leap-frog diverges at 2), when particles pass through each other or
 leave the box, or when anything becomes non-finite. Nothing NaN is ever returned.
+It also stops when a pair in contact has h gamma D^p > DAMP_MAX = 3: the implicit midpoint
+step multiplies the pair's relative velocity by (1 - x)/(1 + x), which for x > 3 is below
+-1/2, a spurious reversal (the contact bounces instead of being overdamped). Found by the
+stability table: gamma = 1e5, h = 0.002, N = 100, rho = 0.83, reflecting walls completed
+with T(t = 40) = 1.17e-3, 5.4 times the h-converged 2.18e-4 (h = 5e-4 and 2e-5 agree to
+0.1 %), the energy falling throughout, so nothing flagged it.
+`preflight` (run by the pipeline at parse time and by every runner.run_case) refuses in
+advance what is known to fail: rho > 1 (overlapping lattice), h > h_limit(T) for the
+hottest expected temperature (a 25 kT collision must stay within the run-time limit),
+and h gamma D^p > 3 at that collision's deformation.
 """
 
 import math
@@ -126,6 +136,9 @@ from .params import SOFT_OBSERVABLES, check_soft
 
 RC = 2.0 ** (1.0 / 6.0)
 OMEGA_H_MAX = 1.5  # stop when h * omega(closest gap) exceeds this
+# stop when a pair's h gamma D^p exceeds this: the implicit midpoint step multiplies the
+# pair's relative velocity by (1 - x) / (1 + x) < -1/2, a reversal instead of a decay
+DAMP_MAX = 3.0
 
 OBSERVABLES = SOFT_OBSERVABLES
 
@@ -136,7 +149,7 @@ _FLAG_OF = {"temperature": F_T, "com": F_COM, "energy": F_EN, "particle_ke": F_P
             "profiles": F_PROF, "dissipation": F_DIS}  # final_state needs nothing of the kernel
 
 # status codes of the kernel
-OK, ERR_GAP, ERR_BOX, ERR_NAN, ERR_BUDGET = 0, 1, 2, 3, 4
+OK, ERR_GAP, ERR_BOX, ERR_NAN, ERR_BUDGET, ERR_DAMP = 0, 1, 2, 3, 4, 5
 
 
 # --------------------------------------------------------------------------- physics helpers
@@ -179,6 +192,65 @@ def suggest_h(h, gap=None, T=None):
         r = (4.0 / (12.0 * T)) ** (1.0 / 12.0) if 12.0 * T > 1.0 else 1.0
         cand.append(1.0 / math.sqrt(2.0 * wca_curvature(min(r, 1.0))))
     return float(f"{min(cand):.2g}")
+
+
+# A head-on pair collision in a 1D gas at temperature T has relative kinetic energy E with
+# P(> E) = exp(-E / T) (flux-weighted relative velocity). 25 kT: probability 1.4e-11 per
+# collision, so a run of 1e9 collisions meets it with probability ~1 %. Measured with the
+# 20 kT limit h20 (N = 100, rho = 0.83, stochastic wall, T0 = T_wall = T in 1..1000): h20
+# ran 1e5 steps at every T, 1.5 h20 tripped the run-time check within 1.1e4 steps; the
+# 25 kT limit is 0.88-0.89 h20.
+RARE_COLLISION_KT = 25.0
+
+
+def turning_gap(E):
+    """Closest approach of a head-on collision with relative energy E: U(r) = E, i.e.
+    (2 r^-6 - 1)^2 = E for r < rc."""
+    return ((1.0 + math.sqrt(E)) / 2.0) ** (-1.0 / 6.0)
+
+
+def h_limit(T):
+    """Largest step the run-time check tolerates for a rare (25 kT) collision at T:
+    h sqrt(2 U''(r)) = OMEGA_H_MAX at r = turning_gap(RARE_COLLISION_KT T)."""
+    r = turning_gap(RARE_COLLISION_KT * T)
+    return OMEGA_H_MAX / math.sqrt(2.0 * wca_curvature(r))
+
+
+def hottest_temperature(q):
+    """Highest temperature the run is expected to reach: T0, and T_wall unless both walls
+    only reflect (dissipation and the integrator's O(h^2) heating aside)."""
+    return max(q["T0"], q["T_wall"] if q["thermostat"] != "reflecting" else 0.0)
+
+
+def preflight(q):
+    """Refuse, before any work, a run that is known to fail: the lattice start overlaps
+    (rho > 1), or h is too large for the hottest expected collision (`h_limit`). The
+    run-time checks stay as the backstop for what cannot be known in advance."""
+    if q["rho"] > 1.0:
+        raise ConfigError(
+            f"rho = {q['rho']}: the lattice start puts neighbours 1/rho = {1 / q['rho']:.4g} "
+            f"apart, closer than sigma = 1 (overlapping cores); allowed range (0, 1]")
+    T = hottest_temperature(q)
+    D = RC - turning_gap(RARE_COLLISION_KT * T)
+    h_top = max(q["h"], q["h_max"]) if q["h_mode"] == "adaptive" else q["h"]
+    Dp = D ** q["dis_exponent"]
+    x = h_top * q["gamma"] * Dp
+    if x > DAMP_MAX:
+        h_ok = float(f"{0.9 * DAMP_MAX / (q['gamma'] * Dp):.2g}")
+        raise ConfigError(
+            f"gamma = {q['gamma']}: h gamma D^p = {x:.3g} > {DAMP_MAX} at the deformation "
+            f"D = {D:.3g} of a {RARE_COLLISION_KT:.0f} kT collision (T = {T:.4g}, h = {h_top}): "
+            f"the implicit midpoint step would reverse relative velocities instead of damping "
+            f"them; allowed gamma <= {DAMP_MAX / (h_top * Dp):.3g} at this h, or h <= {h_ok}")
+    limit = h_limit(T)
+    if q["h"] > limit:
+        unit = 10.0 ** (math.floor(math.log10(limit)) - 1)
+        hint = math.floor(limit / unit) * unit  # two digits, rounded down
+        raise ConfigError(
+            f"h = {q['h']}: too large for the WCA core at T = {T:.4g} (max of T0 and the wall's "
+            f"T_wall): a collision of {RARE_COLLISION_KT:.0f} kT comes within "
+            f"r = {turning_gap(RARE_COLLISION_KT * T):.4g}, where h*omega exceeds "
+            f"{OMEGA_H_MAX}; allowed range (0, {limit:.3g}], try h <= {hint:.2g}")
 
 
 # --------------------------------------------------------------------------- compiled parts
@@ -409,6 +481,8 @@ def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_p
                     F = 24.0 * ir * ir6 * (2.0 * ir6 - 1.0)
                     if dissip:
                         gr = h2 * _g_of(RC - r, gamma, pmode, p)
+                        if gr > 0.5 * DAMP_MAX:
+                            return ERR_DAMP, step, i, 2.0 * gr
                     else:
                         gr = 0.0
                 else:
@@ -689,6 +763,13 @@ def _raise(status, step, index, value, h, T_last, t=None):
         raise ConfigError(
             f"n_steps = {step}: the step budget ran out at t = {value:.6g} before t_end "
             f"(h = {h:.3g} at the end); raise n_steps or leave it unset with h_mode adaptive"
+        )
+    if status == ERR_DAMP:
+        raise InstabilityError(
+            f"particles {index} and {index + 1} at step {step} (t = {t:.6g}): h gamma D^p = "
+            f"{value:.3g} > {DAMP_MAX}, the implicit midpoint step reverses their relative "
+            f"velocity (factor {(1 - value) / (1 + value):.2f}) instead of damping it; "
+            f"try h <= {float(f'{0.9 * DAMP_MAX / value * h:.2g}')}"
         )
     if status == ERR_GAP:
         if index < 0:

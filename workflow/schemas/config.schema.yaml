@@ -45,6 +45,30 @@ properties:
         properties:
           paper: {$ref: "#/$defs/sweep_lengths"}
           quick: {$ref: "#/$defs/sweep_lengths"}
+  stability:
+    type: object
+    additionalProperties: false
+    required: [cases]
+    description: stiff and extreme cases run by rule stability (granular1d.stability)
+    properties:
+      soft_defaults: {$ref: "#/$defs/run_params_unchecked"}
+      rigid_defaults: {$ref: "#/$defs/run_params_unchecked"}
+      cases:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [engine, params, expect]
+          properties:
+            engine: {type: string, enum: [rigid, soft]}
+            params: {$ref: "#/$defs/run_params_unchecked"}
+            preflight: {type: boolean, default: true, description: "false: skip the checks made before any work"}
+            expect:
+              type: string
+              enum: [stable, ConfigError, InstabilityError, CollapseError]
+              description: the outcome the case must give
+            note: {type: string}
 
 $defs:
   space:
@@ -88,13 +112,55 @@ $defs:
           paper: {$ref: "#/$defs/lengths"}
           quick: {$ref: "#/$defs/lengths"}
       fit:
-        type: object
-        description: fit settings of the scene's aggregation step
+        description: >
+          fit settings of the scene's aggregation step, one block for all fidelities or
+          one per fidelity; windows are checked for order at parse time (common.smk)
+        allOf:
+          - {$ref: "#/$defs/fit_settings"}
+          - properties:
+              quick: {$ref: "#/$defs/fit_settings"}
+              paper: {$ref: "#/$defs/fit_settings"}
       expect:
         type: object
         description: >
           CI reference values of fitted exponents per fidelity and case
           ({alpha, err}); tests/test_pipeline.py fails when a value drifts out
+
+  fit_settings:
+    type: object
+    additionalProperties: false
+    properties:
+      quick: {type: object}
+      paper: {type: object}
+      window_gamma_t:
+        type: array
+        items: {type: number, minimum: 0}
+        minItems: 2
+        maxItems: 2
+        description: "fixed power-law window [start, end] in gamma t, start < end"
+      fallback: {type: string, enum: [last_decade], description: "when no flat local slope exists"}
+      window_grid_gamma_t:
+        type: array
+        description: "common fit windows [start, end] in gamma t of every case (table2_windows)"
+        items: {type: array, items: {type: number, minimum: 0}, minItems: 2, maxItems: 2}
+      haff_window: {type: number, exclusiveMinimum: 0, description: "rigid: Haff fit up to t = haff_window / C_haff"}
+      late_window: {type: number, exclusiveMinimum: 0, description: "rigid: late exponent from C t >= late_window"}
+      rel_tol: {type: number, exclusiveMinimum: 0, description: "automatic window: relative flatness of the local slope"}
+      min_decades: {type: number, exclusiveMinimum: 0, description: "automatic window: shortest span in decades"}
+      min_slope: {type: number, minimum: 0, description: "automatic window: smallest local slope counted as decay"}
+      n_sigma: {type: number, minimum: 0, description: "automatic window: noise allowance of each local slope"}
+      points_per_decade: {type: integer, minimum: 1, description: "local slope grid"}
+      window_decades: {type: number, exclusiveMinimum: 0, description: "local slope smoothing in decades"}
+      min_replicas: {type: integer, minimum: 1, description: "fewer replicas also get a block bootstrap error"}
+      n_boot: {type: integer, minimum: 1, description: "block bootstrap resamples"}
+      z_max: {type: number, exclusiveMinimum: 0, description: "steady-state rule: halves of the window agree within z_max errors (granular1d.steady)"}
+      min_segments: {type: integer, minimum: 1, description: "steady-state rule: segments the steady window needs at least"}
+      fig6_x_range:
+        type: array
+        items: {type: number, minimum: 0, maximum: 1}
+        minItems: 2
+        maxItems: 2
+        description: "Fig. 6: fit range [start, end] in X/L of the exponential profile"
 
   lengths:
     type: object
@@ -117,13 +183,20 @@ $defs:
         description: case name -> lengths overriding the scene's for that case
         additionalProperties: {$ref: "#/$defs/lengths"}
 
+  run_params_unchecked:
+    type: object
+    description: >
+      run parameters of a stability case: the engine's own checks (and the preflight)
+      judge them, since some cases are out of range on purpose
+    additionalProperties: {type: [number, string]}
+
   run_params:
     type: object
     additionalProperties: false
     properties:
-      N: {type: integer, minimum: 2, description: number of particles}
+      N: {type: integer, minimum: 2, description: "number of particles (upper bound: granular1d.cost, memory and work)"}
       L: {type: number, exclusiveMinimum: 0, description: box length (rigid)}
-      rho: {type: number, exclusiveMinimum: 0, description: density N/L (soft)}
+      rho: {type: number, exclusiveMinimum: 0, maximum: 1, description: "density N/L (soft; the lattice start overlaps above 1)"}
       e: {type: number, minimum: 0, maximum: 0.5, description: "friction parameter (1-r)/2, [0, 0.5]"}
       gamma: {type: number, minimum: 0, description: dissipation coefficient (soft)}
       dis_exponent: {type: number, minimum: 0, description: "exponent of D in F_dis (SPEC: 1/2)"}
