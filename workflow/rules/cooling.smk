@@ -16,6 +16,9 @@ rule table2:
         paper=PAPER["table2"],
         fit=config["scenes"]["cooling_soft"]["fit"][FIDELITY],
         fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/table2.py"
 
@@ -33,6 +36,9 @@ rule fig3:
         out("benchmarks/fig3.tsv")
     params:
         case=case_of("cooling_soft", "rho0.83_gamma0.001"),
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/plot_fig3.py"
 
@@ -50,6 +56,9 @@ rule local_slope:
         out("benchmarks/local_slope.tsv")
     params:
         paper=PAPER["table2"],
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/plot_local_slope.py"
 
@@ -73,6 +82,9 @@ rule velocity_dist:
             "soft": [case_of("cooling_soft", c) for c in ("rho0.83_gamma0.1", "rho0.2_gamma0.1")],
             "rigid": [case_of("cooling_rigid", c) for c in ("N100", "N200")],
         },
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/plot_velocity_dist.py"
 
@@ -92,5 +104,8 @@ rule eq17:
     params:
         fidelity=FIDELITY,
         fit=config["scenes"]["cooling_rigid"]["fit"],
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/eq17.py"

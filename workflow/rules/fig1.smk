@@ -14,5 +14,8 @@ rule fig1:
         out("benchmarks/fig1.tsv")
     params:
         cases=list(scene("fig1")["cases"]),
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/plot_fig1.py"

@@ -13,5 +13,8 @@ rule fig2:
         out("benchmarks/fig2.tsv")
     params:
         paper_mean=PAPER["fig2"]["mean_ke_T"],
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/plot_fig2.py"

@@ -13,6 +13,9 @@ rule compile_engines:
         out("logs/compile_engines.log"),
     benchmark:
         out("benchmarks/compile_engines.tsv")
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/compile_engines.py"
 
@@ -34,6 +37,7 @@ rule simulate:
         fidelity=FIDELITY,
     threads: 1
     resources:
-        mem_mb=1000,
+        runtime=simulate_runtime,
+        mem_mb=simulate_mem_mb,
     script:
         "../scripts/simulate.py"

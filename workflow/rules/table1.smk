@@ -16,5 +16,8 @@ rule table1:
         paper=PAPER["table1"],
         soft_average_steps=PAPER["table1"]["soft_average_steps"],
         fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/table1.py"

@@ -16,5 +16,8 @@ rule wall_particle:
         out("benchmarks/wall_particle.tsv")
     params:
         nh_case=case_of("table1_soft", "wall_particle_nh"),
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/plot_wall_particle.py"
