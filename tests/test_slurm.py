@@ -4,7 +4,6 @@ profile's fig1 and table1 via profiles/slurm, checked in the scheduler's records
 a local run with the same seeds, and a job failing at run time failing the run."""
 import os
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -14,27 +13,16 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from conftest import copy_workflow, snakemake
 from matplotlib.image import imread
 
 ROOT = Path(__file__).resolve().parents[1]
 SLURM_LOCAL = ROOT / "bin/slurm-local"
 TARGETS = ["fig1", "table1"]
+SCENES = ["fig1", "table1_rigid", "table1_soft"]  # the scenes those targets read
 QUICK = ["--config", "fidelity=quick"]
 # Table columns that record the run, not its result (a job's wall time differs per run).
 PROVENANCE_COLUMNS = ["wall_s"]
-
-
-def copy_workflow(work):
-    for name in ("Snakefile", "config", "workflow", "profiles"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, work / name)
-    return work
-
-
-def snakemake(workdir, *args, env=None):
-    return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=workdir, env=env,
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=900)
 
 
 def dry_run_jobs(workdir, fidelity):
@@ -91,6 +79,14 @@ def squeue_records(env):
     return {comment: state for _, comment, state in jobs}
 
 
+def datasets(h5):
+    """{path: array} of every dataset in an open HDF5 file."""
+    found = {}
+    h5.visititems(lambda name, obj: found.update({name: obj[()]})
+                  if isinstance(obj, h5py.Dataset) else None)
+    return found
+
+
 @pytest.fixture(scope="module")
 def cluster(tmp_path_factory):
     """A started bin/slurm-local cluster (its own dir, ports and munge), stopped at the end."""
@@ -106,24 +102,23 @@ def cluster(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def runs(cluster, tmp_path_factory):
-    """fig1 and table1 of the quick profile, locally and through SLURM, same seeds."""
-    local = copy_workflow(tmp_path_factory.mktemp("local"))
-    out = snakemake(local, *TARGETS, "--profile", "profiles/quick")
-    assert out.returncode == 0, out.stdout[-4000:]
+def runs(results, cluster, tmp_path_factory):
+    """fig1 and table1 of the quick profile through SLURM, and the local quick-profile run
+    of every artifact (conftest.results, shared with tests/test_pipeline.py): same seeds."""
     slurm = copy_workflow(tmp_path_factory.mktemp("via_slurm"))
     out = snakemake(slurm, *TARGETS, "--profile", "profiles/slurm", *QUICK, env=cluster)
     assert out.returncode == 0, out.stdout[-4000:]
-    return local / "results/quick", slurm
+    return results, slurm
 
 
 @pytest.mark.slurm
 def test_every_job_went_through_slurm(runs, cluster):
     local, slurm = runs
     expected = {"rule_compile_engines", *(f"rule_{t}" for t in TARGETS)}
-    for f in (local / "runs").glob("*/*/seed*.h5"):
-        scene, case, seed = f.parent.parent.name, f.parent.name, f.stem.removeprefix("seed")
-        expected.add(f"rule_simulate_wildcards_{scene}_{case}_{seed}")
+    for scene in SCENES:  # every replica the local run made for these targets
+        for f in (local / "runs" / scene).glob("*/seed*.h5"):
+            expected.add(f"rule_simulate_wildcards_{scene}_{f.parent.name}_"
+                         f"{f.stem.removeprefix('seed')}")
     assert squeue_records(cluster) == dict.fromkeys(expected, "COMPLETED")
     # The plugin's own log of each job, kept by the profile (slurm-keep-successful-logs).
     assert len(list((slurm / ".snakemake/slurm_logs").rglob("*.log"))) == len(expected)
@@ -133,13 +128,15 @@ def test_every_job_went_through_slurm(runs, cluster):
 def test_slurm_outputs_equal_the_local_ones(runs):
     local, slurm = runs
     slurm = slurm / "results/quick"
-    files = sorted(f.relative_to(local) for f in (local / "runs").rglob("*.h5"))
-    assert files and files == sorted(f.relative_to(slurm) for f in (slurm / "runs").rglob("*.h5"))
+    files = sorted(f.relative_to(slurm) for f in (slurm / "runs").rglob("*.h5"))
+    assert files == sorted(f.relative_to(local) for scene in SCENES
+                           for f in (local / "runs" / scene).rglob("*.h5"))
     for name in files:
         with h5py.File(local / name) as a, h5py.File(slurm / name) as b:
-            assert set(a) == set(b), name
-            for key in a:
-                assert np.array_equal(a[key][()], b[key][()]), (name, key)
+            ours, theirs = datasets(a), datasets(b)
+            assert ours and set(ours) == set(theirs), name
+            for key in ours:
+                assert np.array_equal(ours[key], theirs[key]), (name, key)
             params = sorted(k for k in a.attrs if k.startswith("param_"))
             assert params and all(np.array_equal(a.attrs[k], b.attrs[k]) for k in params)
     ours, theirs = (pd.read_csv(d / "tables/table1.csv").drop(columns=PROVENANCE_COLUMNS)
