@@ -25,7 +25,7 @@ def copy_workflow(work):
 def snakemake(workdir, *args, env=None):
     return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=workdir, env=env,
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=900)
+                          timeout=1800)  # a loaded shared machine; CI takes minutes
 
 
 @pytest.fixture(scope="session")

@@ -156,7 +156,7 @@ def test_a_job_failing_at_run_time_fails_the_run_naming_it(runs, cluster):
     config_file.write_text(yaml.safe_dump(config, sort_keys=False))
     out = snakemake(slurm, "fig1", "--profile", "profiles/slurm", *QUICK, env=cluster)
     assert out.returncode != 0, out.stdout[-3000:]
-    assert re.search(r"Error in rule simulate:.*?wildcards: scene=fig1, case=gaussian, seed=0",
+    assert re.search(r"Error in rule simulate:.*?output: results/quick/runs/fig1/gaussian/seed0.h5",
                      out.stdout, re.S), out.stdout[-3000:]
     assert "SLURM status is: 'FAILED'" in out.stdout
     assert squeue_records(cluster)["rule_simulate_wildcards_fig1_gaussian_0"] == "FAILED"
