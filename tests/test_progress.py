@@ -52,3 +52,13 @@ def test_rigid_collision_estimate_is_the_ideal_gas_rate():
     got = rigid.simulate(p, [], np.random.default_rng(3))["counts"]["collisions"]
     amount, _, _ = cost.work_estimate("rigid", p)
     assert abs(got / amount - 1) < 0.05
+
+
+def test_rigid_cooling_collision_estimate_follows_haff():
+    """Between reflecting walls (e = 0.005, N = 100, t = 1e3): ln(1 + C t) / C in place of t
+    (Haff's law) gives the collisions within 15 % for one 4e4-collision run (measured 8 %)."""
+    p = rigid.check_rigid({"N": 100, "t_end": 1000.0, "sample_dt": 1.0, "e": 0.005,
+                           "thermostat": "reflecting"})
+    got = rigid.simulate(p, [], np.random.default_rng(3))["counts"]["collisions"]
+    amount, _, _ = cost.work_estimate("rigid", p)
+    assert abs(got / amount - 1) < 0.15

@@ -21,7 +21,9 @@ def work_estimate(engine, params):
     soft: steps (adaptive h: at most t_end / h, the step only grows as the gas cools);
     particle_units = steps x N. rigid: collisions of an ideal gas at the larger of T0 and
     T_wall, N^2 sqrt(T / pi) t_end / L (mean relative speed 2 sqrt(T / pi); an upper
-    bound when the gas cools); particle_units = collisions.
+    bound when a thermostatted gas cools); particle_units = collisions. Between reflecting
+    walls an inelastic gas cools by Haff's law, sqrt(T) = sqrt(T0) / (1 + C t) with
+    C = 4 rho e (1 - e) sqrt(T0 / pi), so t_end counts as ln(1 + C t_end) / C.
     """
     if engine == "soft":
         if params.get("h_mode") == "adaptive":
@@ -29,7 +31,12 @@ def work_estimate(engine, params):
             return steps, "steps at most (adaptive h)", steps * params["N"]
         return params["n_steps"], "steps", params["n_steps"] * params["N"]
     T = max(params["T0"], params["T_wall"])
-    collisions = params["N"] ** 2 * math.sqrt(T / math.pi) * params["t_end"] / params["L"]
+    t = params["t_end"]
+    haff = 4 * params["N"] / params["L"] * params["e"] * (1 - params["e"]) * math.sqrt(
+        params["T0"] / math.pi)
+    if params.get("thermostat") == "reflecting" and haff > 0:
+        T, t = params["T0"], math.log1p(haff * t) / haff
+    collisions = params["N"] ** 2 * math.sqrt(T / math.pi) * t / params["L"]
     return collisions, "collisions (about)", collisions
 
 
