@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from conftest import snakemake
 
 from granular1d import report
 
@@ -40,33 +41,6 @@ ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figure
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
 N_SIGMA = 4.0
-
-
-# A guard against a hang only: the quick profile takes ~3 min on 2 free cores, but on the
-# shared development machine (load ~20) it took 31 min; the CI budget is the CI's own.
-HANG_GUARD_S = 3600
-
-
-def snakemake(workdir, *args):
-    return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=workdir,
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=HANG_GUARD_S)
-
-
-@pytest.fixture(scope="module")
-def workdir(tmp_path_factory):
-    work = tmp_path_factory.mktemp("pipeline")
-    for name in ("Snakefile", "config", "workflow", "profiles"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, work / name)
-    return work
-
-
-@pytest.fixture(scope="module")
-def results(workdir):
-    out = snakemake(workdir, "--profile", "profiles/quick")
-    assert out.returncode == 0, out.stdout[-4000:]
-    return workdir / "results" / "quick"
 
 
 @pytest.mark.pipeline

@@ -1,11 +1,13 @@
 # Helpers shared by the rules: scenes with the chosen fidelity applied, run file lists,
 # and a check of every run's parameters before any job starts.
+import math
 import re
 from pathlib import Path
 
 import granular1d
 import yaml
 from snakemake.exceptions import WorkflowError
+from granular1d import cost
 from granular1d import params as param_checks
 from granular1d import cost, scenes
 from granular1d.fit import check_window
@@ -139,3 +141,38 @@ def report_inputs(wildcards):
     """Outputs of every artifact rule the workflow has (see REPORT_SOURCES)."""
     names = [n for n in REPORT_SOURCES if rules.has(n)]
     return [path for n in names for path in getattr(rules, n).output]
+
+
+# Cluster resources. Every rule declares threads and resources (runtime in minutes, mem_mb)
+# so the same rules run on 2 cores or through profiles/slurm. A simulate job's are derived
+# from its run's work and memory (granular1d.cost); aggregation and plotting rules take
+# AGGREGATE. Per-unit costs measured in the quick-profile run files (ns_per_particle_step;
+# loop_wall_s over count_collisions): soft 20-60 ns per particle-step, rigid 1-2 us per
+# collision.
+NS_PER_UNIT = {"soft": 60.0, "rigid": 2000.0}
+SAFETY = 3.0  # slower or shared cluster cores: a time limit must not kill a healthy run
+JOB_OVERHEAD_S = 120.0  # interpreter, imports, numba cache load, HDF5 write
+MIN_RUNTIME = 10  # minutes
+BASE_MEM_MB = 1000  # measured peak RSS of a simulate job: 220-260 MB
+AGGREGATE = {"runtime": 15, "mem_mb": 2000}
+
+
+def _checked_run(wildcards):
+    block = config["scenes"][wildcards.scene]
+    params = run_params(wildcards.scene, wildcards.case)
+    return block["engine"], check_params(block["engine"], params, block.get("observables", []))
+
+
+def simulate_runtime(wildcards):
+    """Time limit of one simulate job in minutes: SAFETY x the estimated loop time."""
+    engine, p = _checked_run(wildcards)
+    _, _, units = cost.work_estimate(engine, p)
+    seconds = JOB_OVERHEAD_S + SAFETY * units * NS_PER_UNIT[engine] * 1e-9
+    return max(MIN_RUNTIME, math.ceil(seconds / 60))
+
+
+def simulate_mem_mb(wildcards):
+    """Memory of one simulate job: the process plus 4x the engine's arrays (recorders,
+    the HDF5 write's copies)."""
+    engine, p = _checked_run(wildcards)
+    return BASE_MEM_MB + math.ceil(4 * cost.memory_bytes(engine, p) / 1e6)

@@ -16,6 +16,9 @@ rule table2:
         paper=PAPER["table2"],
         fit=fit_settings("cooling_soft"),
         fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/table2.py"
 
@@ -55,6 +58,9 @@ rule fig3:
         out("benchmarks/fig3.tsv")
     params:
         case=case_of("cooling_soft", "rho0.83_gamma0.001"),
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/plot_fig3.py"
 
@@ -72,6 +78,9 @@ rule local_slope:
         out("benchmarks/local_slope.tsv")
     params:
         paper=PAPER["table2"],
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/plot_local_slope.py"
 
@@ -96,6 +105,9 @@ rule velocity_dist:
             "soft": [case_of("cooling_soft", c) for c in ("rho0.83_gamma0.1", "rho0.2_gamma0.1")],
             "rigid": [case_of("cooling_rigid", c) for c in ("N100", "N200")],
         },
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/plot_velocity_dist.py"
 
@@ -115,5 +127,8 @@ rule eq17:
     params:
         fidelity=FIDELITY,
         fit=fit_settings("cooling_rigid"),
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/eq17.py"
