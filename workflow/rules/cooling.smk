@@ -41,6 +41,9 @@ rule table2_windows:
         paper=PAPER["table2"],
         grid=config["scenes"]["cooling_soft"]["fit"]["window_grid_gamma_t"],
         fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/table2_windows.py"
 

@@ -25,5 +25,8 @@ rule fig4:
         panels=FIG4_CASES,
         paper=PAPER["fig4"],
         fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/fig4.py"

@@ -42,5 +42,8 @@ rule onset:
     params:
         N_min=PAPER["fig4"]["clustering_N_min_e0.005"],
         fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/onset.py"

@@ -16,5 +16,8 @@ rule report:
     params:
         paper=PAPER,
         fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/report.py"

@@ -31,6 +31,9 @@ rule fig5:
         paper=PAPER["fig5"],
         steady=config["scenes"]["fig5"]["fit"],
         fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/fig5.py"
 
@@ -53,6 +56,9 @@ rule fig6:
         x_range=config["scenes"]["fig5"]["fit"]["fig6_x_range"],
         paper=PAPER["fig6"],
         fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/fig6.py"
 
@@ -76,5 +82,8 @@ rule energy_loading:
     params:
         paper=PAPER["energy_loading"],
         fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/energy_loading.py"

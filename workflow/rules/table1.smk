@@ -42,5 +42,8 @@ rule gaussian_wall:
         case=case_of("table1_rigid", "gaussian"),
         paper=PAPER["table1"]["rigid"]["gaussian"],
         fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/gaussian_wall.py"
