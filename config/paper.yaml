@@ -1,4 +1,5 @@
-# The paper's published numbers (PRE 57, 1998), as restated in shared/paper/SPEC.md.
+# The paper's published numbers (PRE 57, 1998), from its tables and text; docs/model.md
+# gives the readings adopted where the scanned text is ambiguous.
 # value +- err as printed; `doubtful` marks entries the scan may have misread and
 # `alternatives` the readings it may hide (the report calls a match 'ambiguous in scan').
 table1:

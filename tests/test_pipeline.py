@@ -207,7 +207,7 @@ def paper_keys(node, prefix=""):
     if isinstance(node, dict) and not ({"value", "clump", "claim"} & node.keys()):
         return [k for name, sub in node.items()
                 for k in paper_keys(sub, f"{prefix}.{name}" if prefix else name)]
-    return [prefix]
+    return [] if isinstance(node, str) else [prefix]  # a string: the paper's words, no number
 
 
 @pytest.mark.pipeline

@@ -22,7 +22,7 @@ def leaf_keys(node, prefix=""):
     if isinstance(node, dict) and not ({"value", "clump", "claim"} & node.keys()):
         return [k for name, sub in node.items()
                 for k in leaf_keys(sub, f"{prefix}.{name}" if prefix else name)]
-    return [prefix]
+    return [] if isinstance(node, str) else [prefix]  # a string: the paper's words, no number
 
 
 def test_z_within_two_sigma_agrees_and_beyond_disagrees():

@@ -195,7 +195,8 @@ ENTRY_FIELDS = {"value", "alpha", "clump", "claim"}
 def paper_keys(paper):
     """Every published number or claim of config/paper.yaml as a dotted key: a dict with a
     value, alpha, clump or claim field is one entry, a list item is a Table II row
-    (table2.rho{rho}_gamma{gamma}), any other scalar is an entry of its own."""
+    (table2.rho{rho}_gamma{gamma}), any other number is an entry of its own; strings (what
+    the text says of a panel) are shown beside the figures, not judged."""
     keys = []
 
     def walk(prefix, node):
@@ -205,7 +206,7 @@ def paper_keys(paper):
         elif isinstance(node, list):
             for item in node:
                 keys.append(f"{prefix}.rho{item['rho']}_gamma{item['gamma']}")
-        else:
+        elif not isinstance(node, str):  # a string is the paper's words, not a number
             keys.append(prefix)
     walk("", paper)
     return keys
@@ -489,6 +490,8 @@ def _fig5_rows(res, paper):
     f5 = res.table("fig5")
     rows = []
     for name, ref in paper.get("fig5", {}).items():
+        if not (isinstance(ref, dict) and "value" in ref):
+            continue
         thermostat = "stochastic" if name.startswith("stochastic") else "wall_particle_nh"
         r = None
         if f5 is not None and {"thermostat", "gamma"} <= set(f5.columns):
@@ -498,9 +501,12 @@ def _fig5_rows(res, paper):
             rows.append(_row(f"fig5.{name}", "fig5", what, pm(ref["value"], ref["err"]), "mean",
                              v=claim_verdict(None, "fig5.csv not yet run")))
             continue
-        v = verdict(r["T"], r["T_err"], ref["value"], ref["err"], "mean")
+        v = verdict(r["T_mean"], r["T_err"], ref["value"], ref["err"], "mean")
+        if not _flag(r["steady"]):  # the mean is then no steady-state value: say why
+            v = {**v, "reason": f"{v['reason']}; the panel has not reached its steady state "
+                                f"({r['reason']}, run to t = {r['t_end']:g})"}
         rows.append(_row(f"fig5.{name}", "fig5", what, pm(ref["value"], ref["err"]), "mean",
-                         pm(r["T"], r["T_err"]), v=v, cost=cost_seconds(res, "fig5")))
+                         pm(r["T_mean"], r["T_err"]), v=v, cost=cost_seconds(res, "fig5")))
     return rows
 
 
@@ -530,14 +536,39 @@ def _guarded(builder, res, paper):
 
 
 def _fig6_rows(res, paper):
-    return [_claim_from_table(res, "fig6", "fig6.exponential",
-                              "Fig. 6: exponential temperature profiles", "exponential")]
+    """Exponential profile: ln T falls linearly over the left half, for both thermostats
+    (slope below zero by more than 2 errors, reduced chi^2 of the line below 3)."""
+    what = "Fig. 6: exponential temperature profiles (ln T linear in X/L, left half)"
+    t = res.table("fig6")
+    if t is None or not {"slope", "slope_err", "chi2_red", "l", "l_err"} <= set(t.columns):
+        return [_row("fig6", "fig6", what, "holds", "claim",
+                     v=claim_verdict(None, "fig6.csv not yet run"))]
+    holds = bool(((t.slope < -2 * t.slope_err) & (t.chi2_red < 3)).all())
+    evidence = "; ".join(f"{r.thermostat}: decay length {pm(r.l, r.l_err)} (X/L), slope "
+                         f"{pm(r.slope, r.slope_err)}, chi2_red {r.chi2_red:.2f}"
+                         for r in t.itertuples())
+    return [_row("fig6", "fig6", what, "holds", "claim", "holds" if holds else "does not hold",
+                 v=claim_verdict(holds, evidence), cost=cost_seconds(res, "fig6"))]
 
 
 def _energy_rows(res, paper):
-    return [_claim_from_table(res, "energy_loading", "energy_loading.orders",
-                              "energy loading: stochastic wall orders of magnitude above NH",
-                              "orders_above")]
+    """Energy loading: the stochastic wall's input per boundary event at least min_ratio
+    (config/paper.yaml's reading of "several orders of magnitude") times the NH wall's."""
+    what = "energy loading: stochastic wall orders of magnitude above the NH wall particle"
+    t = res.table("energy_loading_ratio")
+    if t is None or not {"gamma", "ratio_per_event", "ratio_per_event_err"} <= set(t.columns):
+        return [_row("energy_loading", "energy_loading", what, "holds", "claim",
+                     v=claim_verdict(None, "energy_loading_ratio.csv not yet run"))]
+    min_ratio = (paper or {}).get("energy_loading", {}).get("min_ratio", 100)
+    holds = bool((t.ratio_per_event - 2 * t.ratio_per_event_err >= min_ratio).all())
+    evidence = "; ".join(f"gamma = {r.gamma:g}: per event "
+                         f"{pm(r.ratio_per_event, r.ratio_per_event_err)}, per unit time "
+                         f"{pm(r.ratio_per_time, r.ratio_per_time_err)}"
+                         for r in t.itertuples())
+    evidence += f" (claim read as a ratio >= {min_ratio} by more than 2 errors)"
+    return [_row("energy_loading", "energy_loading", what, "holds", "claim",
+                 "holds" if holds else "does not hold", v=claim_verdict(holds, evidence),
+                 cost=cost_seconds(res, "energy_loading"))]
 
 
 BUILDERS = (_fig1_rows, _table1_rows, _fig2_rows, _table2_rows, _eq17_rows, _fig4_rows,

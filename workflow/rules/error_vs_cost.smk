@@ -23,6 +23,7 @@ rule error_vs_cost:
         fidelity=FIDELITY,
     threads: 1
     resources:
+        runtime=30,
         mem_mb=1000,
     script:
         "../scripts/error_vs_cost.py"

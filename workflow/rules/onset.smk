@@ -22,6 +22,7 @@ rule onset_run:
         fidelity=FIDELITY,
     threads: 1
     resources:
+        runtime=240,
         mem_mb=500,
     script:
         "../scripts/onset_run.py"

@@ -21,6 +21,7 @@ rule stability:
         fidelity=FIDELITY,
     threads: 1
     resources:
+        runtime=15,
         mem_mb=1000,
     script:
         "../scripts/stability.py"
