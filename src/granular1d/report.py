@@ -707,7 +707,7 @@ def _readings(res):
                 f"{rig.loc['frequency_b', 'rms']:.3f} (b) against the printed ± 0.13 and 0.09")
     f5 = _get(res.table("fig5"), thermostat="stochastic", gamma=0.01) \
         if res.table("fig5") is not None and "thermostat" in res.table("fig5") else None
-    dis = (f"ours T = {pm(f5['T'], f5['T_err'])} against the quoted 0.427(6) (Fig. 5, "
+    dis = (f"ours T = {pm(f5['T_mean'], f5['T_err'])} against the quoted 0.427(6) (Fig. 5, "
            "stochastic wall, rho = 0.2, gamma = 0.01)" if f5 is not None else
            "Fig. 5 not yet run here; a reference run gave T = 0.44 with D^(1/2) and 0.92 "
            "(flat profiles) with D^(3/2) against the quoted 0.427")
