@@ -10,6 +10,9 @@ configfile: "config/config.yaml"
 validate(config, "workflow/schemas/config.schema.yaml")
 
 
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/fig1.smk"
@@ -17,6 +20,13 @@ include: "workflow/rules/fig2.smk"
 include: "workflow/rules/table1.smk"
 include: "workflow/rules/cooling.smk"
 include: "workflow/rules/wall_particle.smk"
+include: "workflow/rules/soft_steady.smk"
+include: "workflow/rules/fig4.smk"
+include: "workflow/rules/onset_space.smk"
+include: "workflow/rules/onset.smk"
+include: "workflow/rules/report.smk"
+include: "workflow/rules/stability.smk"
+include: "workflow/rules/error_vs_cost.smk"
 
 
 rule all:
@@ -31,3 +41,12 @@ rule all:
         rules.eq17.output,
         rules.velocity_dist.output,
         rules.wall_particle.output,
+        rules.fig5.output,
+        rules.fig6.output,
+        rules.energy_loading.output,
+        rules.fig4.output,
+        rules.gaussian_wall.output,
+        rules.table2_windows.output,
+        rules.report.output,
+        rules.stability.output,
+        rules.error_vs_cost.output,

@@ -82,6 +82,9 @@ scenes:
     fit:
       quick: {window_gamma_t: [3.0, 10.0]}
       paper: {fallback: last_decade}
+      # The report's common windows in gamma t (rule table2_windows): every case fitted
+      # over the same windows, so alpha's dependence on the window is visible.
+      window_grid_gamma_t: [[1, 3], [3, 10], [10, 30], [30, 100], [100, 300], [300, 1000]]
     # CI: quick-profile alphas recorded with fixed seeds (4 replicas, window gamma t
     # [3, 10]; err = replica standard error); tests/test_pipeline.py
     expect:
@@ -94,7 +97,7 @@ scenes:
         rho0.83_gamma0.1: {alpha: 1.03513, err: 0.00235}
     lengths:
       paper:
-        replicas: 4
+        replicas: 8
         gamma_sample_dt: 0.01
         gamma_t_end: 1000.0
         per_case:
@@ -132,3 +135,157 @@ scenes:
       quick:
         N100: {alpha: 2.0, err: 0.0}
         N200: {alpha: 2.0, err: 0.0}
+
+  # Figs. 5 and 6 and the energy loading: soft, inelastic, rho = 0.2, from a T0 = 1 start,
+  # wall particle + NH against the stochastic wall (SPEC). Runs go in checkpointed segments
+  # (granular1d.segments: a killed job resumes); the steady window is found afterwards by
+  # the rule of granular1d.steady and only its segments are averaged.
+  # Quick: N = 100 (L = 500), t = 2000, 20 segments of 100 time units; most panels do not
+  # reach the steady state then, and the table and figure say so. Paper: N = 1000
+  # (L = 5000), segments of 1000 time units (500 at gamma = 0.1); the NH wall needs the
+  # longest (gamma = 0.01: T = 0.35 and still falling at t = 1.7e4).
+  fig5:
+    engine: soft
+    observables: [temperature, energy, profiles, boundary_energy, dissipation]
+    params: {N: 1000, rho: 0.2, h: 0.002, T0: 1.0, T_wall: 1.0, hist_bins: 50}
+    cases:
+      nh_gamma0.001: {thermostat: wall_particle_nh, gamma: 0.001, nh_tau: 0.15, tether_k: 100.0}
+      nh_gamma0.01: {thermostat: wall_particle_nh, gamma: 0.01, nh_tau: 0.15, tether_k: 100.0}
+      nh_gamma0.1: {thermostat: wall_particle_nh, gamma: 0.1, nh_tau: 0.15, tether_k: 100.0}
+      stochastic_gamma0.001: {thermostat: stochastic, gamma: 0.001}
+      stochastic_gamma0.01: {thermostat: stochastic, gamma: 0.01}
+      stochastic_gamma0.1: {thermostat: stochastic, gamma: 0.1}
+    # steady-state rule (granular1d.steady.steady_window) and the Fig. 6 fit range in X/L
+    fit: {z_max: 3.0, min_segments: 4, fig6_x_range: [0.0, 0.5]}
+    lengths:
+      paper:
+        sample_every: 500
+        n_steps: 25000000
+        segments: 50
+        per_case:
+          nh_gamma0.01: {n_steps: 50000000, segments: 100}
+          nh_gamma0.1: {n_steps: 5000000, segments: 20}
+          stochastic_gamma0.01: {n_steps: 15000000, segments: 30}
+          stochastic_gamma0.1: {n_steps: 5000000, segments: 20}
+      quick: {N: 100, n_steps: 1000000, sample_every: 100, segments: 20}
+
+  # Fig. 4: rigid, inelastic, N = 100, box [-0.5, 0.5], t up to 5x10^4: <x>(t), the
+  # density profile and T, averaged over t >= t_eq = t_end / 2 (a drift test on the
+  # window's two halves checks it is stationary; workflow/scripts/fig4.py). Collapse detector on (collapse: error): N = 100 is
+  # below the clustering threshold N_min = 599 of e = 0.005, and no replica collapses
+  # (a collapse would fail its job). The variant (text): as (c), evenly spaced start with
+  # only the left-most particle moving. c and the variant are sampled finely (the <x>
+  # oscillation has a period ~ 2 time units), a and b coarsely (smaller files). 8 paper
+  # replicas: the slowly frozen <x> of (a) differs by ~0.045 (rms) between replicas.
+  fig4:
+    engine: rigid
+    observables: [temperature, com, profiles]
+    params: {N: 100, L: 1.0, T0: 1.0, T_wall: 1.0, init: random, hist_bins: 100}
+    cases:
+      a_reflecting: {e: 0.005, thermostat: reflecting}
+      b_stochastic: {e: 0.005, thermostat: stochastic}
+      c_stochastic: {e: 1.0e-7, thermostat: stochastic}
+      variant: {e: 1.0e-7, thermostat: stochastic, init: lattice_one_moving}
+    lengths:
+      paper:
+        t_end: 50000.0
+        t_eq: 25000.0
+        sample_dt: 0.1
+        replicas: 8
+        per_case:
+          a_reflecting: {sample_dt: 1.0}
+          b_stochastic: {sample_dt: 1.0}
+      quick: {t_end: 1000.0, t_eq: 500.0, sample_dt: 0.1, replicas: 2}
+
+  # The soft engine's time-step error (rule error_vs_cost): energy drift with elastic
+  # particles between reflecting walls, and the mean T under the stochastic wall, against
+  # h (N = 100, rho = 0.83, Table I's system). Averages of T from t_eq on. Three steps
+  # keep the quick profile's share at ~10 s of CPU (6 jobs).
+  timestep_soft:
+    engine: soft
+    observables: [temperature, energy]
+    params: {N: 100, rho: 0.83, gamma: 0.0, T0: 1.0, T_wall: 1.0}
+    cases:
+      reflecting_h0.002: {thermostat: reflecting, h: 0.002}
+      reflecting_h0.004: {thermostat: reflecting, h: 0.004}
+      reflecting_h0.008: {thermostat: reflecting, h: 0.008}
+      stochastic_h0.002: {thermostat: stochastic, h: 0.002}
+      stochastic_h0.004: {thermostat: stochastic, h: 0.004}
+      stochastic_h0.008: {thermostat: stochastic, h: 0.008}
+    lengths:
+      paper: {t_end: 4000.0, t_eq: 200.0, sample_dt: 0.8, replicas: 4}
+      quick: {t_end: 200.0, t_eq: 40.0, sample_dt: 0.8, replicas: 1}
+
+# Beyond the paper: onset of inelastic collapse of the freely cooling rigid gas at
+# e = 0.005 as N grows (the paper quotes N_min = 599 below which e = 0.005 does not
+# cluster), swept with snakemake.utils.Paramspace over the cartesian product of `space`
+# (rule onset, not in `all`: `snakemake --cores 2 onset`). collapse_tol is the detector's
+# tolerance; the second value checks that a detected collapse is not its artefact.
+onset:
+  params: {e: 0.005, L: 1.0, T0: 1.0, thermostat: reflecting, init: random}
+  space:
+    paper:
+      N: [100, 200, 300, 350, 400, 450, 500, 600, 800, 1000, 1500, 2000]
+      collapse_tol: [1.0e-9, 1.0e-13]
+    quick:
+      N: [100, 1000]
+      collapse_tol: [1.0e-9]
+  lengths:
+    paper: {t_end: 1000000.0, replicas: 16}
+    quick: {t_end: 10000.0, replicas: 3}
+
+# Numerical stability on stiff and extreme cases (rule stability -> tables/stability.csv).
+# Each case is run for real (granular1d.stability): `expect` is the outcome it must give,
+# "stable" or the exact error (ConfigError before any work, InstabilityError or
+# CollapseError during the run); `preflight: false` skips the checks made before any work,
+# to show the engine's own run-time detection. Same cases for every fidelity (~5 s CPU).
+stability:
+  soft_defaults: {N: 100, rho: 0.83, gamma: 0.0, T0: 1.0, thermostat: reflecting,
+                  n_steps: 20000, sample_every: 100}
+  rigid_defaults: {N: 100, L: 1.0, e: 0.0, T0: 1.0, thermostat: reflecting, t_end: 100.0,
+                   sample_dt: 1.0}
+  cases:
+    soft_gamma_1e-3: {engine: soft, params: {gamma: 0.001}, expect: stable}
+    soft_gamma_1e-1: {engine: soft, params: {gamma: 0.1}, expect: stable}
+    soft_gamma_1e1: {engine: soft, params: {gamma: 10.0}, expect: stable}
+    soft_gamma_1e3: {engine: soft, params: {gamma: 1000.0}, expect: stable}
+    soft_gamma_1e5: {engine: soft, params: {gamma: 100000.0}, expect: ConfigError}
+    soft_gamma_1e5_no_preflight: {engine: soft, params: {gamma: 100000.0}, preflight: false,
+                                  expect: InstabilityError}
+    soft_h_0.001: {engine: soft, params: {h: 0.001, n_steps: 40000, sample_every: 200}, expect: stable}
+    soft_h_0.002: {engine: soft, params: {h: 0.002}, expect: stable}
+    soft_h_0.005: {engine: soft, params: {h: 0.005, n_steps: 8000, sample_every: 40}, expect: stable}
+    soft_h_0.01: {engine: soft, params: {h: 0.01, n_steps: 4000, sample_every: 20}, expect: stable}
+    soft_h_0.012: {engine: soft, params: {h: 0.012, n_steps: 3334, sample_every: 20}, expect: stable}
+    soft_h_0.02: {engine: soft, params: {h: 0.02, n_steps: 2000, sample_every: 10}, expect: ConfigError}
+    soft_h_0.02_no_preflight: {engine: soft, params: {h: 0.02, n_steps: 20000, sample_every: 10},
+                               preflight: false, expect: InstabilityError}
+    soft_T_10: {engine: soft, params: {T0: 10.0, T_wall: 10.0, thermostat: stochastic}, expect: stable}
+    soft_T_100: {engine: soft, params: {T0: 100.0, T_wall: 100.0, thermostat: stochastic},
+                 expect: ConfigError}
+    soft_T_100_no_preflight: {engine: soft, params: {T0: 100.0, T_wall: 100.0,
+                              thermostat: stochastic}, preflight: false, expect: InstabilityError}
+    soft_T_100_h_0.00097: {engine: soft, params: {T0: 100.0, T_wall: 100.0, thermostat: stochastic,
+                           h: 0.00097}, expect: stable}
+    soft_T_wall_1000_h_0.00025: {engine: soft, params: {T_wall: 1000.0, thermostat: stochastic,
+                                 h: 0.00025}, expect: stable}
+    soft_rho_0.01: {engine: soft, params: {rho: 0.01}, expect: stable}
+    soft_rho_0.2: {engine: soft, params: {rho: 0.2}, expect: stable}
+    soft_rho_0.9: {engine: soft, params: {rho: 0.9}, expect: stable}
+    soft_rho_1.2: {engine: soft, params: {rho: 1.2}, expect: ConfigError}
+    soft_rho_1.2_no_preflight: {engine: soft, params: {rho: 1.2}, preflight: false,
+                                expect: InstabilityError}
+    rigid_e_1e-7: {engine: rigid, params: {e: 1.0e-7}, expect: stable}
+    rigid_e_1e-7_stochastic: {engine: rigid, params: {e: 1.0e-7, thermostat: stochastic}, expect: stable}
+    rigid_e_0.005_N_100: {engine: rigid, params: {e: 0.005, t_end: 1000.0, sample_dt: 10.0},
+                          expect: stable}
+    rigid_e_0.005_N_1000: {engine: rigid, params: {e: 0.005, N: 1000, t_end: 1000.0,
+                           sample_dt: 10.0}, expect: CollapseError}
+    rigid_e_0.005_N_1000_tc: {engine: rigid, params: {e: 0.005, N: 1000, t_end: 10.0,
+                              collapse: tc, tc: 1.0e-5}, expect: stable}
+    rigid_e_0.5: {engine: rigid, params: {e: 0.5}, expect: CollapseError}
+    rigid_e_0.5_tc: {engine: rigid, params: {e: 0.5, collapse: tc, tc: 1.0e-4,
+                     thermostat: stochastic}, expect: stable}
+    rigid_T_wall_1000: {engine: rigid, params: {T0: 1000.0, T_wall: 1000.0, thermostat: stochastic,
+                        t_end: 10.0}, expect: stable}
+    rigid_N_1e9: {engine: rigid, params: {N: 1000000000}, expect: ConfigError}

@@ -11,6 +11,9 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from conftest import snakemake
+
+from granular1d import report
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "config/config.yaml").read_text())
@@ -22,32 +25,22 @@ ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figure
              "figures/fig3.png", "figures/fig3.pdf", "figures/local_slope.png",
              "figures/eq17.png", "figures/velocity_dist.png", "figures/wall_particle.png",
              "tables/wall_particle.csv", "tables/table1.csv",
-             "tables/table2.csv", "tables/eq17.csv", "tables/velocity_dist.csv"]
+             "tables/table2.csv", "tables/eq17.csv", "tables/velocity_dist.csv",
+             "figures/fig5.png", "figures/fig5.pdf", "figures/fig5_running_T.png",
+             "tables/fig5.csv", "tables/fig5_profiles.csv", "figures/fig6.png",
+             "tables/fig6.csv", "figures/energy_loading.png", "tables/energy_loading.csv",
+             "tables/energy_loading_ratio.csv",
+             "figures/fig4.png", "figures/fig4.pdf", "tables/fig4.csv",
+             "tables/fig4.provenance.json",
+             "tables/fig1.csv", "tables/fig2.csv", "tables/gaussian_wall.csv",
+             "figures/gaussian_wall.png", "tables/table2_windows.csv", "tables/table2_slope.csv",
+             "report/report.md", "report/report.html",
+             "tables/stability.csv", "tables/stability.provenance.json", "figures/stability.png",
+             "tables/error_vs_cost.csv", "tables/error_vs_cost.provenance.json",
+             "figures/error_vs_cost.png"]
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
 N_SIGMA = 4.0
-
-
-def snakemake(workdir, *args):
-    return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=workdir,
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=900)
-
-
-@pytest.fixture(scope="module")
-def workdir(tmp_path_factory):
-    work = tmp_path_factory.mktemp("pipeline")
-    for name in ("Snakefile", "config", "workflow", "profiles"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, work / name)
-    return work
-
-
-@pytest.fixture(scope="module")
-def results(workdir):
-    out = snakemake(workdir, "--profile", "profiles/quick")
-    assert out.returncode == 0, out.stdout[-4000:]
-    return workdir / "results" / "quick"
 
 
 @pytest.mark.pipeline
@@ -63,7 +56,9 @@ def test_quick_profile_builds_every_artifact(results):
     for name in ARTIFACTS:
         assert (results / name).stat().st_size > 0, name
     assert not list(results.rglob("*.part*"))
-    for rule in ("fig1", "fig2", "fig3", "table1", "table2", "eq17", "local_slope"):
+    for rule in ("fig1", "fig2", "fig3", "table1", "table2", "eq17", "local_slope", "fig4",
+                 "fig5", "fig6", "energy_loading", "gaussian_wall", "table2_windows",
+                 "report"):
         assert (results / "benchmarks" / f"{rule}.tsv").exists()
         assert (results / "logs" / f"{rule}.log").exists()
 
@@ -139,3 +134,142 @@ def test_simulate_logs_parameters_start_and_summary(results):
                     r"case=gaussian replica=0 fidelity=quick", log)
     assert '"n_steps": 100000' in log and "work: 1e+05 steps" in log
     assert re.search(r"done in [0-9.e+-]+ s, [0-9.e+-]+ steps/s in the engine loop", log)
+
+
+FIG5_COLUMNS = ["panel", "thermostat", "gamma", "T_mean", "T_err", "steady", "t_steady",
+                "paper", "paper_err", "z"]
+
+
+@pytest.mark.pipeline
+def test_fig5_fig6_energy_loading_tables(results):
+    """Six panels with the paper's two numbers; profiles normalised; every steady-state
+    average flagged; the energy balance (input = dissipation + dE/dt, energy conservation
+    of the particles) holds within 4 errors in every run of the quick profile."""
+    fig5 = pd.read_csv(results / "tables/fig5.csv")
+    assert list(fig5.columns[: len(FIG5_COLUMNS)]) == FIG5_COLUMNS
+    assert list(fig5.panel) == list("abcdef")
+    assert fig5.set_index("panel").loc[["b", "e"], "paper"].tolist() == [0.28, 0.427]
+    assert fig5.steady.dtype == bool and fig5[["T_mean", "T_err", "t_steady"]].notna().all().all()
+    profiles = pd.read_csv(results / "tables/fig5_profiles.csv")
+    assert np.allclose(profiles.groupby("panel").rho.mean(), 1.0, rtol=1e-9)
+    loading = pd.read_csv(results / "tables/energy_loading.csv")
+    assert len(loading) == 6 and (loading.balance_z.abs() < 4).all(), loading.balance_z
+    ratio = pd.read_csv(results / "tables/energy_loading_ratio.csv")
+    assert ratio[["ratio_per_time", "ratio_per_event"]].notna().all().all()
+    fig6 = pd.read_csv(results / "tables/fig6.csv")
+    assert set(fig6.thermostat) == {"stochastic", "wall_particle_nh"}
+    meta = json.loads((results / "tables/fig5.provenance.json").read_text())
+    assert meta["fidelity"] == "quick" and meta["steady_rule"] and meta["runs"]
+
+
+@pytest.mark.pipeline
+def test_fig4_clump_only_with_the_stochastic_wall_at_e_0005(results):
+    """Fig. 4 (quick: t = 1000, 2 replicas, fixed seeds): the clump verdict (majority in
+    the right-most tenth) in panel (b) only, as the paper reads its panels; (c) keeps the
+    density uniform at T near T_wall (4 standard errors); the variant row says whether its
+    <x> oscillates more than (c)'s, and the table carries its rules and runs."""
+    table = pd.read_csv(results / "tables/fig4.csv").set_index("panel")
+    assert list(table.index) == ["a", "b", "c", "variant"]
+    assert list(table.verdict) == ["no clump", "clump", "no clump", "no clump"]
+    assert table.agrees.all()
+    assert table.loc["b", "frac_right"] > 0.5 and table.loc["b", "com_mean"] > 0.3
+    c = table.loc["c"]
+    assert c.uniform and abs(c["T"] - 1.0) < 4 * c.T_err + 0.05
+    assert table.loc["variant", "larger_oscillation"] in ("yes", "no")
+    assert np.isfinite(table.loc["variant", ["osc_ratio_to_c", "period", "collision_time"]]
+                       .astype(float)).all()
+    meta = json.loads((results / "tables/fig4.provenance.json").read_text())
+    assert {"clump", "uniform", "larger_oscillation"} <= set(meta["rules"])
+    assert len(meta["runs"]) == 4 * CONFIG["scenes"]["fig4"]["lengths"]["quick"]["replicas"]
+
+
+@pytest.mark.pipeline
+def test_onset_sweep_collapses_above_and_not_below(workdir, results):
+    """The Paramspace sweep beyond the paper (target onset, not in `all`; quick: N = 100
+    and 1000, 3 replicas, t_end = 1e4, e = 0.005): at N = 100 no replica collapses, at
+    N = 1000 every one does (measured with other seeds: 0 of 8 at N = 100 to t = 1e5,
+    8 of 8 at N = 1000 before t = 210)."""
+    out = snakemake(workdir, "--profile", "profiles/quick", "onset")
+    assert out.returncode == 0, out.stdout[-4000:]
+    table = pd.read_csv(results / "tables/onset.csv").set_index("N")
+    assert table.loc[100, "n_collapsed"] == 0 and table.loc[1000, "fraction"] == 1.0
+    assert table.loc[1000, "t_collapse_max"] < table.loc[1000, "t_end"]
+    assert (results / "figures/onset.png").stat().st_size > 0
+    meta = json.loads((results / "tables/onset.provenance.json").read_text())
+    assert meta["onset"]["paper_N_min"] == 599 and len(meta["points"]) == 2
+
+
+def paper_keys(node, prefix=""):
+    """Every published number of config/paper.yaml as a dotted key (walked here, not by
+    the report): an entry is a dict with a value (clump, claim), a list item a Table II row."""
+    if isinstance(node, list):
+        return [f"{prefix}.rho{r['rho']}_gamma{r['gamma']}" for r in node]
+    if isinstance(node, dict) and not ({"value", "clump", "claim"} & node.keys()):
+        return [k for name, sub in node.items()
+                for k in paper_keys(sub, f"{prefix}.{name}" if prefix else name)]
+    return [] if isinstance(node, str) else [prefix]  # a string: the paper's words, no number
+
+
+@pytest.mark.pipeline
+def test_report_lists_every_published_number_with_a_verdict(results):
+    md = (results / "report/report.md").read_text()
+    paper = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
+    verdicts = "|".join(map(re.escape, (report.AGREES, report.DISAGREES, report.AMBIGUOUS,
+                                        report.MISSING)))
+    for key in paper_keys(paper):
+        assert re.search(rf"^\| {re.escape(key)} .*\| ({verdicts}) +\|", md, re.M), key
+    assert "profile: quick" in md and "git commit:" in md and "total wall time" in md
+    html = (results / "report/report.html").read_text()
+    assert html.count("data:image/png;base64,") >= 8 and "../figures" not in html
+
+
+@pytest.mark.pipeline
+def test_report_marks_a_removed_table_as_not_yet_run(results, tmp_path):
+    copy = tmp_path / "quick"
+    shutil.copytree(results, copy, ignore=shutil.ignore_patterns("runs"))
+    paper = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
+    full = report.report_rows(report.load_results(copy), paper).set_index("key")
+    (copy / "tables/table2_slope.csv").unlink()
+    rows = report.report_rows(report.load_results(copy), paper).set_index("key")
+    table2 = rows[rows.index.str.startswith("table2.")]
+    assert len(table2) == 4 and (table2.verdict == report.MISSING).all()
+    assert (full.loc[table2.index, "verdict"] != report.MISSING).all()
+    others = rows.drop(table2.index)
+    assert (others.verdict == full.loc[others.index, "verdict"]).all()
+
+
+@pytest.mark.pipeline
+def test_snakemake_report_builds(workdir, results):
+    out = snakemake(workdir, "--profile", "profiles/quick", "--report", "snakemake_report.zip")
+    assert out.returncode == 0, out.stdout[-4000:]
+    assert (workdir / "snakemake_report.zip").stat().st_size > 0
+
+
+@pytest.mark.pipeline
+def test_stability_cases_give_their_expected_outcome(results):
+    """Every configured stiff or extreme case ran and gave its expected outcome; a
+    completed run carries finite measures, a stopped one the exact error raised."""
+    table = pd.read_csv(results / "tables/stability.csv")
+    assert list(table.case) == list(CONFIG["stability"]["cases"])
+    assert table.as_expected.all(), table[~table.as_expected][["case", "status", "message"]]
+    assert "garbage" not in set(table.status)
+    done = table[table.status == "stable"]
+    assert done[["T_final", "event_rate", "cpu_s"]].notna().all().all()
+    assert done.order_kept.astype(bool).all()
+    assert table[table.status != "stable"].message.str.len().gt(0).all()
+    meta = json.loads((results / "tables/stability.provenance.json").read_text())
+    assert meta["fidelity"] == "quick" and meta["cases"] and meta["git_commit"]
+
+
+@pytest.mark.pipeline
+def test_error_vs_cost_table(results):
+    """Three statistical results and the two time-step quantities, each with a finite
+    error and cost; the error of the longest prefix below the shortest's."""
+    table = pd.read_csv(results / "tables/error_vs_cost.csv")
+    stat, step = table[table.study == "statistical"], table[table.study == "time_step"]
+    assert stat.quantity.nunique() == 3 and step.quantity.nunique() == 2
+    assert table[["value", "err", "sim_time", "cpu_s"]].notna().all().all()
+    assert (table.err > 0).all() and (table.cpu_s > 0).all()
+    for _, g in stat.groupby("quantity"):
+        assert g.err.iloc[-1] < g.err.iloc[0]
+    assert set(step.h) == {0.002, 0.004, 0.008}

@@ -1,6 +1,7 @@
 """One run of a scene: parameters from the config block, a per-replica rng, the engine,
 and the HDF5 file. Used by the pipeline's simulate rule and by the CLI alike."""
 
+import shutil
 import time
 import zlib
 
@@ -10,6 +11,7 @@ from . import params as param_checks
 from .store import write_run
 
 ENGINES = ("rigid", "soft")
+RESUMABLE = ("soft",)  # engines that continue from a returned state (run in segments)
 
 
 def engine_function(name):
@@ -24,14 +26,32 @@ def engine_function(name):
 
 
 def check_params(engine, run_params, observables=()):
-    """Completed, checked parameters of one run; ConfigError naming the bad key."""
+    """Completed, checked parameters of one run; ConfigError naming the bad key.
+
+    Besides the engine's own checks, the soft preflight refuses what is known to fail
+    before any work (lattice overlap, h too large for the temperature: soft.preflight):
+    the pipeline runs this for every run at parse time, and run_case before each run.
+    """
     if engine == "rigid":
         return param_checks.check_rigid(run_params, observables)
     if engine == "soft":
-        from .soft import resolve_params
+        from .soft import preflight, resolve_params
 
-        return resolve_params(run_params, observables)
+        q = resolve_params(run_params, observables)
+        preflight(q)
+        return q
     raise param_checks.ConfigError(f"engine: unknown {engine!r}; allowed: {', '.join(ENGINES)}")
+
+
+def check_segments(engine, run_params, segments, observables=()):
+    """ConfigError unless the run can go in `segments` checkpointed segments."""
+    from . import segments as seg
+
+    seg_params = seg.split(run_params, segments)
+    if segments > 1 and engine not in RESUMABLE:
+        raise param_checks.ConfigError(f"segments = {segments}: engine {engine!r} cannot "
+                                       f"continue from a state; allowed: {', '.join(RESUMABLE)}")
+    return check_params(engine, seg_params, observables)
 
 
 def case_params(scene, case):
@@ -54,13 +74,29 @@ def replica_seed(base_seed, scene_name, case, replica):
 
 
 def run_case(engine, run_params, observables, base_seed, scene_name, case, replica, out,
-             extra_attrs=None):
-    """Run one replica and write it to `out`; return the engine result."""
+             extra_attrs=None, segments=1, log=print):
+    """Run one replica and write it to `out`; return the engine result.
+
+    segments > 1: the run goes in checkpointed segments (granular1d.segments) kept beside
+    `out` until the run file is written, so a rerun after a kill resumes; wall_s is then
+    the engine time summed over the segments, whichever invocation ran them (cpu_s counts
+    this invocation only)."""
+    check_params(engine, run_params, observables)
     seed_seq = replica_seed(base_seed, scene_name, case, replica)
     rng = np.random.default_rng(seed_seq)
-    start = time.perf_counter()
-    result = engine_function(engine)(run_params, observables, rng)
-    wall_s = time.perf_counter() - start
+    start, cpu_start = time.perf_counter(), time.process_time()
+    if segments > 1:
+        from . import segments as seg
+
+        check_segments(engine, run_params, segments, observables)
+        ckpt = seg.checkpoint_dir(out)
+        result = seg.run(engine_function(engine), run_params, observables, rng, segments, ckpt,
+                         log)
+        wall_s = result["attrs"]["wall_time_s"]
+    else:
+        result = engine_function(engine)(run_params, observables, rng)
+        wall_s = time.perf_counter() - start
+    cpu_s = time.process_time() - cpu_start  # this process only: honest on a loaded machine
     attrs = {
         "engine": engine,
         "scene": scene_name,
@@ -70,7 +106,10 @@ def run_case(engine, run_params, observables, base_seed, scene_name, case, repli
         "spawn_key": list(seed_seq.spawn_key),
         "observables": list(observables),
         "wall_s": wall_s,
+        "cpu_s": cpu_s,
         **(extra_attrs or {}),
     }
     write_run(out, result, attrs)
+    if segments > 1:
+        shutil.rmtree(ckpt, ignore_errors=True)
     return result

@@ -1,14 +1,17 @@
 # Helpers shared by the rules: scenes with the chosen fidelity applied, run file lists,
 # and a check of every run's parameters before any job starts.
+import math
 import re
 from pathlib import Path
 
 import granular1d
 import yaml
 from snakemake.exceptions import WorkflowError
+from granular1d import cost
 from granular1d import params as param_checks
-from granular1d import scenes
-from granular1d.runner import check_params
+from granular1d import cost, scenes
+from granular1d.fit import check_window
+from granular1d.runner import check_params, check_segments
 
 FIDELITY = config["fidelity"]
 # Results of each fidelity live side by side: a quick run never touches paper results.
@@ -22,7 +25,7 @@ def out(path):
 PAPER = yaml.safe_load(Path(workflow.source_path("../../config/paper.yaml")).read_text())
 # What a run's result depends on: a change recompiles the numba cache and reruns the
 # simulations; analysis and plotting modules only rerun the steps that use them.
-ENGINE_MODULES = ("rigid", "soft", "walls", "params", "runner", "store", "errors")
+ENGINE_MODULES = ("rigid", "soft", "walls", "params", "runner", "store", "errors", "segments")
 SOURCES = [str(Path(granular1d.__file__).parent / f"{m}.py") for m in ENGINE_MODULES]
 
 
@@ -38,6 +41,11 @@ def scene(name, fidelity=FIDELITY):
 def run_params(name, case, fidelity=FIDELITY):
     """Parameters of one run: scene params, case params, then the fidelity's lengths."""
     return scenes.run_params(config, name, case, fidelity)
+
+
+def run_segments(name, case, fidelity=FIDELITY):
+    """Checkpointed segments the run goes in (lengths key `segments`, default 1)."""
+    return scenes.run_segments(config, name, case, fidelity)
 
 
 def case_of(name, case):
@@ -58,6 +66,12 @@ def run_files(name):
     )
 
 
+def case_files(name, case):
+    """Every replica file of one case of a scene (the case checked against the config)."""
+    return expand(out("runs/{scene}/{case}/seed{seed}.h5"), scene=name,
+                  case=case_of(name, case), seed=range(scene(name)["replicas"]))
+
+
 def check_all_runs():
     """Fail before any job with the first bad parameter, naming scene, case and key;
     both fidelities, so a broken quick block cannot hide behind a paper run."""
@@ -65,17 +79,100 @@ def check_all_runs():
         for fidelity in block["lengths"]:
             for case in block["cases"]:
                 try:
-                    check_params(block["engine"], run_params(name, case, fidelity),
-                                 block.get("observables", []))
+                    check_segments(block["engine"], run_params(name, case, fidelity),
+                                   run_segments(name, case, fidelity),
+                                   block.get("observables", []))
+                    q = check_params(block["engine"], run_params(name, case, fidelity),
+                                     block.get("observables", []))
+                    cost.check_cost(block["engine"], q)  # the CLI's memory and work bound
                 except param_checks.ConfigError as err:
                     raise WorkflowError(f"config: scenes.{name}.cases.{case} ({fidelity}): "
                                         f"{err}") from None
 
 
+def fit_settings(name, fidelity=FIDELITY):
+    """A scene's fit block for a fidelity: its `quick`/`paper` entry, or the shared block."""
+    fit = config["scenes"][name].get("fit", {})
+    per_fidelity = {"quick", "paper"} & set(fit)
+    if not per_fidelity:
+        return fit
+    if fidelity not in fit:
+        raise WorkflowError(f"config: scenes.{name}.fit: has {', '.join(sorted(per_fidelity))} "
+                            f"but no {fidelity} block")
+    return fit[fidelity]
+
+
+def check_fit_blocks():
+    """Fit windows ordered and inside every case's run (schema: known keys and types)."""
+    for name, block in config["scenes"].items():
+        if "fit" not in block:
+            continue
+        for fidelity in block["lengths"]:
+            window = fit_settings(name, fidelity).get("window_gamma_t")
+            if window is None:
+                continue
+            for case in block["cases"]:
+                p = run_params(name, case, fidelity)
+                end = p["gamma"] * p["t_end"] if p.get("gamma", 0) > 0 and "t_end" in p else None
+                try:
+                    check_window("window_gamma_t", window, end)
+                except param_checks.ConfigError as err:
+                    raise WorkflowError(f"config: scenes.{name}.fit.{fidelity} (case {case}): "
+                                        f"{err}") from None
+
+
 check_all_runs()
+check_fit_blocks()
 
 
 wildcard_constraints:
     scene="|".join(map(re.escape, config["scenes"])),
     case="|".join(sorted({re.escape(c) for s in config["scenes"].values() for c in s["cases"]})),
     seed=r"\d+",
+
+
+# Rules whose outputs the report reads, when the workflow has them.
+REPORT_SOURCES = ("fig1", "fig2", "table1", "gaussian_wall", "table2", "table2_windows", "fig3",
+                  "local_slope", "eq17", "velocity_dist", "wall_particle", "fig4", "fig5",
+                  "fig6", "energy_loading", "error_vs_cost", "stability")
+
+
+def report_inputs(wildcards):
+    """Outputs of every artifact rule the workflow has (see REPORT_SOURCES)."""
+    names = [n for n in REPORT_SOURCES if rules.has(n)]
+    return [path for n in names for path in getattr(rules, n).output]
+
+
+# Cluster resources. Every rule declares threads and resources (runtime in minutes, mem_mb)
+# so the same rules run on 2 cores or through profiles/slurm. A simulate job's are derived
+# from its run's work and memory (granular1d.cost); aggregation and plotting rules take
+# AGGREGATE. Per-unit costs measured in the quick-profile run files (ns_per_particle_step;
+# loop_wall_s over count_collisions): soft 20-60 ns per particle-step, rigid 1-2 us per
+# collision.
+NS_PER_UNIT = {"soft": 60.0, "rigid": 2000.0}
+SAFETY = 3.0  # slower or shared cluster cores: a time limit must not kill a healthy run
+JOB_OVERHEAD_S = 120.0  # interpreter, imports, numba cache load, HDF5 write
+MIN_RUNTIME = 10  # minutes
+BASE_MEM_MB = 1000  # measured peak RSS of a simulate job: 220-260 MB
+AGGREGATE = {"runtime": 15, "mem_mb": 2000}
+
+
+def _checked_run(wildcards):
+    block = config["scenes"][wildcards.scene]
+    params = run_params(wildcards.scene, wildcards.case)
+    return block["engine"], check_params(block["engine"], params, block.get("observables", []))
+
+
+def simulate_runtime(wildcards):
+    """Time limit of one simulate job in minutes: SAFETY x the estimated loop time."""
+    engine, p = _checked_run(wildcards)
+    _, _, units = cost.work_estimate(engine, p)
+    seconds = JOB_OVERHEAD_S + SAFETY * units * NS_PER_UNIT[engine] * 1e-9
+    return max(MIN_RUNTIME, math.ceil(seconds / 60))
+
+
+def simulate_mem_mb(wildcards):
+    """Memory of one simulate job: the process plus 4x the engine's arrays (recorders,
+    the HDF5 write's copies)."""
+    engine, p = _checked_run(wildcards)
+    return BASE_MEM_MB + math.ceil(4 * cost.memory_bytes(engine, p) / 1e6)

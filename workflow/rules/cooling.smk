@@ -6,7 +6,7 @@ rule table2:
     input:
         runs=run_files("cooling_soft"),
     output:
-        csv=out("tables/table2.csv"),
+        csv=report(out("tables/table2.csv"), caption="../report/table2.rst", category="Tables"),
         meta=out("tables/table2.provenance.json"),
     log:
         out("logs/table2.log"),
@@ -14,10 +14,38 @@ rule table2:
         out("benchmarks/table2.tsv")
     params:
         paper=PAPER["table2"],
-        fit=config["scenes"]["cooling_soft"]["fit"][FIDELITY],
+        fit=fit_settings("cooling_soft"),
         fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/table2.py"
+
+
+rule table2_windows:
+    input:
+        runs=run_files("cooling_soft"),
+    output:
+        windows=report(out("tables/table2_windows.csv"), caption="../report/table2_windows.rst",
+                       category="Tables"),
+        windows_meta=out("tables/table2_windows.provenance.json"),
+        slope=report(out("tables/table2_slope.csv"), caption="../report/table2_slope.rst",
+                     category="Tables"),
+        slope_meta=out("tables/table2_slope.provenance.json"),
+    log:
+        out("logs/table2_windows.log"),
+    benchmark:
+        out("benchmarks/table2_windows.tsv")
+    params:
+        paper=PAPER["table2"],
+        grid=config["scenes"]["cooling_soft"]["fit"]["window_grid_gamma_t"],
+        fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
+    script:
+        "../scripts/table2_windows.py"
 
 
 rule fig3:
@@ -33,6 +61,9 @@ rule fig3:
         out("benchmarks/fig3.tsv")
     params:
         case=case_of("cooling_soft", "rho0.83_gamma0.001"),
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/plot_fig3.py"
 
@@ -50,6 +81,9 @@ rule local_slope:
         out("benchmarks/local_slope.tsv")
     params:
         paper=PAPER["table2"],
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/plot_local_slope.py"
 
@@ -59,7 +93,8 @@ rule velocity_dist:
         soft=run_files("cooling_soft"),
         rigid=run_files("cooling_rigid"),
     output:
-        csv=out("tables/velocity_dist.csv"),
+        csv=report(out("tables/velocity_dist.csv"), caption="../report/velocity_dist_table.rst",
+                   category="Tables"),
         meta=out("tables/velocity_dist.provenance.json"),
         png=report(out("figures/velocity_dist.png"), caption="../report/velocity_dist.rst",
                    category="Figures"),
@@ -73,6 +108,9 @@ rule velocity_dist:
             "soft": [case_of("cooling_soft", c) for c in ("rho0.83_gamma0.1", "rho0.2_gamma0.1")],
             "rigid": [case_of("cooling_rigid", c) for c in ("N100", "N200")],
         },
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/plot_velocity_dist.py"
 
@@ -81,7 +119,7 @@ rule eq17:
     input:
         runs=run_files("cooling_rigid"),
     output:
-        csv=out("tables/eq17.csv"),
+        csv=report(out("tables/eq17.csv"), caption="../report/eq17_table.rst", category="Tables"),
         meta=out("tables/eq17.provenance.json"),
         png=report(out("figures/eq17.png"), caption="../report/eq17.rst", category="Figures"),
         pdf=out("figures/eq17.pdf"),
@@ -91,6 +129,9 @@ rule eq17:
         out("benchmarks/eq17.tsv")
     params:
         fidelity=FIDELITY,
-        fit=config["scenes"]["cooling_rigid"]["fit"],
+        fit=fit_settings("cooling_rigid"),
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/eq17.py"

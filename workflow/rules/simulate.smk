@@ -13,6 +13,9 @@ rule compile_engines:
         out("logs/compile_engines.log"),
     benchmark:
         out("benchmarks/compile_engines.tsv")
+    threads: 1
+    resources:
+        **AGGREGATE,
     script:
         "../scripts/compile_engines.py"
 
@@ -30,10 +33,13 @@ rule simulate:
         engine=lambda w: scene(w.scene)["engine"],
         run=lambda w: run_params(w.scene, w.case),
         observables=lambda w: scene(w.scene).get("observables", []),
+        # > 1: checkpointed segments beside the output; a rerun after a kill resumes
+        segments=lambda w: run_segments(w.scene, w.case),
         base_seed=config["seed"],
         fidelity=FIDELITY,
     threads: 1
     resources:
-        mem_mb=1000,
+        runtime=simulate_runtime,
+        mem_mb=simulate_mem_mb,
     script:
         "../scripts/simulate.py"
