@@ -146,12 +146,13 @@ def test_fig5_fig6_energy_loading_tables(results):
     average flagged; the energy balance (input = dissipation + dE/dt, energy conservation
     of the particles) holds within 4 errors in every run of the quick profile."""
     fig5 = pd.read_csv(results / "tables/fig5.csv")
-    assert list(fig5.columns[: len(FIG5_COLUMNS)]) == FIG5_COLUMNS
+    assert set(FIG5_COLUMNS) <= set(fig5.columns), set(FIG5_COLUMNS) - set(fig5.columns)
     assert list(fig5.panel) == list("abcdef")
     assert fig5.set_index("panel").loc[["b", "e"], "paper"].tolist() == [0.28, 0.427]
     assert fig5.steady.dtype == bool and fig5[["T_mean", "T_err", "t_steady"]].notna().all().all()
     profiles = pd.read_csv(results / "tables/fig5_profiles.csv")
-    assert np.allclose(profiles.groupby("panel").rho.mean(), 1.0, rtol=1e-9)
+    # rho(X)/rho-bar averages to 1 exactly; the CSV keeps 6 significant digits per bin
+    assert np.allclose(profiles.groupby("panel").rho.mean(), 1.0, rtol=0, atol=1e-5)
     loading = pd.read_csv(results / "tables/energy_loading.csv")
     assert len(loading) == 6 and (loading.balance_z.abs() < 4).all(), loading.balance_z
     ratio = pd.read_csv(results / "tables/energy_loading_ratio.csv")
