@@ -30,23 +30,7 @@ include: "workflow/rules/error_vs_cost.smk"
 
 
 rule all:
+    # Every artifact of workflow/artifacts.yaml.
     default_target: True
     input:
-        rules.fig1.output,
-        rules.fig2.output,
-        rules.table1.output,
-        rules.table2.output,
-        rules.fig3.output,
-        rules.local_slope.output,
-        rules.eq17.output,
-        rules.velocity_dist.output,
-        rules.wall_particle.output,
-        rules.fig5.output,
-        rules.fig6.output,
-        rules.energy_loading.output,
-        rules.fig4.output,
-        rules.gaussian_wall.output,
-        rules.table2_windows.output,
-        rules.report.output,
-        rules.stability.output,
-        rules.error_vs_cost.output,
+        [out(path) for artifact in ARTIFACTS.values() for path in artifact["outputs"]],

@@ -2,7 +2,7 @@
 # run as independent replicas; `params` are the physics shared by its cases, each case
 # adds its own. `lengths` holds run lengths and replica counts per fidelity: a profile
 # picks the fidelity (profiles/quick sets fidelity=quick) and changes nothing else.
-# Rigid units: L = 1, velocities in sqrt(T_wall), time in L sqrt(m / kB T_wall) (SPEC).
+# Rigid units: L = 1, velocities in sqrt(T_wall), time in L sqrt(m / kB T_wall) (docs/model.md).
 
 fidelity: paper
 seed: 1998
@@ -112,8 +112,8 @@ scenes:
           rho0.2_gamma0.001: {gamma_t_end: 10.0}
           rho0.83_gamma0.001: {gamma_t_end: 10.0}
 
-  # Rigid cooling: Eq. (17) and alpha = 2 (N = 100 and 200; at N = 400 13 of 16
-  # replicas collapse before t = 1e5, the first at t = 881).
+  # Rigid cooling: Eq. (17) and alpha = 2 (N = 100 and 200: N = 400 collapses, see
+  # docs/validation.md).
   cooling_rigid:
     engine: rigid
     observables: [temperature, final_state]
@@ -124,8 +124,7 @@ scenes:
       N200: {N: 200}
     # C is fitted while the gas cools homogeneously (t <= haff_window / C_haff); alpha
     # is the slope of ln T against ln(1 + C t) for C t >= late_window (it tends to 2
-    # from below; N = 100, 8 replicas: 1.973, 1.992, 1.998, 2.000 over the decades of
-    # C t from [10, 100] to [1e4, 1e5]).
+    # from below, docs/validation.md).
     fit: {haff_window: 1.0, late_window: 1000.0}
     lengths:
       paper: {t_end: 100000.0, sample_dt: 0.001, replicas: 16}

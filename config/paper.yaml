@@ -21,7 +21,7 @@ table1:
     frequency_b: {value: 0.49, err: 0.02}
     wall_particle_nh: {value: 0.99, err: 0.01}
 table2:
-  # alpha of T ~ t^-alpha, soft cooling; weak = gamma 0.001, strong = gamma 0.1 (SPEC reading)
+  # alpha of T ~ t^-alpha, soft cooling; weak = gamma 0.001, strong = gamma 0.1 (docs/model.md, reading 5)
   - {rho: 0.2, gamma: 0.001, alpha: 1.16}
   - {rho: 0.2, gamma: 0.1, alpha: 1.39}
   - {rho: 0.83, gamma: 0.001, alpha: 1.90}

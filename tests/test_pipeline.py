@@ -1,6 +1,7 @@
 """Quick-profile pipeline run in a temporary directory: every artifact, its columns, and
 the CI checks of fitted exponents against the expectations stored in the config."""
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -21,26 +22,22 @@ TABLE1_COLUMNS = ["system", "thermostat", "paper", "paper_err", "ours", "ours_er
                   "n_replicas", "sim_time", "wall_s"]
 TABLE2_COLUMNS = ["system", "rho", "gamma", "paper_alpha", "alpha", "alpha_err", "z",
                   "fit_t_min", "fit_t_max", "n_replicas", "wall_s"]
-ARTIFACTS = ["figures/fig1.png", "figures/fig1.pdf", "figures/fig2.png", "figures/fig2.pdf",
-             "figures/fig3.png", "figures/fig3.pdf", "figures/local_slope.png",
-             "figures/eq17.png", "figures/velocity_dist.png", "figures/wall_particle.png",
-             "tables/wall_particle.csv", "tables/table1.csv",
-             "tables/table2.csv", "tables/eq17.csv", "tables/velocity_dist.csv",
-             "figures/fig5.png", "figures/fig5.pdf", "figures/fig5_running_T.png",
-             "tables/fig5.csv", "tables/fig5_profiles.csv", "figures/fig6.png",
-             "tables/fig6.csv", "figures/energy_loading.png", "tables/energy_loading.csv",
-             "tables/energy_loading_ratio.csv",
-             "figures/fig4.png", "figures/fig4.pdf", "tables/fig4.csv",
-             "tables/fig4.provenance.json",
-             "tables/fig1.csv", "tables/fig2.csv", "tables/gaussian_wall.csv",
-             "figures/gaussian_wall.png", "tables/table2_windows.csv", "tables/table2_slope.csv",
-             "report/report.md", "report/report.html",
-             "tables/stability.csv", "tables/stability.provenance.json", "figures/stability.png",
-             "tables/error_vs_cost.csv", "tables/error_vs_cost.provenance.json",
-             "figures/error_vs_cost.png"]
+REGISTRY = yaml.safe_load((ROOT / "workflow/artifacts.yaml").read_text())
+ARTIFACTS = [path for artifact in REGISTRY.values() for path in artifact["outputs"]]
 # How far a fitted exponent may drift from its expectation, in combined standard errors
 # (replica spread of this run and of the recorded reference).
 N_SIGMA = 4.0
+# Table I values against physical laws: how many replica standard errors they may be off.
+K_SIGMA = 4.0
+
+
+def test_readme_lists_the_artifact_registry():
+    lines = [f"- `{name}`: {a['shows']} ({', '.join(f'`{o}`' for o in a['outputs'])})"
+             for name, a in REGISTRY.items()]
+    readme = (ROOT / "README.md").read_text()
+    block = readme.split("<!-- artifacts:", 1)[1].split("-->", 1)[1]
+    block = block.split("<!-- end artifacts -->", 1)[0]
+    assert block.strip().splitlines() == lines, "README artifacts list: paste\n" + "\n".join(lines)
 
 
 @pytest.mark.pipeline
@@ -56,9 +53,7 @@ def test_quick_profile_builds_every_artifact(results):
     for name in ARTIFACTS:
         assert (results / name).stat().st_size > 0, name
     assert not list(results.rglob("*.part*"))
-    for rule in ("fig1", "fig2", "fig3", "table1", "table2", "eq17", "local_slope", "fig4",
-                 "fig5", "fig6", "energy_loading", "gaussian_wall", "table2_windows",
-                 "report"):
+    for rule in REGISTRY:
         assert (results / "benchmarks" / f"{rule}.tsv").exists()
         assert (results / "logs" / f"{rule}.log").exists()
 
@@ -75,6 +70,27 @@ def test_table1_columns_and_provenance(results):
     meta = json.loads((results / "tables/table1.provenance.json").read_text())
     assert meta["fidelity"] == "quick" and meta["package_version"] and meta["runs"]
     assert all("git_commit" in run and "base_seed" in run for run in meta["runs"])
+
+
+@pytest.mark.pipeline
+def test_table1_values_follow_the_physics(results):
+    """Against laws, within K_SIGMA of our replica standard error: the rigid stochastic and
+    frequency walls and the soft stochastic wall and wall particle hold T_wall = 1; the
+    constant wall gives every rigid speed exactly sqrt(T_wall); the elastic rigid Gaussian
+    wall cools the gas (no steady state); the soft Gaussian and constant walls and the
+    every-step frequency thermostat hold it below T_wall. (The quick soft runs, 1e5 steps,
+    are too short to compare those with the paper's values: tests/test_soft.py does it at
+    the paper's length.)"""
+    table = pd.read_csv(results / "tables/table1.csv").set_index(["system", "thermostat"])
+    for key in [("rigid", "stochastic"), ("rigid", "frequency_a"), ("rigid", "frequency_b"),
+                ("soft", "stochastic"), ("soft", "wall_particle_nh")]:
+        row = table.loc[key]
+        assert abs(row.ours - 1.0) < K_SIGMA * row.ours_err, (key, row.ours, row.ours_err)
+    assert table.loc[("rigid", "constant")].unit_speed_fraction == 1.0
+    for key in [("rigid", "gaussian"), ("soft", "gaussian"), ("soft", "constant"),
+                ("soft", "frequency_b")]:
+        row = table.loc[key]
+        assert row.ours + K_SIGMA * row.ours_err < 1.0, (key, row.ours, row.ours_err)
 
 
 @pytest.mark.pipeline
@@ -274,3 +290,56 @@ def test_error_vs_cost_table(results):
     for _, g in stat.groupby("quantity"):
         assert g.err.iloc[-1] < g.err.iloc[0]
     assert set(step.h) == {0.002, 0.004, 0.008}
+
+
+def dry_run_after(workdir, tmp_path, edits):
+    """{(rule, scene or engine)} that a dry run would run after `edits` ({module: (old, new)}
+    text replacements, old None = append new) to a copy of the package, in a copy of the
+    pipeline's finished working directory (mtimes and Snakemake's metadata kept)."""
+    work = tmp_path / "work"
+    shutil.copytree(workdir, work, symlinks=True)
+    src = work / "src"
+    shutil.copytree(ROOT / "src", src, ignore=shutil.ignore_patterns("__pycache__"))
+    for module, (old, new) in edits.items():
+        path = src / "granular1d" / f"{module}.py"
+        text = path.read_text()
+        assert old is None or old in text, (module, old)
+        path.write_text(text + new if old is None else text.replace(old, new, 1))
+    env = {**os.environ, "PYTHONPATH": str(src)}
+    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--profile", "profiles/quick"],
+                         cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         text=True, timeout=600)
+    assert out.returncode == 0, out.stdout[-3000:]
+    jobs = set()
+    for block in re.split(r"^(?:local)?rule ", out.stdout, flags=re.M)[1:]:
+        which = re.search(r"wildcards: (?:scene|engine)=([\w.]+)", block)
+        jobs.add((block.split(":", 1)[0], which.group(1) if which else None))
+    return jobs - {("all", None)}
+
+
+SOFT_SCENES = {name for name, s in CONFIG["scenes"].items() if s["engine"] == "soft"}
+
+
+@pytest.mark.pipeline
+def test_docstring_and_comment_edits_rerun_nothing(results, workdir, tmp_path):
+    edits = {"soft": ('"""', '"""Edited docstring. '), "rigid": (None, "# a comment\n"),
+             "fit": ('"""', '"""Edited. '), "walls": ("import math\n", "import math  # why\n")}
+    assert dry_run_after(workdir, tmp_path, edits) == set()
+
+
+@pytest.mark.pipeline
+def test_soft_physics_edit_reruns_soft_simulations_only(results, workdir, tmp_path):
+    jobs = dry_run_after(workdir, tmp_path, {"soft": (None, "_EDITED = 1.0\n")})
+    simulated = {scene for rule, scene in jobs if rule == "simulate"}
+    assert simulated == SOFT_SCENES, jobs
+    assert ("compile_engine", "soft") in jobs and ("compile_engine", "rigid") not in jobs
+    rules = {rule for rule, _ in jobs}
+    assert {"table1", "table2", "fig2"} <= rules
+    assert not {"fig1", "eq17"} & rules, jobs  # rigid runs only
+
+
+@pytest.mark.pipeline
+def test_fit_edit_reruns_exactly_the_steps_that_fit(results, workdir, tmp_path):
+    rules = {rule for rule, _ in dry_run_after(workdir, tmp_path, {"fit": (None, "_EDITED = 1\n")})}
+    assert {"table2", "eq17", "local_slope", "fig3"} <= rules
+    assert not {"simulate", "compile_engine", "table1", "fig1", "fig2"} & rules, rules

@@ -94,15 +94,42 @@ def test_collapse_stops_with_a_clear_error(rng):
         run(rng, e=0.1, thermostat="reflecting", t_end=100.0)
 
 
+@pytest.mark.parametrize("tc", [0.1, 0.3])
+def test_tc_rule_makes_a_collision_within_tc_elastic(tc):
+    """Three particles on a lattice, only the left one moving (v = sqrt(3)), e = 0.1: it hits
+    particle 1 at t1 = 1/(3 sqrt 3), inelastically; particle 1 then hits particle 2 after
+    dt = 1/(3 (1 - e) sqrt 3) = 0.214. Within tc of particle 1's previous collision (tc = 0.3)
+    that collision is elastic (velocities exchanged), otherwise (tc = 0.1) inelastic; the
+    velocities and the booked dissipation follow exactly."""
+    e, v = 0.1, np.sqrt(3.0)
+    t1 = (1 / 3) / v
+    t2 = t1 + (1 / 3) / ((1 - e) * v)
+    r = run(np.random.default_rng(0), N=3, e=e, init="lattice_one_moving", thermostat="reflecting",
+            collapse="tc", tc=tc, t_end=t2 + 0.01, sample_dt=0.01, observables=("final_state",))
+    v0, v1 = e * v, (1 - e) * v  # after the first collision
+    loss = e * (1 - e) * v**2
+    if tc > t2 - t1:
+        expected = [v0, 0.0, v1]
+    else:
+        expected = [v0, e * v1, (1 - e) * v1]
+        loss += e * (1 - e) * v1**2
+    assert r["counts"]["collisions"] == 2
+    np.testing.assert_allclose(r["series"]["v_final"], expected, rtol=1e-12, atol=1e-15)
+    assert r["attrs"]["dissipated_energy"] == pytest.approx(loss, rel=1e-12)
+
+
 def test_tc_model_runs_through_collapse(rng):
+    """Where the plain engine stops (e = 0.1, N = 100: test_collapse_stops_with_a_clear_error)
+    the TC model runs on, and the kinetic energy lost equals the dissipation booked."""
     r = run(rng, e=0.1, thermostat="reflecting", t_end=20.0, collapse="tc", tc=1e-6)
-    assert np.all(np.isfinite(r["series"]["T"]))
-    assert r["series"]["T"][-1] < 1e-3  # it cooled
+    ke0, ke1 = 50.0 * r["series"]["T"][0], 50.0 * r["attrs"]["T_final"]
+    assert ke1 < 1e-3 * ke0
+    assert abs(ke0 - ke1 - r["attrs"]["dissipated_energy"]) < 1e-12 * ke0
 
 
 def test_frequency_thermostat_draw_count(rng):
     r = run(rng, thermostat="frequency", period=0.5, t_end=50.0)
-    assert r["counts"]["thermostat_draws"] == 100  # at t = 0.5, 1.0, ..., 50.0
+    assert r["counts"]["thermostat_events"] == 100  # at t = 0.5, 1.0, ..., 50.0
 
 
 def test_records_only_what_is_asked(rng):

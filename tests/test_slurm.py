@@ -54,7 +54,7 @@ def test_slurm_profile_dry_run_gives_every_job_a_runtime_and_memory(tmp_path):
     runtime = {}
     for fidelity in ("quick", "paper"):
         jobs = dry_run_jobs(tmp_path, fidelity)
-        assert {rule for rule, _, _ in jobs} >= {"simulate", "compile_engines", *TARGETS}
+        assert {rule for rule, _, _ in jobs} >= {"simulate", "compile_engine", *TARGETS}
         for rule, wildcards, res in jobs:
             if rule == "all":
                 continue
@@ -114,7 +114,7 @@ def runs(results, cluster, tmp_path_factory):
 @pytest.mark.slurm
 def test_every_job_went_through_slurm(runs, cluster):
     local, slurm = runs
-    expected = {"rule_compile_engines", *(f"rule_{t}" for t in TARGETS)}
+    expected = {"rule_compile_engine_wildcards_rigid", "rule_compile_engine_wildcards_soft", *(f"rule_{t}" for t in TARGETS)}
     for scene in SCENES:  # every replica the local run made for these targets
         for f in (local / "runs" / scene).glob("*/seed*.h5"):
             expected.add(f"rule_simulate_wildcards_{scene}_{f.parent.name}_"

@@ -5,12 +5,18 @@ thermostat temperatures are compared with a tolerance of 4 block-averaging stand
 (Flyvbjerg-Petersen: the largest standard error over the blocking levels) of the run itself.
 """
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import scipy.linalg
+import yaml
 
 from granular1d import soft
+from granular1d.analysis import block_average, equilibration_index
 from granular1d.errors import ConfigError, InstabilityError
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def base(**kw):
@@ -192,18 +198,54 @@ def test_thermostat_holds_T_wall(thermostat):
         assert out["counts"]["wall_particle_contact_steps"] > 10000
 
 
-@pytest.mark.parametrize(("thermostat", "period"), [("gaussian", 100), ("constant", 100),
-                                                    ("frequency", 1)])
-def test_thermostat_falls_below_T_wall(thermostat, period):
-    T, se, _ = _thermostat_T(thermostat, period_steps=period)
-    assert T + 4 * se < 0.85, (T, se)
+PAPER_SOFT = yaml.safe_load((ROOT / "config/paper.yaml").read_text())["table1"]["soft"]
 
 
-def test_reflecting_walls_have_no_boundary_energy():
-    params = base(N=20, rho=0.83, n_steps=20000)
-    out = soft.simulate(params, ["boundary_energy"], np.random.default_rng(0))
-    assert out["attrs"]["boundary_energy_abs_per_step"] == 0.0
-    assert out["counts"]["wall_hits_left"] > 0
+@pytest.mark.parametrize(("case", "thermostat", "period"), [
+    ("gaussian", "gaussian", 100), ("constant", "constant", 100),
+    ("frequency_a", "frequency", 100), ("frequency_b", "frequency", 1),
+])
+def test_thermostat_matches_table_I(case, thermostat, period):
+    """The paper's system (N = 100, rho = 0.83, gamma = 0), 1.2e6 steps: the mean after the
+    MSER-5 transient within 4 combined standard errors (our blocking error, the paper's +-)
+    of Table I's soft column."""
+    params = {"N": 100, "rho": 0.83, "gamma": 0.0, "T0": 1.0, "thermostat": thermostat,
+              "period_steps": period, "n_steps": 1_200_000, "sample_every": 50}
+    T = soft.simulate(params, ["temperature"], np.random.default_rng(11))["series"]["T"]
+    avg = block_average(T[equilibration_index(T):])
+    assert avg["plateau"]
+    ref = PAPER_SOFT[case]
+    assert abs(avg["mean"] - ref["value"]) < 4 * np.hypot(avg["err"], ref["err"]), (avg, ref)
+
+
+def _energy(params, state):
+    """Total energy of a state: one sample of a 1-step continuation (rng untouched before)."""
+    out = soft.simulate(dict(params, n_steps=1, sample_every=1, eq_steps=0), ["energy"],
+                        np.random.default_rng(0), state=state)
+    return out["series"]["total"][0]
+
+
+def _balance_residual(thermostat, h, seed):
+    """|E(t_end) - E(0) - boundary energy| of an elastic run to t = 200 (N = 20, rho = 0.83)."""
+    n = int(round(200.0 / h))
+    params = {"N": 20, "rho": 0.83, "gamma": 0.0, "T0": 1.0, "thermostat": thermostat,
+              "n_steps": n, "sample_every": n, "h": h}
+    out = soft.simulate(params, ["energy", "boundary_energy"], np.random.default_rng(seed),
+                        return_state=True)
+    assert out["counts"]["thermostat_events"] > 200
+    net = out["attrs"]["boundary_energy_per_step"] * n
+    return abs(_energy(params, out["state"]) - out["series"]["total"][0] - net)
+
+
+@pytest.mark.parametrize("thermostat", ["stochastic", "gaussian"])
+def test_boundary_energy_balances_the_energy_change(thermostat):
+    """gamma = 0: the energy the wall hands over equals the change of the total energy up to
+    the integrator's error, which falls as h^2 (mean over 8 seeds; order within 0.3 of 2).
+    A wrongly booked wall event would leave a residual that does not fall with h."""
+    hs = np.array([0.002, 0.001, 0.0005])
+    res = np.mean([[_balance_residual(thermostat, h, seed) for h in hs] for seed in range(8)],
+                  axis=0)
+    assert slope(hs, res) == pytest.approx(2.0, abs=0.3), res
 
 
 # ----------------------------------------------------------------------------- instabilities
@@ -272,12 +314,39 @@ def test_only_requested_observables_and_shapes():
     assert n_eq == 750
     assert s["speed_hist"].sum() + c["speed_hist_overflow"] == 40 * n_eq
     assert s["wall_v_hist"].sum() + c["wall_v_hist_overflow"] == n_eq
-    assert s["profile_density"].mean() == pytest.approx(1.0)
     assert s["particle_ke"].shape == (40,)
-    np.testing.assert_allclose(s["total"], s["kinetic"] + s["potential"])
     for v in s.values():
         assert np.all(np.isfinite(v))
     assert "boundary_energy_per_step" in out["attrs"]
+
+
+def test_profiles_and_potential_energy_are_those_of_the_sampled_states():
+    """The kernel's density profile and potential energy against numpy computations on the
+    states at the sample times, obtained independently by continuing the run segment by
+    segment (continuations are bit-identical): same counts per bin, same energies."""
+    N, every, n_seg, eq_seg, bins = 30, 20, 60, 15, 8
+    params = base(N=N, rho=0.8, thermostat="wall_particle_nh", gamma=0.05, T0=2.0,
+                  n_steps=every * n_seg, sample_every=every, eq_steps=every * eq_seg,
+                  hist_bins=bins)
+    whole = soft.simulate(params, ["profiles", "energy"], np.random.default_rng(3))
+    L, k, x0 = N / 0.8, 100.0, -soft.RC
+    # the start: lattice, wall particle at its tether
+    rng, state, states = np.random.default_rng(3), None, [(soft.lattice(N, L), x0)]
+    for _ in range(n_seg - 1):
+        state = soft.simulate(dict(params, n_steps=every, eq_steps=0), [], rng, state=state,
+                              return_state=True)["state"]
+        states.append((state["x"], state["wall"][0]))
+    counts = np.zeros(bins, dtype=np.int64)
+    pe = []
+    for j, (x, xw) in enumerate(states):
+        pe.append(soft.wca_potential(np.diff(x)).sum() + 0.5 * k * (xw - x0) ** 2
+                  + float(soft.wca_potential(x[0] - xw)))
+        if j >= eq_seg:
+            np.add.at(counts, np.clip(np.floor(x * bins / L).astype(int), 0, bins - 1), 1)
+    np.testing.assert_array_equal(whole["series"]["profile_counts"], counts)
+    np.testing.assert_allclose(whole["series"]["profile_density"],
+                               counts * bins / (N * (n_seg - eq_seg)), rtol=1e-15)
+    np.testing.assert_allclose(whole["series"]["potential"], pe, rtol=1e-9, atol=1e-12)
 
 
 def test_wall_particle_start_does_not_overlap():

@@ -6,6 +6,7 @@ Two kinds of error bar are used in this project, and every result says which:
   chosen automatically (Jonsson's lag-1 test, Phys. Rev. E 98, 043304 (2018));
 - ``replica_mean``: the standard error across independent replicas (ddof = 1).
 
+``mean_curve`` is the one replica-mean curve T(t) of the project.
 ``equilibration_index`` detects the start of the stationary part by MSER-5
 (White, Simulation 69, 323 (1997); White, Cobb & Spratt, WSC 2000). Pure numpy/scipy.
 """
@@ -22,6 +23,7 @@ __all__ = [
     "block_average",
     "blocking_levels",
     "equilibration_index",
+    "mean_curve",
     "mser_curve",
     "replica_mean",
     "z_score",
@@ -228,3 +230,28 @@ def z_score(ours, ours_err, paper, paper_err=0.0):
     with np.errstate(divide="ignore", invalid="ignore"):
         z = np.where(den > 0, (o - p) / np.where(den > 0, den, 1.0), np.nan)
     return float(z) if z.ndim == 0 else z
+
+
+def mean_curve(curves):
+    """Replica-mean curve (t, mean T) of curves [(t, T), ...], on the first replica's grid.
+
+    Replicas on a common grid (same parameters) are averaged point by point; otherwise each
+    is interpolated in log-log onto the first grid (points with t > 0 and T > 0 only),
+    restricted to the common t range.
+    """
+    t0 = np.asarray(curves[0][0], dtype=float)
+    same = all(np.asarray(t).shape == t0.shape and np.allclose(t, t0, rtol=1e-12, atol=0)
+               for t, _ in curves)
+    if same:
+        return t0, np.mean([np.asarray(T, dtype=float) for _, T in curves], axis=0)
+    pairs = []
+    for t, T in curves:
+        t, T = np.asarray(t, dtype=float), np.asarray(T, dtype=float)
+        ok = (t > 0) & (T > 0) & np.isfinite(t) & np.isfinite(T)
+        order = np.argsort(t[ok], kind="stable")
+        pairs.append((t[ok][order], T[ok][order]))
+    lo = max(t[0] for t, _ in pairs)
+    hi = min(t[-1] for t, _ in pairs)
+    grid = pairs[0][0][(pairs[0][0] >= lo) & (pairs[0][0] <= hi)]
+    logs = [np.interp(np.log(grid), np.log(t), np.log(T)) for t, T in pairs]
+    return grid, np.mean(np.exp(logs), axis=0)

@@ -10,11 +10,9 @@ import json
 import re
 from pathlib import Path
 
-import numpy as np
-
 from . import scenes
 from .errors import ConfigError, RunFileError
-from .runner import check_params
+from .params import resolve
 from .store import read_run
 
 RUN_PATH = re.compile(r"(?:^|/)(?P<fidelity>[^/]+)/runs/(?P<scene>[^/]+)/(?P<case>[^/]+)/"
@@ -34,7 +32,7 @@ def path_identity(path):
 def expected_run(config, fidelity, scene, case, replica):
     """(attributes, completed parameters) the config gives a pipeline replica."""
     rep = scenes.replica(config, scene, case, replica, fidelity)
-    params = check_params(rep["engine"], rep["params"], rep["observables"])
+    params = resolve(rep["engine"], rep["params"], rep["observables"])
     attrs = {"fidelity": fidelity, "scene": scene, "case": case, "replica": replica,
              "engine": rep["engine"], "base_seed": rep["base_seed"],
              "observables": json.dumps(rep["observables"])}
@@ -93,11 +91,6 @@ def cooling_curves(reps):
         keep = series["t"] > 0
         out.append((series["t"][keep], series["T"][keep]))
     return out
-
-
-def mean_curve(curves):
-    """(t, replica-mean T) of curves sampled on one common grid (same parameters)."""
-    return curves[0][0], np.mean([T for _, T in curves], axis=0)
 
 
 def wall_seconds(reps):

@@ -15,10 +15,12 @@ import math
 import numpy as np
 from scipy import optimize, stats
 
-from .analysis import block_average, replica_mean
+from .analysis import block_average, mean_curve, replica_mean
 
 __all__ = [
     "fit_cooling_law",
+    "late_exponent",
+    "slope_spread",
     "fit_exponential_profile",
     "fit_power_law",
     "fit_power_law_replicas",
@@ -108,10 +110,8 @@ def power_law_window(
        ``n_sigma`` of its own noise, fit in a band of relative width ``rel_tol``:
            max_k (s_k - n_sigma se_k) - min_k (s_k + n_sigma se_k) <= rel_tol * median(s).
        A single power law then describes the run; the transient (s still changing) and the
-       bend into the noise floor break it. Default n_sigma = 0: on synthetic tests a noise
-       allowance let the window creep into the transient (bias up to 2x the error), while
-       the 1-decade smoothing below already keeps noisy straight curves in one piece; raise
-       it for very noisy curves that otherwise give ValueError;
+       bend into the noise floor break it. Default n_sigma = 0 (why: docs/validation.md);
+       raise it for very noisy curves that otherwise give ValueError;
     3. each run grows from its first point until the test fails; the run spanning the most
        decades wins (ties: the smaller spread of s) and must span >= ``min_decades``.
     The local slopes here are smoothed over ``window_decades`` = 1 decade (twice the
@@ -151,15 +151,21 @@ def power_law_window(
     return float(tc[i]), float(tc[j])
 
 
-def _slope_spread(t, T, t_min, t_max, window_kw):
-    ppd = window_kw.get("points_per_decade", 10)
-    wd = window_kw.get("window_decades", 1.0)
+def slope_spread(t, T, t_min, t_max, points_per_decade=10, window_decades=1.0):
+    """max - min of the local slope (smoothed as in ``power_law_window``: one decade) at the
+    grid points inside [t_min, t_max]: how far the curve is from one power law there; NaN
+    when no grid point lies inside."""
     try:
-        tc, s = local_slope(t, T, ppd, wd)
+        tc, s = local_slope(t, T, points_per_decade, window_decades)
     except ValueError:
         return float("nan")
     inside = (tc >= t_min * (1 - 1e-9)) & (tc <= t_max * (1 + 1e-9))
     return float(np.ptp(s[inside])) if inside.any() else float("nan")
+
+
+def _slope_spread(t, T, t_min, t_max, window_kw):
+    return slope_spread(t, T, t_min, t_max, window_kw.get("points_per_decade", 10),
+                        window_kw.get("window_decades", 1.0))
 
 
 def _window_sensitivity(t, T, t_min, t_max):
@@ -239,27 +245,6 @@ def check_window(key, window, run_end=None):
                           f"allowed end <= {run_end:g}")
 
 
-def _mean_curve(curves):
-    """Arithmetic mean T(t) over replicas on the first replica's t grid.
-
-    Replicas on a common grid are averaged point by point; otherwise each is interpolated
-    in log-log onto the first grid, restricted to the common t range.
-    """
-    t0 = np.asarray(curves[0][0], dtype=float)
-    same = all(
-        np.asarray(c[0]).shape == t0.shape and np.allclose(c[0], t0, rtol=1e-12, atol=0)
-        for c in curves
-    )
-    if same:
-        return t0, np.mean([np.asarray(c[1], dtype=float) for c in curves], axis=0)
-    pairs = [_positive_pairs(*c) for c in curves]
-    lo = max(p[0][0] for p in pairs)
-    hi = min(p[0][-1] for p in pairs)
-    tg = pairs[0][0][(pairs[0][0] >= lo) & (pairs[0][0] <= hi)]
-    Ts = [np.exp(np.interp(np.log(tg), np.log(p[0]), np.log(p[1]))) for p in pairs]
-    return tg, np.mean(Ts, axis=0)
-
-
 def _block_bootstrap_alpha(t, T, window, n_boot, rng):
     """Moving-block bootstrap of alpha over the (ln t, ln T) points inside the window.
 
@@ -303,14 +288,16 @@ def fit_power_law_replicas(curves, window=None, min_replicas=4, n_boot=400, seed
     the replica-mean curve: a systematic of the window rule, not in alpha_err, which
     shrinks with more replicas while alpha_sys does not.
 
+    ``slope_spread`` (see ``fit_power_law``) is that of the replica-mean curve.
+
     Returns dict(alpha, alpha_err, err_method, alpha_sys, alpha_sem, alpha_boot_err, alphas,
-    n_replicas, t_min, t_max, n_points (per replica), window_source, prefactor).
+    n_replicas, t_min, t_max, n_points (per replica), window_source, prefactor, slope_spread).
     """
     curves = list(curves)
     if not curves:
         raise ValueError("no replicas")
     source = "given"
-    tm, Tm = _mean_curve(curves)
+    tm, Tm = mean_curve(curves)
     if window is None:
         window = power_law_window(tm, Tm, **window_kw)
         source = "auto (replica mean)"
@@ -339,6 +326,7 @@ def fit_power_law_replicas(curves, window=None, min_replicas=4, n_boot=400, seed
         "n_points": [f["n_points"] for f in fits],
         "window_source": source,
         "prefactor": float(np.mean([f["prefactor"] for f in fits])),
+        "slope_spread": _slope_spread(tm, Tm, float(window[0]), float(window[1]), window_kw),
     }
 
 

@@ -1,14 +1,16 @@
 """Run parameters of the engines: defaults, allowed ranges, one clear error per bad key.
 
 The pipeline's JSON schema (workflow/schemas/config.schema.yaml) checks the config's
-structure; this module checks every run's parameters the same way for the pipeline,
-the CLI and direct calls, before any work starts.
+structure; this module checks and completes every run's parameters the same way for the
+pipeline, the CLI and direct calls, before any work starts (`resolve(engine, ...)`).
+Thermostats and observables come from their registries (`walls`, `observe`); nothing here
+imports an engine.
 """
 
 import math
 
 from .errors import ConfigError
-from .walls import RIGID_THERMOSTATS, SOFT_THERMOSTATS
+from . import observe, walls
 
 INF = math.inf
 
@@ -32,20 +34,17 @@ RIGID = {
     "samples_per_decade": (100, 1, INF, False, "sample_grid log: samples per decade of t"),
 }
 RIGID_CHOICES = {
-    "thermostat": ("stochastic", RIGID_THERMOSTATS),
+    "thermostat": ("stochastic", walls.names("rigid")),
     "collapse": ("error", ("error", "tc")),
     "init": ("random", ("random", "lattice", "lattice_one_moving")),
     "sample_grid": ("linear", ("linear", "log")),
 }
-RIGID_OBSERVABLES = (
-    "temperature", "com", "particle_ke", "speed_hist", "wall_energy", "final_state",
-    "wall_speeds", "profiles",
-)
+RIGID_OBSERVABLES = observe.names("rigid")
 SOFT = {
     "N": (None, 2, 10_000_000, False, "number of particles"),
     "rho": (None, 0.0, INF, True, "density N / L; the box is [0, L]"),
     "gamma": (None, 0.0, INF, False, "dissipation coefficient"),
-    "dis_exponent": (0.5, 0.0, 4.0, False, "exponent p of F_dis = -gamma D^p dD/dt (SPEC: 1/2)"),
+    "dis_exponent": (0.5, 0.0, 4.0, False, "F_dis = -gamma D^p dD/dt: p (1/2, docs/model.md)"),
     "h": (0.002, 0.0, 0.1, True, "leap-frog time step"),
     "T0": (None, 0.0, INF, True, "initial Maxwell-Boltzmann temperature"),
     "T_wall": (1.0, 0.0, INF, True, "thermostat temperature"),
@@ -64,18 +63,15 @@ SOFT = {
                   "(h_mode adaptive: required); fixed h: a multiple of h"),
     "t_eq": (0.0, 0.0, INF, False, "time before the averages start instead of eq_steps"),
     "h_max": (0.01, 0.0, 0.1, True, "h_mode adaptive: cap of the step, >= h (0.01: validated "
-              "at rho = 0.83, see soft.py)"),
+              "at rho = 0.83, docs/validation.md)"),
 }
 SOFT_CHOICES = {
-    "thermostat": (None, SOFT_THERMOSTATS),
+    "thermostat": (None, walls.names("soft")),
     "wall_reflection": ("located", ("located", "plain")),
     # adaptive: h = min(h_max, h sqrt(T0 / T)) re-chosen at every sample time (soft.py)
     "h_mode": ("fixed", ("fixed", "adaptive")),
 }
-SOFT_OBSERVABLES = (
-    "temperature", "com", "energy", "particle_ke", "speed_hist", "wall_v_hist",
-    "boundary_energy", "profiles", "final_state", "dissipation",
-)
+SOFT_OBSERVABLES = observe.names("soft")
 INTEGER_KEYS = {"N", "hist_bins", "wall_record_max", "samples_per_decade", "period_steps",
                 "n_steps", "sample_every", "eq_steps"}
 
@@ -151,3 +147,87 @@ def check_soft(params, observables=()):
                           f"range [1, n_steps = {p['n_steps']}]")
     return p
 
+
+BUDGET_UNSET = 10**15  # n_steps of an adaptive run without a budget
+
+
+def _steps_of(key, value, h):
+    """An integer number of steps for a time `value` that must be a multiple of h."""
+    n = round(value / h)
+    if n < 1 or abs(n * h - value) > 1e-9 * max(value, h):
+        raise ConfigError(f"{key} = {value}: with h_mode fixed it must be a positive multiple of "
+                          f"h = {h} (nearest: {max(n, 1) * h:.10g})")
+    return int(n)
+
+
+def resolve_soft(params, observables=()):
+    """`check_soft` plus the run-length rules (soft engine docstring, "Adaptive step").
+
+    Fixed h: run length n_steps or t_end, samples sample_every or sample_dt, averages from
+    eq_steps or t_eq (each pair mutually exclusive; the time forms must be multiples of h and
+    are turned into steps). h_mode adaptive: t_end and sample_dt required, sample_every and
+    eq_steps not allowed (t_eq instead), n_steps an optional step budget, h_max >= h, and not
+    with the frequency or wall_particle_nh thermostats (their step-counted periods and the
+    wall particle's own integrator are not re-synchronised).
+    """
+    if not isinstance(params, dict):
+        raise ConfigError(f"params: must be a dict, got {type(params).__name__}")
+    given = {k for k, val in params.items() if not (k in ("t_end", "sample_dt", "t_eq")
+                                                   and val == 0)}
+    p = dict(params)
+    if "n_steps" not in given and ("t_end" in given or p.get("h_mode") == "adaptive"):
+        p["n_steps"] = BUDGET_UNSET
+    q = check_soft(p, observables)
+    for time_key, step_key in (("t_end", "n_steps"), ("sample_dt", "sample_every"),
+                               ("t_eq", "eq_steps")):
+        if time_key in given and step_key in given and not (
+                q["h_mode"] == "adaptive" and time_key == "t_end"):
+            raise ConfigError(f"{time_key} and {step_key}: give one of the two")
+    if q["h_mode"] == "fixed":
+        if not ({"t_end", "sample_dt", "t_eq"} & given):
+            return q
+        h = q["h"]
+        for time_key, step_key in (("t_end", "n_steps"), ("sample_dt", "sample_every"),
+                                   ("t_eq", "eq_steps")):
+            if time_key in given:
+                p[step_key] = _steps_of(time_key, q[time_key], h)
+        for time_key in ("t_end", "sample_dt", "t_eq"):
+            p.pop(time_key, None)
+        out = check_soft(p, observables)
+        for time_key in ("t_end", "sample_dt", "t_eq"):
+            out[time_key] = q[time_key]
+        return out
+    for key in ("t_end", "sample_dt"):
+        if key not in given:
+            raise ConfigError(f"{key}: required with h_mode adaptive, allowed range (0, inf)")
+    for key in ("sample_every", "eq_steps"):
+        if key in given:
+            alt = {"sample_every": "sample_dt", "eq_steps": "t_eq"}[key]
+            raise ConfigError(f"{key}: counts steps, not allowed with h_mode adaptive; use {alt}")
+    if q["thermostat"] in ("frequency", "wall_particle_nh"):
+        raise ConfigError(f"h_mode = 'adaptive': not available with thermostat "
+                          f"{q['thermostat']!r}; allowed: reflecting, gaussian, stochastic, "
+                          f"constant (or h_mode fixed)")
+    if q["h_max"] < q["h"]:
+        raise ConfigError(f"h_max = {q['h_max']}: allowed range [h = {q['h']}, 0.1]")
+    if q["T0"] <= 0:
+        raise ConfigError(f"T0 = {q['T0']}: h_mode adaptive scales h with sqrt(T0 / T); "
+                          "allowed range (0, inf)")
+    if q["sample_dt"] > q["t_end"]:
+        raise ConfigError(f"sample_dt = {q['sample_dt']}: longer than the run; allowed range "
+                          f"(0, t_end = {q['t_end']}]")
+    if q["t_eq"] >= q["t_end"]:
+        raise ConfigError(f"t_eq = {q['t_eq']}: allowed range [0, t_end = {q['t_end']})")
+    return q
+
+
+ENGINES = ("rigid", "soft")
+
+
+def resolve(engine, run_params, observables=()):
+    """Completed, checked parameters of one run of `engine`; ConfigError naming the bad key."""
+    if engine == "rigid":
+        return check_rigid(run_params, observables)
+    if engine == "soft":
+        return resolve_soft(run_params, observables)
+    raise ConfigError(f"engine: unknown {engine!r}; allowed: {', '.join(ENGINES)}")

@@ -1,4 +1,4 @@
-"""Event-driven rigid point particles in a box [-L/2, L/2] (SPEC, "Rigid point particles").
+"""Event-driven rigid point particles in a box [-L/2, L/2] (docs/model.md).
 
 Particles keep their order, so only neighbour pairs and the two end particles with
 the walls can collide: N + 1 event slots (slot 0 the left wall, slot k the pair
@@ -7,7 +7,7 @@ which its position `x[i]` is valid, so an event touches only the particles it
 involves, and the next event comes from a tournament tree over the slots: O(1) to
 read, O(log N) to update the two or three slots an event changes.
 
-Collision of neighbours with friction parameter e (SPEC):
+Collision of neighbours with friction parameter e (docs/model.md):
     v_i' = e v_i + (1 - e) v_j,  v_j' = (1 - e) v_i + e v_j,
 which conserves momentum and dissipates e (1 - e) (v_i - v_j)^2 of kinetic energy.
 
@@ -51,7 +51,7 @@ SAMPLED = ("temperature", "com", "particle_ke", "speed_hist", "wall_energy", "pr
 
 @numba.njit(cache=True, inline="always")
 def collide(ui, uj, e):
-    """Velocities after a collision (SPEC); e = 0 exchanges them exactly."""
+    """Velocities after a collision (docs/model.md); e = 0 exchanges them exactly."""
     if e == 0.0:
         return uj, ui
     return e * ui + (1.0 - e) * uj, (1.0 - e) * ui + e * uj
@@ -126,7 +126,7 @@ def _loop(x, v, L, e, tc, use_tc, collapse_tol, wall_kind, T_wall, period, t_end
           hist_vmax, wall_out, wall_speeds, counts, sums, rec_prof, prof_n, prof_v2):
     """The compiled event loop. Returns (status, time reached).
 
-    counts: [pair collisions, left-wall hits, right-wall hits, thermostat draws,
+    counts: [pair collisions, left-wall hits, right-wall hits, frequency-thermostat draws,
              samples averaged, wall speeds stored]; sums: [dissipated energy,
              energy given by the left wall / frequency thermostat].
     """
@@ -300,7 +300,7 @@ def simulate(params, observables, rng):
     """Run one rigid-particle simulation; return {"series", "counts", "attrs"}.
 
     params: see params.RIGID and params.RIGID_CHOICES (checked here, before any work).
-    observables: names from params.RIGID_OBSERVABLES; only those are recorded.
+    observables: names from observe.names("rigid"); only those are recorded.
     """
     p = check_rigid(params, observables)
     obs = set(observables)
@@ -345,7 +345,7 @@ def simulate(params, observables, rng):
             "Use a smaller e or N, or set collapse: tc with a tc > 0 (TC model)."
         )
         err.time, err.cause = t_reached, ("slow_approach" if slow else "collision_rate")
-        err.counts = dict(zip(("collisions", "wall_left", "wall_right"), map(int, counts[:3])))
+        err.counts = dict(zip(("collisions", "wall_hits_left", "wall_hits_right"), map(int, counts[:3])))
         raise err
 
     series = {}
@@ -375,11 +375,18 @@ def simulate(params, observables, rng):
         series["v_final"] = v
     if "wall_speeds" in obs:
         series["wall_speeds"] = wall_speeds[: counts[5]]
-    count_names = ("collisions", "wall_left", "wall_right", "thermostat_draws",
-                   "samples_averaged", "wall_speeds_stored")
+    # Count names and meanings: observe.COUNTS (shared with the soft engine).
+    wall_sets_speed = p["thermostat"] in ("gaussian", "stochastic", "constant")
     return {
         "series": series,
-        "counts": {name: int(c) for name, c in zip(count_names, counts)},
+        "counts": {
+            "collisions": int(counts[0]),
+            "wall_hits_left": int(counts[1]),
+            "wall_hits_right": int(counts[2]),
+            "thermostat_events": int(counts[3] + (counts[1] if wall_sets_speed else 0)),
+            "samples_averaged": int(counts[4]),
+            "wall_speeds_stored": int(counts[5]),
+        },
         "attrs": {
             "dissipated_energy": float(sums[0]),
             "wall_energy_total": float(sums[1]),

@@ -10,7 +10,7 @@ import numpy as np
 from . import params as param_checks
 from .store import write_run
 
-ENGINES = ("rigid", "soft")
+ENGINES = param_checks.ENGINES
 RESUMABLE = ("soft",)  # engines that continue from a returned state (run in segments)
 
 
@@ -32,15 +32,12 @@ def check_params(engine, run_params, observables=()):
     before any work (lattice overlap, h too large for the temperature: soft.preflight):
     the pipeline runs this for every run at parse time, and run_case before each run.
     """
-    if engine == "rigid":
-        return param_checks.check_rigid(run_params, observables)
+    q = param_checks.resolve(engine, run_params, observables)
     if engine == "soft":
-        from .soft import preflight, resolve_params
+        from .soft import preflight
 
-        q = resolve_params(run_params, observables)
         preflight(q)
-        return q
-    raise param_checks.ConfigError(f"engine: unknown {engine!r}; allowed: {', '.join(ENGINES)}")
+    return q
 
 
 def check_segments(engine, run_params, segments, observables=()):

@@ -1,4 +1,4 @@
-"""Soft particles: WCA disks on a line, leap-frog with implicit dissipation (SPEC "Soft particles").
+"""Soft particles: WCA disks on a line, leap-frog with implicit dissipation (docs/model.md).
 
 Model (m = sigma = epsilon = kB = 1)
 -----------------------------------
@@ -6,7 +6,7 @@ N disks at positions x_0 < x_1 < ... < x_{N-1} in the box [0, L], L = N / rho. N
 interact through the WCA potential U(r) = 4 (r^-12 - r^-6) + 1 for r < rc = 2^(1/6); order is
 kept (a pass-through is an error). During a contact the pair feels the dissipative force
 F_dis = -gamma D^p (v_i - v_j) on i from j, D = rc - r, p = `dis_exponent` (default 1/2).
-The right wall (x = L) reflects; the left boundary is one of `walls.SOFT_THERMOSTATS`.
+The right wall (x = L) reflects; the left boundary is one of `walls.names("soft")`.
 
 Time step (paper's Appendix)
 ----------------------------
@@ -42,16 +42,7 @@ or the wall particle (its own integrator is not re-synchronised). With `h_max` =
 is the fixed-h run. A returned state carries "h" so a continuation resumes bit-identically.
 Fixed h also accepts `t_end`, `sample_dt`, `t_eq` (multiples of h) instead of the step keys.
 
-Measured (N = 1000, reflecting walls, 4 replicas, same seeds, to gamma t = 100, against
-fixed h = 0.002; tests/test_soft_cooling.py checks N = 300):
-- the T^-1/2 rule alone over-steps at low T: at rho = 0.83 the collisions become harmonic
-  (U''(rc) = 57, omega = 10.7), and the integrator's energy error acts as heating that competes
-  with the cooling rate ~ gamma. gamma = 0 energy drift per unit time at rho = 0.83,
-  T = 0.01: h = 0.01 -2.6e-7, h = 0.02 +3.1e-5; T = 0.1: h = 0.01 +5.8e-6, 0.02 +5.4e-5.
-  h_max = 0.05 (rho = 0.83, gamma = 0.01): ln T too high by 0.13 at gamma t = 30..100, alpha
-  1.62 vs 1.77; h_max = 0.02: +0.046, alpha 1.728 +- 0.004 vs 1.769 +- 0.001. Hence the
-  default h_max = 0.01 (see the report of the cooling issue for its numbers).
-- rho = 0.2 stays hot (T ~ 0.4 at gamma t = 100): h grows little (1.5x fewer steps).
+The measurements behind the default h_max = 0.01 are in docs/validation.md.
 
 Hard walls: reflection located within the step (default, `wall_reflection="located"`)
 -----------------------------------------------------------------------------------
@@ -66,7 +57,7 @@ leap-frog steps continue it exactly for constant a. The local error per collisio
 collisions are O(1) per unit time, so the energy error stays O(h^2).
 `wall_reflection="plain"` mirrors x(t+h) and v(t+h/2) at the wall: local error O(h) per
 collision (the kick before the reflection is reversed with it), global energy error O(h).
-Measured (tests/test_soft.py): plain ~ h^1, located ~ h^2, bulk without walls ~ h^2.
+(Measured orders: docs/validation.md.)
 
 Thermostats (left boundary)
 ---------------------------
@@ -89,23 +80,9 @@ Initial state: lattice x_i = (i + 1/2) L / N (spacing 1/rho, half a spacing from
 Maxwell-Boltzmann velocities at T0, total momentum zero, rescaled so (1/N) sum v^2 = T0
 exactly. A lattice closer than sigma = 1 (rho > 1) is an overlapping start.
 
-Measured with this module (fixed seeds, T_wall = 1)
----------------------------------------------------
-- Energy error, gamma = 0: free cluster without wall contact ~ h^2.00; an end particle pressed
-  into the wall by its neighbour (12 scenes, h = 0.004 .. 0.0005): plain reflection ~ h^1.05,
-  located reflection ~ h^2.03 (29 times smaller at h = 0.002, 105 times at h = 0.0005).
-- N = 20, rho = 0.83, gamma = 0, 4e6 steps: stochastic 0.988 +- 0.013, wall particle + NH
-  0.995 +- 0.013, Gaussian 0.518 +- 0.011, constant 0.773, frequency every step 0.495 +- 0.017.
-- N = 1000, rho = 0.2, gamma = 0.01, stochastic wall, steps 6e6..1.2e7: T = 0.428 +- 0.002
-  (paper 0.427(6)); wall particle + NH still cooling at 0.30 (paper 0.28(1)).
-- Wall particle + NH, N = 100, rho = 0.83, gamma = 0: the wall particle's velocity histogram is
-  Maxwellian within 3 % per bin (<v^2> = 1.002, kurtosis 2.98); with dissipation (N = 1000,
-  rho = 0.2, gamma = 0.01) it is not (<v^2> = 1.09, kurtosis 2.6, flattened top).
-
-Performance: ~4.3 ns per particle-step at rho = 0.2 and ~6.2 ns at rho = 0.83 (N = 100 and
-1000, gamma = 0.001, stochastic wall, one core; benchmarks/bench_soft.py). The Thomas forward
-sweep skips the dependency on the previous pivot when a pair is out of contact (bit-identical
-result), which breaks the division chain. numba's on-disk cache holds the compiled loop; call
+Performance: the Thomas forward sweep skips the dependency on the previous pivot when a pair
+is out of contact (bit-identical result), which breaks the division chain (figures:
+benchmarks/bench.py, docs/validation.md). numba's on-disk cache holds the compiled loop; call
 `warmup()` once before starting parallel jobs so they load it instead of racing to write it.
 
 Stability: the run stops with `InstabilityError` (cause and a smaller h) when a gap r falls
@@ -132,7 +109,7 @@ import numpy as np
 
 from . import walls
 from .errors import ConfigError, InstabilityError
-from .params import SOFT_OBSERVABLES, check_soft
+from .params import SOFT_OBSERVABLES, resolve_soft as resolve_params
 
 RC = 2.0 ** (1.0 / 6.0)
 OMEGA_H_MAX = 1.5  # stop when h * omega(closest gap) exceeds this
@@ -866,79 +843,6 @@ def simulate(params, observables, rng, *, x_init=None, v_init=None, state=None,
                 h_start)
 
 
-BUDGET_UNSET = 10**15  # n_steps of an adaptive run without a budget
-
-
-def _steps_of(key, value, h):
-    """An integer number of steps for a time `value` that must be a multiple of h."""
-    n = round(value / h)
-    if n < 1 or abs(n * h - value) > 1e-9 * max(value, h):
-        raise ConfigError(f"{key} = {value}: with h_mode fixed it must be a positive multiple of "
-                          f"h = {h} (nearest: {max(n, 1) * h:.10g})")
-    return int(n)
-
-
-def resolve_params(params, observables=()):
-    """`check_soft` plus the run-length rules (module docstring, "Adaptive step").
-
-    Fixed h: run length n_steps or t_end, samples sample_every or sample_dt, averages from
-    eq_steps or t_eq (each pair mutually exclusive; the time forms must be multiples of h and
-    are turned into steps). h_mode adaptive: t_end and sample_dt required, sample_every and
-    eq_steps not allowed (t_eq instead), n_steps an optional step budget, h_max >= h, and not
-    with the frequency or wall_particle_nh thermostats (their step-counted periods and the
-    wall particle's own integrator are not re-synchronised).
-    """
-    if not isinstance(params, dict):
-        raise ConfigError(f"params: must be a dict, got {type(params).__name__}")
-    given = {k for k, val in params.items() if not (k in ("t_end", "sample_dt", "t_eq")
-                                                   and val == 0)}
-    p = dict(params)
-    if "n_steps" not in given and ("t_end" in given or p.get("h_mode") == "adaptive"):
-        p["n_steps"] = BUDGET_UNSET
-    q = check_soft(p, observables)
-    for time_key, step_key in (("t_end", "n_steps"), ("sample_dt", "sample_every"),
-                               ("t_eq", "eq_steps")):
-        if time_key in given and step_key in given and not (
-                q["h_mode"] == "adaptive" and time_key == "t_end"):
-            raise ConfigError(f"{time_key} and {step_key}: give one of the two")
-    if q["h_mode"] == "fixed":
-        if not ({"t_end", "sample_dt", "t_eq"} & given):
-            return q
-        h = q["h"]
-        for time_key, step_key in (("t_end", "n_steps"), ("sample_dt", "sample_every"),
-                                   ("t_eq", "eq_steps")):
-            if time_key in given:
-                p[step_key] = _steps_of(time_key, q[time_key], h)
-        for time_key in ("t_end", "sample_dt", "t_eq"):
-            p.pop(time_key, None)
-        out = check_soft(p, observables)
-        for time_key in ("t_end", "sample_dt", "t_eq"):
-            out[time_key] = q[time_key]
-        return out
-    for key in ("t_end", "sample_dt"):
-        if key not in given:
-            raise ConfigError(f"{key}: required with h_mode adaptive, allowed range (0, inf)")
-    for key in ("sample_every", "eq_steps"):
-        if key in given:
-            alt = {"sample_every": "sample_dt", "eq_steps": "t_eq"}[key]
-            raise ConfigError(f"{key}: counts steps, not allowed with h_mode adaptive; use {alt}")
-    if q["thermostat"] in ("frequency", "wall_particle_nh"):
-        raise ConfigError(f"h_mode = 'adaptive': not available with thermostat "
-                          f"{q['thermostat']!r}; allowed: reflecting, gaussian, stochastic, "
-                          f"constant (or h_mode fixed)")
-    if q["h_max"] < q["h"]:
-        raise ConfigError(f"h_max = {q['h_max']}: allowed range [h = {q['h']}, 0.1]")
-    if q["T0"] <= 0:
-        raise ConfigError(f"T0 = {q['T0']}: h_mode adaptive scales h with sqrt(T0 / T); "
-                          "allowed range (0, inf)")
-    if q["sample_dt"] > q["t_end"]:
-        raise ConfigError(f"sample_dt = {q['sample_dt']}: longer than the run; allowed range "
-                          f"(0, t_end = {q['t_end']}]")
-    if q["t_eq"] >= q["t_end"]:
-        raise ConfigError(f"t_eq = {q['t_eq']}: allowed range [0, t_end = {q['t_end']})")
-    return q
-
-
 def _check_state(state, N, L, nh, x_tether):
     try:
         x = np.array(state["x"], dtype=np.float64)
@@ -1135,6 +1039,7 @@ def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offse
         "r_crit": float(fp[5]),
         "wall_time_s": wall_time,
         "ns_per_particle_step": wall_time * 1e9 / (steps_taken * N),
+        "sim_time": q["t_end"] if adaptive else steps_taken * h,  # as rigid's
     }
     if adaptive:
         attrs.update({

@@ -1,28 +1,27 @@
-"""Thermostats of the left boundary, as data the engines dispatch on.
+"""Thermostats of the left boundary: the registry, and the laws the engines dispatch on.
 
-A thermostat is an integer code plus plain parameters (T_wall, a period), so the
-compiled time loops branch on the code instead of calling Python objects. The
-right boundary is always a hard reflecting wall (SPEC, "Thermostats").
+`THERMOSTATS` is the one list of thermostats: name -> integer code (the compiled loops branch
+on it), the engines that implement it, the run parameters it reads, and its law. The
+parameter checks (`granular1d.params`) and the config schema's enum (checked against it by
+tests/test_config.py) come from it. The right boundary is always a hard reflecting wall
+(docs/model.md, "Thermostats").
+
+Adding a thermostat: an entry here, its branch in the engines that implement it (for a wall
+law, `outgoing_speed` below serves both engines), and the schema's enum.
 
 numba caches the engines' kernels keyed on their own files only: after editing this
-module, clear src/granular1d/__pycache__/*.nb[ic] (the pipeline's compile_engines rule
+module, clear src/granular1d/__pycache__/*.nb[ic] (the pipeline's compile_engine rule
 does).
-
-Outgoing speeds (m = kB = 1):
-- gaussian:   |v| from the Maxwell-Boltzmann density at T_wall (half-normal);
-- stochastic: flux-weighted P(v) = (v / T) exp(-v^2 / 2T), v > 0 (Rayleigh);
-- constant:   sqrt(T_wall) always;
-- frequency:  the wall reflects; a timed event replaces the left-most particle's
-  velocity by a Maxwell-Boltzmann draw at T_wall;
-- wall_particle_nh (soft engine only): a tethered wall particle with Nose-Hoover.
 """
 
 import math
+from typing import NamedTuple
 
 import numba
 
 from .errors import ConfigError
 
+# Integer codes, module globals so that the compiled loops see them as constants.
 REFLECTING = 0
 GAUSSIAN = 1
 STOCHASTIC = 2
@@ -30,16 +29,42 @@ CONSTANT = 3
 FREQUENCY = 4
 WALL_PARTICLE_NH = 5
 
-CODES = {
-    "reflecting": REFLECTING,
-    "gaussian": GAUSSIAN,
-    "stochastic": STOCHASTIC,
-    "constant": CONSTANT,
-    "frequency": FREQUENCY,
-    "wall_particle_nh": WALL_PARTICLE_NH,
+
+class Thermostat(NamedTuple):
+    code: int
+    engines: tuple  # engines implementing it
+    params: tuple  # run parameters it reads (rigid: period, soft: period_steps)
+    law: str
+
+
+BOTH = ("rigid", "soft")
+THERMOSTATS = {
+    "reflecting": Thermostat(REFLECTING, BOTH, (), "v -> -v"),
+    "gaussian": Thermostat(GAUSSIAN, BOTH, ("T_wall",),
+                           "outgoing |v| from the Maxwell-Boltzmann density at T_wall "
+                           "(half-normal)"),
+    "stochastic": Thermostat(STOCHASTIC, BOTH, ("T_wall",),
+                             "outgoing speed from the flux-weighted P(v) = (v / T) "
+                             "exp(-v^2 / 2T), v > 0 (Rayleigh)"),
+    "constant": Thermostat(CONSTANT, BOTH, ("T_wall",), "outgoing speed sqrt(T_wall) always"),
+    "frequency": Thermostat(FREQUENCY, BOTH, ("T_wall", "period", "period_steps"),
+                            "the wall reflects; at a fixed rate (rigid: every `period` time "
+                            "units, soft: every `period_steps` steps) the left-most "
+                            "particle's velocity is replaced by a Maxwell-Boltzmann draw"),
+    "wall_particle_nh": Thermostat(WALL_PARTICLE_NH, ("soft",),
+                                   ("T_wall", "nh_tau", "tether_k"),
+                                   "a tethered wall particle with a Nose-Hoover thermostat"),
 }
-RIGID_THERMOSTATS = ("reflecting", "gaussian", "stochastic", "constant", "frequency")
-SOFT_THERMOSTATS = tuple(CODES)
+CODES = {name: t.code for name, t in THERMOSTATS.items()}
+
+
+def names(engine):
+    """Thermostats an engine implements, in registry order."""
+    return tuple(name for name, t in THERMOSTATS.items() if engine in t.engines)
+
+
+RIGID_THERMOSTATS = names("rigid")
+SOFT_THERMOSTATS = names("soft")
 
 
 def code(name, allowed=tuple(CODES)):

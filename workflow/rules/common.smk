@@ -4,12 +4,12 @@ import math
 import re
 from pathlib import Path
 
-import granular1d
 import yaml
 from snakemake.exceptions import WorkflowError
 from granular1d import cost
 from granular1d import params as param_checks
-from granular1d import cost, scenes
+from granular1d import scenes
+from granular1d.codehash import code_hash, script_hash
 from granular1d.fit import check_window
 from granular1d.runner import check_params, check_segments
 
@@ -23,10 +23,20 @@ def out(path):
     return f"{RESULTS}/{path}"
 
 PAPER = yaml.safe_load(Path(workflow.source_path("../../config/paper.yaml")).read_text())
-# What a run's result depends on: a change recompiles the numba cache and reruns the
-# simulations; analysis and plotting modules only rerun the steps that use them.
-ENGINE_MODULES = ("rigid", "soft", "walls", "params", "runner", "store", "errors", "segments")
-SOURCES = [str(Path(granular1d.__file__).parent / f"{m}.py") for m in ENGINE_MODULES]
+# The artifact registry: name (= rule) -> outputs, what it shows.
+ARTIFACTS = yaml.safe_load(Path(workflow.source_path("../artifacts.yaml")).read_text())
+# What a result depends on, as hashes of code without docstrings and comments (rule params,
+# so Snakemake reruns a step exactly when the code it runs changed): each engine's
+# simulations its own modules, each aggregation step the package modules its script imports.
+ENGINE_CODE = {engine: code_hash([engine, "runner"], exclude=set(param_checks.ENGINES) - {engine})
+               for engine in param_checks.ENGINES}
+SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
+
+
+def code_of(script):
+    """Hash of the package code a workflow script runs (the engines' code reaches it
+    through the run files, which rerun when it changes)."""
+    return script_hash(SCRIPTS / f"{script}.py", exclude=param_checks.ENGINES)
 
 
 def scene(name, fidelity=FIDELITY):
@@ -129,18 +139,16 @@ wildcard_constraints:
     scene="|".join(map(re.escape, config["scenes"])),
     case="|".join(sorted({re.escape(c) for s in config["scenes"].values() for c in s["cases"]})),
     seed=r"\d+",
+    engine="|".join(param_checks.ENGINES),
 
 
-# Rules whose outputs the report reads, when the workflow has them.
-REPORT_SOURCES = ("fig1", "fig2", "table1", "gaussian_wall", "table2", "table2_windows", "fig3",
-                  "local_slope", "eq17", "velocity_dist", "wall_particle", "fig4", "fig5",
-                  "fig6", "energy_loading", "error_vs_cost", "stability")
+# Rules whose outputs the report reads: every artifact but the report itself.
+REPORT_SOURCES = tuple(name for name in ARTIFACTS if name != "report")
 
 
 def report_inputs(wildcards):
-    """Outputs of every artifact rule the workflow has (see REPORT_SOURCES)."""
-    names = [n for n in REPORT_SOURCES if rules.has(n)]
-    return [path for n in names for path in getattr(rules, n).output]
+    """Outputs of every artifact rule (see REPORT_SOURCES)."""
+    return [path for n in REPORT_SOURCES for path in getattr(rules, n).output]
 
 
 # Cluster resources. Every rule declares threads and resources (runtime in minutes, mem_mb)

@@ -13,6 +13,7 @@ rule table2:
     benchmark:
         out("benchmarks/table2.tsv")
     params:
+        code=code_of("table2"),
         paper=PAPER["table2"],
         fit=fit_settings("cooling_soft"),
         fidelity=FIDELITY,
@@ -60,6 +61,7 @@ rule fig3:
     benchmark:
         out("benchmarks/fig3.tsv")
     params:
+        code=code_of("plot_fig3"),
         case=case_of("cooling_soft", "rho0.83_gamma0.001"),
     threads: 1
     resources:
@@ -80,6 +82,7 @@ rule local_slope:
     benchmark:
         out("benchmarks/local_slope.tsv")
     params:
+        code=code_of("plot_local_slope"),
         paper=PAPER["table2"],
     threads: 1
     resources:
@@ -104,6 +107,7 @@ rule velocity_dist:
     benchmark:
         out("benchmarks/velocity_dist.tsv")
     params:
+        code=code_of("plot_velocity_dist"),
         cases={
             "soft": [case_of("cooling_soft", c) for c in ("rho0.83_gamma0.1", "rho0.2_gamma0.1")],
             "rigid": [case_of("cooling_rigid", c) for c in ("N100", "N200")],
@@ -128,6 +132,7 @@ rule eq17:
     benchmark:
         out("benchmarks/eq17.tsv")
     params:
+        code=code_of("eq17"),
         fidelity=FIDELITY,
         fit=fit_settings("cooling_rigid"),
     threads: 1

@@ -7,7 +7,7 @@
 rule onset_run:
     # One job per point runs all its replicas: a run costs ~0.1 s, a job ~1 s to start.
     input:
-        rules.compile_engines.output,
+        expand(out("logs/compile_{engine}.sha256"), engine=param_checks.ENGINES),
     output:
         out(f"onset/runs/{ONSET_SPACE.wildcard_pattern}.json"),
     log:

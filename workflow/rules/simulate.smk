@@ -1,28 +1,29 @@
 # One replica of one case of one scene -> one HDF5 file with its provenance.
 
 
-rule compile_engines:
-    # Compile the numba kernels once, before parallel jobs would race to fill the cache.
-    input:
-        SOURCES,
+rule compile_engine:
+    # Compile an engine's numba kernels once, before parallel jobs would race to fill the
+    # cache; reruns when the engine's code changes (params), clearing its stale cache.
+    # One rule per engine: a file dependency carries every rerun downstream (Snakemake's
+    # ancient() would stop that, but then drops the downstream jobs from the DAG).
     output:
-        # The sources' hashes, not an empty flag: Snakemake compares checksums, so the
-        # simulations downstream rerun exactly when an engine source changed.
-        out("logs/compile_engines.sha256"),
+        out("logs/compile_{engine}.sha256"),
     log:
-        out("logs/compile_engines.log"),
+        out("logs/compile_{engine}.log"),
     benchmark:
-        out("benchmarks/compile_engines.tsv")
+        out("benchmarks/compile_{engine}.tsv")
+    params:
+        code=lambda w: ENGINE_CODE[w.engine],
     threads: 1
     resources:
         **AGGREGATE,
     script:
-        "../scripts/compile_engines.py"
+        "../scripts/compile_engine.py"
 
 
 rule simulate:
     input:
-        rules.compile_engines.output,
+        lambda w: out(f"logs/compile_{scene(w.scene)['engine']}.sha256"),
     output:
         out("runs/{scene}/{case}/seed{seed}.h5"),
     log:
@@ -37,6 +38,7 @@ rule simulate:
         segments=lambda w: run_segments(w.scene, w.case),
         base_seed=config["seed"],
         fidelity=FIDELITY,
+        code=lambda w: ENGINE_CODE[scene(w.scene)["engine"]],
     threads: 1
     resources:
         runtime=simulate_runtime,

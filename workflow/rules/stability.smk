@@ -4,7 +4,7 @@
 
 rule stability:
     input:
-        rules.compile_engines.output,
+        expand(out("logs/compile_{engine}.sha256"), engine=param_checks.ENGINES),
     output:
         csv=out("tables/stability.csv"),
         meta=out("tables/stability.provenance.json"),

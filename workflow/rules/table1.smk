@@ -13,6 +13,7 @@ rule table1:
     benchmark:
         out("benchmarks/table1.tsv")
     params:
+        code=code_of("table1"),
         paper=PAPER["table1"],
         soft_average_steps=PAPER["table1"]["soft_average_steps"],
         fidelity=FIDELITY,

@@ -94,9 +94,9 @@ $defs:
         description: recorders the run keeps (only these are computed)
         items:
           type: string
-          enum: [temperature, com, particle_ke, speed_hist, wall_energy, final_state,
-                 wall_speeds, energy, wall_v_hist, boundary_energy, profiles,
-                 dissipation]
+          # granular1d.observe.OBSERVABLES, in its order (tests/test_registry.py)
+          enum: [temperature, com, energy, particle_ke, speed_hist, wall_v_hist,
+                 boundary_energy, profiles, dissipation, final_state, wall_energy, wall_speeds]
         default: [temperature]
       params: {$ref: "#/$defs/run_params"}
       cases:
@@ -199,7 +199,7 @@ $defs:
       rho: {type: number, exclusiveMinimum: 0, maximum: 1, description: "density N/L (soft; the lattice start overlaps above 1)"}
       e: {type: number, minimum: 0, maximum: 0.5, description: "friction parameter (1-r)/2, [0, 0.5]"}
       gamma: {type: number, minimum: 0, description: dissipation coefficient (soft)}
-      dis_exponent: {type: number, minimum: 0, description: "exponent of D in F_dis (SPEC: 1/2)"}
+      dis_exponent: {type: number, minimum: 0, description: "exponent of D in F_dis (docs/model.md: 1/2)"}
       h: {type: number, exclusiveMinimum: 0, description: "time step (soft; adaptive: at T0)"}
       h_mode: {type: string, enum: [fixed, adaptive], description: "soft: fixed h, or h = min(h_max, h sqrt(T0/T))"}
       h_max: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: cap of the adaptive step}
@@ -208,6 +208,7 @@ $defs:
       T_wall: {type: number, exclusiveMinimum: 0, description: thermostat temperature}
       thermostat:
         type: string
+        # granular1d.walls.THERMOSTATS, in its order (tests/test_registry.py)
         enum: [reflecting, gaussian, stochastic, constant, frequency, wall_particle_nh]
         description: left boundary (the right wall always reflects)
       period: {type: number, exclusiveMinimum: 0, description: frequency thermostat period (rigid, time)}

@@ -12,7 +12,8 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from granular1d.collect import cooling_curves, mean_curve, runs_by_case  # noqa: E402
+from granular1d.analysis import mean_curve  # noqa: E402
+from granular1d.collect import cooling_curves, runs_by_case  # noqa: E402
 from granular1d.fit import local_slope  # noqa: E402
 from granular1d.outputs import run_summary, save_figure  # noqa: E402
 

@@ -11,7 +11,8 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.collect import cooling_curves, mean_curve, runs_by_case  # noqa: E402
+from granular1d.analysis import mean_curve  # noqa: E402
+from granular1d.collect import cooling_curves, runs_by_case  # noqa: E402
 from granular1d.outputs import run_summary, write_table  # noqa: E402
 from granular1d.windows import alpha_window_grid, slope_crossing  # noqa: E402
 

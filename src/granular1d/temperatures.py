@@ -1,0 +1,91 @@
+"""Steady temperatures of thermostatted runs: the averaging rules of Table I.
+
+Per replica a time average of T(t):
+- ``rigid_average``: from t >= t_eq (set in the config; the elastic Gaussian wall has no
+  steady state, so its number depends on the run length);
+- ``soft_average``: over the paper's 5e5 steps from the end of the transient found by
+  MSER-5 (``analysis.equilibration_index``), fewer when the run is shorter.
+``table1`` takes the mean over independent replicas with its standard error (``ours_err``)
+beside the Flyvbjerg-Petersen error of the same mean from within-replica blocking
+(``block_err``, a cross-check) and z = (ours - paper) / sqrt(ours_err^2 + paper_err^2), the
+paper's +- taken as its error (the report's verdict uses our error only for the rigid
+column, whose +- is an rms: ``rms`` is the fluctuation of the instantaneous T within a
+replica's averaging span).
+"""
+
+import numpy as np
+import pandas as pd
+
+from .analysis import NotEquilibratedError, block_average, equilibration_index, replica_mean, \
+    z_score
+from .collect import wall_seconds
+
+
+def unit_speed_fraction(series, params):
+    """Fraction of final speeds equal to sqrt(T_wall) to round-off (the constant wall's
+    signature), NaN without final velocities or for another thermostat."""
+    if params.get("thermostat") != "constant" or "v_final" not in series:
+        return np.nan
+    speed = np.abs(series["v_final"])
+    return float(np.isclose(speed, np.sqrt(params["T_wall"]), rtol=1e-12, atol=0.0).mean())
+
+
+def rigid_average(series, params):
+    """Time average of T from t_eq on, with its blocking error."""
+    T = series["T"][series["t"] >= params["t_eq"]]
+    return {"mean": T.mean(), "block_err": block_average(T)["err"],
+            "avg_from_t": params["t_eq"], "equilibrated": True, "var": T.var()}
+
+
+def soft_average(series, params, average_steps):
+    """Time average of T over `average_steps` steps after the MSER-5 truncation (fewer when
+    the run is shorter: avg_steps says how many); from the middle when MSER finds no end of
+    the transient (equilibrated False)."""
+    T = series["T"]
+    try:
+        start, equilibrated = equilibration_index(T), True
+    except NotEquilibratedError:
+        start, equilibrated = len(T) // 2, False
+    T = T[start: start + average_steps // params["sample_every"]]
+    return {"mean": T.mean(), "block_err": block_average(T)["err"],
+            "avg_from_t": series["t"][start], "equilibrated": equilibrated,
+            "avg_steps": T.size * params["sample_every"], "var": T.var()}
+
+
+def temperature_rows(system, runs, paper, average):
+    """One row per case ({case: [(series, attrs, params), ...]}) against paper[case]."""
+    rows = []
+    for case, reps in runs.items():
+        stats = [average(series, params) for series, _, params in reps]
+        ours, ours_err, n = replica_mean([s["mean"] for s in stats])
+        ref = paper[case]
+        row = {
+            "system": system, "thermostat": case,
+            "paper": ref["value"], "paper_err": ref["err"],
+            "ours": ours, "ours_err": ours_err,
+            "z": z_score(ours, ours_err, ref["value"], ref["err"]),
+            "n_replicas": n,
+            "sim_time": reps[0][1]["sim_time"],
+            "wall_s": wall_seconds(reps),
+            "block_err": np.sqrt(np.mean([s["block_err"] ** 2 for s in stats]) / n),
+            "avg_from_t_max": max(s["avg_from_t"] for s in stats),
+            "all_equilibrated": all(s["equilibrated"] for s in stats),
+            "unit_speed_fraction": np.mean([unit_speed_fraction(s, p) for s, _, p in reps]),
+            "paper_doubtful": ref.get("doubtful", ""),
+            # rms fluctuation of the instantaneous T about each replica's mean: what the
+            # rigid column's printed +- is (docs/model.md), to set beside it.
+            "rms": np.sqrt(np.mean([s["var"] for s in stats])),
+        }
+        if "avg_steps" in stats[0]:
+            row["avg_steps_min"] = min(s["avg_steps"] for s in stats)
+        rows.append(row)
+    return rows
+
+
+def table1(rigid_runs, soft_runs, paper, soft_average_steps):
+    """Table I as a DataFrame: rigid rows (t >= t_eq), then soft rows (MSER-5 + the
+    paper's average length); `paper` is config/paper.yaml's table1 block."""
+    return pd.DataFrame(
+        temperature_rows("rigid", rigid_runs, paper["rigid"], rigid_average)
+        + temperature_rows("soft", soft_runs, paper["soft"],
+                           lambda s, p: soft_average(s, p, soft_average_steps)))

@@ -1,0 +1,32 @@
+"""Fill numba's on-disk cache of one engine once, before parallel jobs would race to write
+it, and write the engine's code hash as this rule's output (see rule compile_engine)."""
+import sys
+import time
+from pathlib import Path
+
+sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
+
+import numpy as np  # noqa: E402
+
+import granular1d  # noqa: E402
+
+sm = snakemake  # noqa: F821
+engine = sm.wildcards.engine
+# numba's cache tracks only the file of the cached function, not what it inlines from
+# other modules (walls.py): this rule runs when the engine's code changed, so start clean.
+for stale in Path(granular1d.__file__).parent.glob(f"__pycache__/{engine}.*.nb[ic]"):
+    stale.unlink()
+
+start = time.perf_counter()
+if engine == "rigid":
+    from granular1d import rigid
+
+    rigid.simulate({"N": 4, "t_end": 1.0, "sample_dt": 0.5},
+                   ["temperature", "com", "particle_ke", "speed_hist", "wall_energy"],
+                   np.random.default_rng(0))
+else:
+    from granular1d import soft
+
+    soft.warmup()
+print(f"{engine} engine compiled in {time.perf_counter() - start:.2f} s")
+Path(sm.output[0]).write_text(f"{sm.params.code}  {engine}\n")
