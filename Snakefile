@@ -29,6 +29,12 @@ include: "workflow/rules/stability.smk"
 include: "workflow/rules/error_vs_cost.smk"
 
 
+# The registry lists each artifact rule's outputs exactly (the README and tests read it).
+for _name, _artifact in ARTIFACTS.items():
+    if sorted(map(out, _artifact["outputs"])) != sorted(getattr(rules, _name).output):
+        raise WorkflowError(f"workflow/artifacts.yaml: {_name}.outputs differ from rule {_name}'s")
+
+
 rule all:
     # Every artifact of workflow/artifacts.yaml.
     default_target: True

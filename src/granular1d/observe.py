@@ -24,8 +24,9 @@ BOTH = ("rigid", "soft")
 OBSERVABLES = {
     "temperature": Observable(BOTH, ("t", "T"), "T(t) = (1/N) sum v^2 at the sample times"),
     "com": Observable(BOTH, ("t", "com"), "centre of mass <x>(t)"),
-    "energy": Observable(("soft",), ("t", "kinetic", "potential", "total"),
-                         "kinetic (particles and wall particle), potential, total energy"),
+    "energy": Observable(("soft",), ("t", "kinetic", "potential", "total", "particle_energy"),
+                         "kinetic (particles and wall particle), potential, total energy; "
+                         "the particles' own kinetic + potential energy"),
     "particle_ke": Observable(BOTH, ("particle_ke",),
                               "per particle, the mean of v^2 / 2 over the averaged samples"),
     "speed_hist": Observable(BOTH, ("speed_hist", "speed_hist_edges"),
