@@ -1,8 +1,12 @@
-"""Speed figures of the engines (a script, not a test): `python benchmarks/bench.py [--json]`.
+"""Speed figures of the engines (a script, not a test):
+
+    python benchmarks/bench.py [--engine soft] [--against REF] [--json]
 
 Prints one line per figure, or with --json one JSON list of
 {"engine", "N", "case", "ns_per_unit", "unit"} objects for other scripts to compare.
-Run it on an otherwise idle machine; every figure is on one core.
+`--against REF` (soft) also times the engine as of git REF (benchmarks/gitref.py) in the
+same run, case by case, and prints old, new and old / new. Run it on an otherwise idle
+machine; every figure is on one core.
 """
 
 import argparse
@@ -19,6 +23,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--json", action="store_true", help="print one JSON list")
     parser.add_argument("--engine", choices=("rigid", "soft", "all"), default="all")
+    parser.add_argument("--against", metavar="REF", help="soft: also time the engine at REF")
     args = parser.parse_args()
     rows = []
     if args.engine in ("rigid", "all"):
@@ -26,7 +31,12 @@ def main():
     if args.engine in ("soft", "all"):
         import bench_soft
 
-        rows += bench_soft.rows()
+        old = None
+        if args.against:
+            import gitref
+
+            old = gitref.engine_at(args.against, "soft")
+        rows += bench_soft.rows(old)
     if args.json:
         print(json.dumps(rows))
         return
@@ -34,6 +44,9 @@ def main():
         per = r["ns_per_unit"]
         text = f"{per / 1e9:.3f} s" if r["unit"] == "run" else f"{per:.1f} ns/{r['unit']}"
         rate = f"  ({1e3 / per:.1f} M {r['unit']}s/s)" if r["unit"] == "collision" else ""
+        if "ns_old" in r:
+            text = (f"{r['ns_old']:6.2f} -> {per:6.2f} ns/{r['unit']}  "
+                    f"(old/new {r['ratio']:.3f})")
         print(f"{r['engine']:6s} N={r['N']:<6d} {r['case']:24s} {text}{rate}")
 
 

@@ -86,10 +86,10 @@ def test_compiled_step_equals_dense_spec_system():
     x = 90.0 + np.cumsum(np.r_[0.0, 1.0 + 0.15 * rng.random(N - 1)])  # most pairs in contact
     v = rng.standard_normal(N)
     params = base(N=N, rho=N / L, gamma=3.0, n_steps=1, sample_every=1, h=h)
-    out = soft.simulate(params, [], rng, state={"x": x, "v_half": v}, return_state=True)
+    out = soft.simulate(params, [], rng, state=soft.State(x, v), return_state=True)
     x_ref, v_ref = _spec_step(x, v, h, 3.0, 0.5)
-    np.testing.assert_allclose(out["state"]["v_half"], v_ref, rtol=1e-12, atol=1e-13)
-    np.testing.assert_allclose(out["state"]["x"], x_ref, rtol=1e-14, atol=1e-13)
+    np.testing.assert_allclose(out["state"].v_half, v_ref, rtol=1e-12, atol=1e-13)
+    np.testing.assert_allclose(out["state"].x, x_ref, rtol=1e-14, atol=1e-13)
 
 
 def test_dissipative_step_conserves_momentum_never_heats():
@@ -111,7 +111,7 @@ def test_engine_conserves_momentum_with_dissipation():
     params = base(N=N, rho=N / L, gamma=1.0, n_steps=5000, sample_every=50)
     out = soft.simulate(params, ["energy"], rng, x_init=x, return_state=True)
     assert out["counts"]["wall_hits_left"] == out["counts"]["wall_hits_right"] == 0
-    p_end = out["state"]["v_half"].sum()
+    p_end = out["state"].v_half.sum()
     # v(-h/2) = v(0) - (h/2) a(0) has total momentum 0 (MB start, pair forces)
     assert abs(p_end) < 1e-11
     E = out["series"]["total"]
@@ -149,7 +149,7 @@ def _wall_scene_error(h, mode, s):
     out = soft.simulate(params, ["energy"], np.random.default_rng(0), x_init=x, v_init=v,
                         return_state=True)
     st = out["state"]
-    assert np.diff(st["x"])[0] > soft.RC and st["v_half"].min() > 0  # free at the end
+    assert np.diff(st.x)[0] > soft.RC and st.v_half.min() > 0  # free at the end
     assert out["counts"]["wall_hits_left"] >= 1
     E = out["series"]["total"]
     return abs(E[-1] - E[0])
@@ -174,7 +174,7 @@ def test_free_particle_reflection_is_exact():
                         x_init=[0.3, 50.0], v_init=[-1.7, 0.0], return_state=True)
     assert out["counts"]["wall_hits_left"] == 1
     np.testing.assert_allclose(out["series"]["total"], 0.5 * 1.7**2, rtol=1e-13)
-    assert out["state"]["x"][0] == pytest.approx(1.7 * 6.0 - 0.3, rel=1e-12)
+    assert out["state"].x[0] == pytest.approx(1.7 * 6.0 - 0.3, rel=1e-12)
 
 
 # ----------------------------------------------------------------------------- thermostats
@@ -335,7 +335,7 @@ def test_profiles_and_potential_energy_are_those_of_the_sampled_states():
     for _ in range(n_seg - 1):
         state = soft.simulate(dict(params, n_steps=every, eq_steps=0), [], rng, state=state,
                               return_state=True)["state"]
-        states.append((state["x"], state["wall"][0]))
+        states.append((state.x, state.x_w))
     counts = np.zeros(bins, dtype=np.int64)
     pe = []
     for j, (x, xw) in enumerate(states):
@@ -362,7 +362,8 @@ def test_segments_resume_bit_identically():
     a = soft.simulate(dict(params, n_steps=2000), ["temperature"], rng, return_state=True)
     b = soft.simulate(dict(params, n_steps=2000), ["temperature"], rng, state=a["state"],
                       return_state=True)
-    np.testing.assert_array_equal(b["state"]["x"], one["state"]["x"])
-    np.testing.assert_array_equal(b["state"]["wall"], one["state"]["wall"])
+    np.testing.assert_array_equal(b["state"].x, one["state"].x)
+    wall = ("x_w", "p_w", "zeta")
+    assert [getattr(b["state"], k) for k in wall] == [getattr(one["state"], k) for k in wall]
     np.testing.assert_array_equal(np.r_[a["series"]["T"], b["series"]["T"]], one["series"]["T"])
     np.testing.assert_allclose(b["series"]["t"], one["series"]["t"][200:])

@@ -31,7 +31,7 @@ def test_time_keys_equal_step_keys_with_fixed_h():
                       return_state=True)
     np.testing.assert_array_equal(a["series"]["T"], b["series"]["T"])
     np.testing.assert_array_equal(a["series"]["particle_ke"], b["series"]["particle_ke"])
-    np.testing.assert_array_equal(a["state"]["x"], b["state"]["x"])
+    np.testing.assert_array_equal(a["state"].x, b["state"].x)
     assert a["counts"] == b["counts"]
 
 
@@ -47,7 +47,7 @@ def test_adaptive_with_h_max_equal_h_is_fixed_h():
                       np.random.default_rng(0), v_init=v0, return_state=True)
     assert a["counts"]["n_steps"] == f["counts"]["n_steps"] == 2560
     np.testing.assert_allclose(a["series"]["T"], f["series"]["T"], rtol=1e-12)
-    np.testing.assert_allclose(a["state"]["x"], f["state"]["x"], rtol=1e-12)
+    np.testing.assert_allclose(a["state"].x, f["state"].x, rtol=1e-12)
     np.testing.assert_allclose(a["series"]["h"], h, rtol=1e-15)
 
 
@@ -82,7 +82,7 @@ def test_adaptive_conserves_momentum():
     out = soft.simulate(p, ["energy"], rng, x_init=x, return_state=True)
     assert out["counts"]["wall_hits_left"] == out["counts"]["wall_hits_right"] == 0
     assert len(np.unique(out["series"]["h"])) > 3
-    assert abs(out["state"]["v_half"].sum()) < 1e-11
+    assert abs(out["state"].v_half.sum()) < 1e-11
 
 
 def test_adaptive_segments_resume_bit_identically():
@@ -92,7 +92,7 @@ def test_adaptive_segments_resume_bit_identically():
     a = soft.simulate(dict(p, t_end=10.0), ["temperature"], rng, return_state=True)
     b = soft.simulate(dict(p, t_end=10.0), ["temperature"], rng, state=a["state"],
                       return_state=True)
-    np.testing.assert_array_equal(b["state"]["x"], one["state"]["x"])
+    np.testing.assert_array_equal(b["state"].x, one["state"].x)
     np.testing.assert_array_equal(np.r_[a["series"]["T"], b["series"]["T"]], one["series"]["T"])
     np.testing.assert_allclose(b["series"]["t"], one["series"]["t"][40:], rtol=1e-14)
     assert a["counts"]["n_steps"] + b["counts"]["n_steps"] == one["counts"]["n_steps"]

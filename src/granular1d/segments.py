@@ -159,10 +159,10 @@ def run(simulate, params, observables, rng, n, directory, log=print):
     directory.mkdir(parents=True, exist_ok=True)
     start, steps_run = time.perf_counter(), 0
     for k in range(done, n):
-        t_start = 0.0 if state is None else float(state["t"])
+        t_start = 0.0 if state is None else float(state.t)
         res = simulate(seg_params, observables, rng, state=state, return_state=True)
         state = res.pop("state")
-        res["t_span"] = (t_start, float(state["t"]))
+        res["t_span"] = (t_start, float(state.t))
         _write_atomic(directory / f"segment_{k}.pkl", res)
         _write_atomic(directory / "progress.pkl", {"fingerprint": key, "done": k + 1,
                                                   "state": state,
@@ -172,7 +172,7 @@ def run(simulate, params, observables, rng, n, directory, log=print):
         elapsed = time.perf_counter() - start
         rate = steps_run / elapsed if elapsed > 0 else float("nan")
         eta = elapsed / (k + 1 - done) * (n - k - 1)
-        log(f"segment {k + 1}/{n} ({(k + 1) / n:.0%}) t = {state['t']:.6g}: "
+        log(f"segment {k + 1}/{n} ({(k + 1) / n:.0%}) t = {state.t:.6g}: "
             f"{rate:.3g} steps/s, ETA {eta:.0f} s")
     return combine(results, params, n)
 

@@ -39,7 +39,7 @@ h, hence v(t) = [v(t-h/2) + v(t+h/2)]/2 and the implicit increment v(t+h/2) - v(
 x(t + h_k) = x(t) + h_k v(t + h_k/2). Series gain "h" (the step of each interval); counts
 "n_steps" is the number of steps taken. Not with the frequency thermostat (period in steps)
 or the wall particle (its own integrator is not re-synchronised). With `h_max` = `h` the run
-is the fixed-h run. A returned state carries "h" so a continuation resumes bit-identically.
+is the fixed-h run. A returned `State` carries h so a continuation resumes bit-identically.
 Fixed h also accepts `t_end`, `sample_dt`, `t_eq` (multiples of h) instead of the step keys.
 
 The measurements behind the default h_max = 0.01 are in docs/validation.md.
@@ -80,6 +80,13 @@ Initial state: lattice x_i = (i + 1/2) L / N (spacing 1/rho, half a spacing from
 Maxwell-Boltzmann velocities at T0, total momentum zero, rescaled so (1/N) sum v^2 = T0
 exactly. A lattice closer than sigma = 1 (rho > 1) is an overlapping start.
 
+Code: `init(params, rng) -> State` and `run(state, params, observables, rng) -> (State,
+result)` over typed records (`State`, `Model`, `Clock`, `Recorders`: NamedTuples numba
+compiles and caches); `simulate` is the two in one call. The time loop `_kernel` calls one
+small inlined function per job: `_sweep_forward` (forces + Thomas forward sweep),
+`_back_drift` / `_back_sample` (back substitution, drift, sums at sample steps), `_record`,
+`_resync` (adaptive step), `_left_wall`, `_right_wall`, `_wall_particle_kick`.
+
 Performance: the Thomas forward sweep skips the dependency on the previous pivot when a pair
 is out of contact (bit-identical result), which breaks the division chain (figures:
 benchmarks/bench.py, docs/validation.md). numba's on-disk cache holds the compiled loop; call
@@ -103,6 +110,7 @@ and h gamma D^p > 3 at that collision's deformation.
 
 import math
 import time
+from typing import NamedTuple
 
 import numba
 import numpy as np
@@ -124,6 +132,8 @@ F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF, F_DIS = (1 << k for k in rang
 _FLAG_OF = {"temperature": F_T, "com": F_COM, "energy": F_EN, "particle_ke": F_PKE,
             "speed_hist": F_VH, "wall_v_hist": F_WH, "boundary_energy": F_BE,
             "profiles": F_PROF, "dissipation": F_DIS}  # final_state needs nothing of the kernel
+F_SAMPLED = F_T | F_COM | F_EN | F_PKE | F_VH | F_WH | F_PROF | F_DIS  # need sample steps
+X_TETHER = -RC  # the wall particle's tether (wall_particle_nh)
 
 # status codes of the kernel
 OK, ERR_GAP, ERR_BOX, ERR_NAN, ERR_BUDGET, ERR_DAMP = 0, 1, 2, 3, 4, 5
@@ -134,30 +144,6 @@ def wca_potential(r):
     r = np.asarray(r, dtype=float)
     ir6 = r**-6.0
     return np.where(r < RC, 4.0 * (ir6 * ir6 - ir6) + 1.0, 0.0)
-
-
-def wca_curvature(r):
-    """U''(r) of the WCA core."""
-    return 24.0 * (26.0 * r**-14.0 - 7.0 * r**-8.0)
-
-
-def gap_for_omega(omega):
-    """Gap r < rc at which the pair frequency sqrt(2 U''(r)) equals omega (bisection)."""
-    lo, hi = 0.05, RC
-    if math.sqrt(2.0 * wca_curvature(hi)) >= omega:
-        return hi
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if math.sqrt(2.0 * wca_curvature(mid)) > omega:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
-
-
-def r_crit(h):
-    """Smallest gap tolerated at step h: h sqrt(2 U''(r_crit)) = OMEGA_H_MAX."""
-    return gap_for_omega(OMEGA_H_MAX / h)
 
 
 def suggest_h(h, gap=None, T=None):
@@ -230,18 +216,126 @@ def preflight(q):
             f"{OMEGA_H_MAX}; allowed range (0, {limit:.3g}], try h <= {hint:.2g}")
 
 
+# --------------------------------------------------------------------------- typed records
+class State(NamedTuple):
+    """Where a run stands; `run` continues from it bit-identically. Pickles; numba compiles it.
+
+    x: x(t); v_half: v(t - h/2); x_w, p_w, zeta: the wall particle's position, p(t - h/2)
+    and Nose-Hoover variable (wall_particle_nh only); t: the time; h: the step the next step
+    takes (adaptive runs re-choose it; 0: the parameters' h); steps: steps taken so far.
+    """
+    x: np.ndarray
+    v_half: np.ndarray
+    x_w: float = -RC
+    p_w: float = 0.0
+    zeta: float = 0.0
+    t: float = 0.0
+    h: float = 0.0
+    steps: int = 0
+
+
+class Model(NamedTuple):
+    """The physics of a run: constants of the time loop."""
+    L: float
+    gamma: float
+    p: float  # dis_exponent
+    pmode: int  # p = 1/2, 3/2, 1 or other (`_g_of`)
+    kind: int  # thermostat code (walls)
+    T_wall: float
+    nh_tau: float
+    tether_k: float
+    x_tether: float
+    plain: bool  # wall_reflection "plain"
+    period: int  # frequency thermostat: steps between draws
+
+
+class Clock(NamedTuple):
+    """Time stepping and sampling (the last six: adaptive step only)."""
+    n_steps: int  # steps (adaptive: the budget)
+    sample_every: int
+    eq_steps: int
+    h: float  # the first step
+    adaptive: bool
+    n_samples: int  # adaptive: sample intervals
+    h_max: float
+    h_ref: float
+    T_ref: float
+    sample_dt: float
+    t_end: float
+    t_eq: float
+
+
+class Recorders(NamedTuple):
+    """What the loop records: flags (F_*), histogram bins and range, one array per recorded
+    quantity (length 0 when not recorded), the counters (slots C_*) and sums (slots S_*)."""
+    flags: int
+    nb: int
+    vmax: float
+    t: np.ndarray
+    T: np.ndarray
+    com: np.ndarray
+    kinetic: np.ndarray
+    potential: np.ndarray
+    total: np.ndarray
+    particle_energy: np.ndarray
+    dissipation: np.ndarray
+    h: np.ndarray  # adaptive: the step of each sample interval
+    particle_ke: np.ndarray
+    speed_hist: np.ndarray
+    wall_v_hist: np.ndarray
+    profile_n: np.ndarray
+    profile_v2: np.ndarray
+    counts: np.ndarray
+    sums: np.ndarray
+
+
+# counters of the loop (Recorders.counts), by slot; the last three (and the sums) only over
+# the steps after eq_steps that the boundary energy counts
+COUNTERS = ("wall_hits_left", "wall_hits_right", "thermostat_events",
+            "wall_particle_contact_steps", "n_samples", "n_samples_eq", "speed_hist_overflow",
+            "wall_v_hist_overflow", "boundary_wall_hits", "boundary_contact_steps",
+            "boundary_contacts")
+(C_LEFT, C_RIGHT, C_THERMO, C_NH_STEPS, C_SAMPLES, C_SAMPLES_EQ, C_VH_OVER, C_WH_OVER,
+ C_BE_LEFT, C_BE_NH_STEPS, C_BE_NH_BEGUN) = range(len(COUNTERS))
+SUMS = ("boundary_energy_total", "boundary_energy_abs_total", "boundary_steps",
+        "boundary_time")
+S_BE, S_BE_ABS, S_BE_STEPS, S_BE_TIME = range(len(SUMS))
+
+
 # --------------------------------------------------------------------------- compiled parts
+@numba.njit(cache=True, inline="always")
+def _wca_force(r):
+    """WCA pair force -U'(r) (r < rc), positive: repulsive."""
+    ir = 1.0 / r
+    ir2 = ir * ir
+    ir6 = ir2 * ir2 * ir2
+    return 24.0 * ir * ir6 * (2.0 * ir6 - 1.0)
+
+
+@numba.njit(cache=True, inline="always")
+def _wca_energy(r):
+    """WCA pair energy U(r) (r < rc)."""
+    ir2 = 1.0 / (r * r)
+    ir6 = ir2 * ir2 * ir2
+    return 4.0 * (ir6 * ir6 - ir6) + 1.0
+
+
 @numba.njit(cache=True)
-def _r_crit_nb(h):
-    """`r_crit` inside the compiled loop (same bisection), for a step chosen there."""
-    omega = OMEGA_H_MAX / h
+def wca_curvature(r):
+    """U''(r) of the WCA core (r < rc)."""
+    return 24.0 * (26.0 * r**-14.0 - 7.0 * r**-8.0)
+
+
+@numba.njit(cache=True)
+def gap_for_omega(omega):
+    """Gap r < rc at which the pair frequency sqrt(2 U''(r)) equals omega (bisection)."""
     lo = 0.05
     hi = RC
-    if math.sqrt(2.0 * 24.0 * (26.0 * hi**-14.0 - 7.0 * hi**-8.0)) >= omega:
+    if math.sqrt(2.0 * wca_curvature(hi)) >= omega:
         return hi
     for _ in range(200):
         mid = 0.5 * (lo + hi)
-        if math.sqrt(2.0 * 24.0 * (26.0 * mid**-14.0 - 7.0 * mid**-8.0)) > omega:
+        if math.sqrt(2.0 * wca_curvature(mid)) > omega:
             lo = mid
         else:
             hi = mid
@@ -249,10 +343,16 @@ def _r_crit_nb(h):
 
 
 @numba.njit(cache=True)
+def r_crit(h):
+    """Smallest gap tolerated at step h: h sqrt(2 U''(r_crit)) = OMEGA_H_MAX."""
+    return gap_for_omega(OMEGA_H_MAX / h)
+
+
+@numba.njit(cache=True)
 def thomas(lower, diag, upper, rhs):
     """Solve a tridiagonal system: lower[i] x[i-1] + diag[i] x[i] + upper[i] x[i+1] = rhs[i].
 
-    lower[0] and upper[-1] are ignored. Same algorithm as in the time loop.
+    lower[0] and upper[-1] are ignored. The textbook algorithm (reference for the tests).
     """
     n = diag.shape[0]
     cp = np.empty(n)
@@ -273,6 +373,7 @@ def thomas(lower, diag, upper, rhs):
 
 @numba.njit(cache=True, inline="always")
 def _g_of(D, gamma, pmode, p):
+    """Dissipation coefficient gamma D^p of a pair at deformation D > 0."""
     if pmode == 0:
         return gamma * math.sqrt(D)
     if pmode == 1:
@@ -284,7 +385,9 @@ def _g_of(D, gamma, pmode, p):
 
 @numba.njit(cache=True)
 def dissipative_step(x, v, a, h, gamma, p):
-    """One implicit velocity update v(t-h/2) -> v(t+h/2) at positions x with accelerations a."""
+    """One implicit velocity update v(t-h/2) -> v(t+h/2) at positions x with accelerations a
+    (the system of the module docstring assembled in full and solved by `thomas`: the tests'
+    reference for the fused sweep of the time loop)."""
     n = x.shape[0]
     hg = np.zeros(n + 1)  # hg[i] = (h/2) g between i-1 and i; hg[0] = hg[n] = 0
     for i in range(n - 1):
@@ -311,6 +414,198 @@ def dissipative_step(x, v, a, h, gamma, p):
 
 
 @numba.njit(cache=True, inline="always")
+def _thomas_row(v_i, v_prev, v_next, gl, gr, a, h, cq_prev, dp_prev):
+    """Row i of the implicit step (hg / 2 couplings gl to the left, gr to the right, force a):
+    its Thomas coefficients (cq, dp) from those of row i - 1. A row with gl = 0 does not
+    depend on the one before (same result, and it breaks the division chain)."""
+    rhs = v_i * (1.0 - gl - gr) + gl * v_prev + gr * v_next + h * a
+    if gl == 0.0:
+        inv = 1.0 / (1.0 + gr)
+        return gr * inv, rhs * inv
+    inv = 1.0 / (1.0 + gl + gr - gl * cq_prev)
+    return gr * inv, (rhs + gl * dp_prev) * inv
+
+
+@numba.njit(cache=True, inline="always")
+def _sweep_forward(x, v, cq, dp, f_left, h, m, rcrit):
+    """Pass 1 of a step: the pair forces at x(t), the couplings (h/2) gamma D^p and the Thomas
+    forward sweep, fused in one pass over the particles. f_left: the force on particle 0
+    from the wall particle. Returns (status, index, value): ERR_DAMP at the first pair with
+    h gamma D^p > DAMP_MAX, ERR_GAP at the closest pair if it is below rcrit."""
+    N = x.shape[0]
+    h2 = 0.5 * h
+    dissip = m.gamma > 0.0
+    gmin = np.inf
+    imin = -1
+    gl = 0.0
+    cq_prev = 0.0
+    dp_prev = 0.0
+    v_prev = 0.0
+    v_i = v[0]
+    for i in range(N):
+        v_next = 0.0
+        F = 0.0
+        gr = 0.0
+        if i < N - 1:
+            v_next = v[i + 1]
+            r = x[i + 1] - x[i]
+            if r < gmin:
+                gmin = r
+                imin = i
+            if r < RC:
+                F = _wca_force(r)
+                if dissip:
+                    gr = h2 * _g_of(RC - r, m.gamma, m.pmode, m.p)
+                    if gr > 0.5 * DAMP_MAX:
+                        return ERR_DAMP, i, 2.0 * gr
+        cq_prev, dp_prev = _thomas_row(v_i, v_prev, v_next, gl, gr, f_left - F, h,
+                                       cq_prev, dp_prev)
+        cq[i] = cq_prev
+        dp[i] = dp_prev
+        f_left = F
+        gl = gr
+        v_prev = v_i
+        v_i = v_next
+    if not gmin > rcrit:
+        return ERR_GAP, imin, gmin
+    return OK, -1, 0.0
+
+
+@numba.njit(cache=True, inline="always")
+def _back_drift(x, v, cq, dp, h):
+    """Pass 2 of a step without a sample: back substitution v(t + h/2), drift x(t + h)."""
+    vn = 0.0
+    for i in range(x.shape[0] - 1, -1, -1):
+        vn = dp[i] + cq[i] * vn
+        v[i] = vn
+        x[i] += h * vn
+
+
+@numba.njit(cache=True, inline="always")
+def _hist_add(hist, value, vmax, scale, nb):
+    """Count value in the histogram of [-vmax, vmax]; 1 if it falls outside, else 0."""
+    b = math.floor((value + vmax) * scale)
+    if b >= 0 and b < nb:
+        hist[b] += 1
+        return 0
+    return 1
+
+
+@numba.njit(cache=True, inline="always")
+def _back_sample(x, v, cq, dp, h, m, rec, in_eq, adaptive):
+    """Pass 2 of a sample step: the back substitution as in `_back_drift`, and at x(t),
+    v(t) = [v(t-h/2) + v(t+h/2)]/2 the sums (v^2, x, pair energy, dissipated power) and the
+    per-particle recordings; then the drift (adaptive: v(t) is left in dp for `_resync`).
+    Returns the four sums."""
+    N = x.shape[0]
+    fl = rec.flags
+    do_en = (fl & F_EN) != 0
+    do_dis = (fl & F_DIS) != 0 and m.gamma > 0.0
+    do_pke = (fl & F_PKE) != 0
+    do_vh = (fl & F_VH) != 0
+    do_prof = (fl & F_PROF) != 0
+    nb = rec.nb
+    vscale = nb / (2.0 * rec.vmax)
+    xscale = nb / m.L
+    s_v2 = 0.0
+    s_x = 0.0
+    s_pe = 0.0
+    s_dis = 0.0
+    x_next_old = 0.0
+    vt_next = 0.0
+    vn = 0.0
+    for i in range(N - 1, -1, -1):
+        vn = dp[i] + cq[i] * vn
+        vt = 0.5 * (v[i] + vn)
+        xi = x[i]
+        v2 = vt * vt
+        s_v2 += v2
+        s_x += xi
+        if i < N - 1:
+            r = x_next_old - xi
+            if r < RC:
+                if do_en:
+                    s_pe += _wca_energy(r)
+                if do_dis:
+                    # the power the implicit friction removes this step: g (v_i - v_j)^2 at v(t)
+                    dv = vt_next - vt
+                    s_dis += _g_of(RC - r, m.gamma, m.pmode, m.p) * dv * dv
+        vt_next = vt
+        if in_eq:
+            if do_pke:
+                rec.particle_ke[i] += 0.5 * v2
+            if do_vh:
+                rec.counts[C_VH_OVER] += _hist_add(rec.speed_hist, vt, rec.vmax, vscale, nb)
+            if do_prof:
+                b = min(max(math.floor(xi * xscale), 0), nb - 1)
+                rec.profile_n[b] += 1
+                rec.profile_v2[b] += v2
+        x_next_old = xi
+        v[i] = vn
+        if adaptive:
+            dp[i] = vt  # the drift follows once the new step is known
+        else:
+            x[i] = xi + h * vn
+    return s_v2, s_x, s_pe, s_dis
+
+
+@numba.njit(cache=True, inline="always")
+def _wall_particle_kick(x_w, p_w, zeta, f_w0, h, m):
+    """The wall particle's p(t + h/2): tether and WCA force, implicit Nose-Hoover friction."""
+    h2 = 0.5 * h
+    f = -m.tether_k * (x_w - m.x_tether) - f_w0
+    return (p_w * (1.0 - h2 * zeta) + h * f) / (1.0 + h2 * zeta)
+
+
+@numba.njit(cache=True, inline="always")
+def _record(rec, k, t, N, sums, nh, x_w, p_w, zeta, f_w0, x0, h, m):
+    """Write sample k at time t from the sums of `_back_sample` (x0: particle 0 at t)."""
+    s_v2, s_x, s_pe, s_dis = sums
+    fl = rec.flags
+    rec.t[k] = t
+    if fl & F_T:
+        rec.T[k] = s_v2 / N
+    if fl & F_COM:
+        rec.com[k] = s_x / N
+    if fl & F_DIS:
+        rec.dissipation[k] = s_dis
+    if fl & F_EN:
+        ke = 0.5 * s_v2
+        rec.particle_energy[k] = ke + s_pe  # the particles alone, without the wall particle
+        if nh:
+            pt = 0.5 * (p_w + _wall_particle_kick(x_w, p_w, zeta, f_w0, h, m))
+            ke += 0.5 * pt * pt
+            s_pe += 0.5 * m.tether_k * (x_w - m.x_tether) * (x_w - m.x_tether)
+            r = x0 - x_w
+            if r < RC:
+                s_pe += _wca_energy(r)
+        rec.kinetic[k] = ke
+        rec.potential[k] = s_pe
+        rec.total[k] = ke + s_pe
+
+
+@numba.njit(cache=True, inline="always")
+def _resync(x, v, vt, h, c, T_now, t, last):
+    """Adaptive step at the sample at time t (v(t) in vt; last: no sample interval follows
+    but the run's rest): the step of the next interval,
+    h' = min(h_max, h_ref sqrt(T_ref / T)) fitted to it, and the leap-frog re-synchronised,
+    v(t + h'/2) = v(t) + (h'/h) [v(t + h/2) - v(t)] (same implicit force), x(t + h') =
+    x(t) + h' v(t + h'/2). Returns (h', steps of the interval)."""
+    h_t = c.h_max
+    if T_now > 0.0:
+        h_t = min(c.h_max, c.h_ref * math.sqrt(c.T_ref / T_now))
+    seg = c.t_end - t if last else c.sample_dt
+    n_seg = max(1, int(math.ceil(seg / h_t)))
+    h_new = seg / n_seg
+    ratio = h_new / h
+    for i in range(x.shape[0]):
+        vn = vt[i] + ratio * (v[i] - vt[i])
+        v[i] = vn
+        x[i] += h_new * vn
+    return h_new, n_seg
+
+
+@numba.njit(cache=True, inline="always")
 def _crossing_time(y, w, b, h):
     """First s in [0, h] with y + w s + b s^2/2 = 0, given y >= 0 and the end point < 0."""
     if y <= 0.0:
@@ -324,378 +619,171 @@ def _crossing_time(y, w, b, h):
     return min(s, h)
 
 
-@numba.njit(cache=True)
-def _kernel(x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_pe, out_tot,
-            out_part, out_dis, pke, vhist, whist, prof_n, prof_v2, cnt, acc, out_h, hst):
-    """The whole time loop. Returns (status, step, index, value) of the first failure
-    (status OK: value unused, step = steps taken).
+@numba.njit(cache=True, inline="always")
+def _left_wall(x, v, x_old, v_old, h, m, rng):
+    """Particle 0 crossed the hard left wall during the step (x_old, v_old: its x(t) and
+    v(t - h/2)): reflect it with the thermostat's outgoing speed (located or plain, module
+    docstring). Returns the kinetic energy handed to it."""
+    if m.plain:
+        vin = v[0]
+        u = walls.outgoing_speed(m.kind, m.T_wall, rng, vin)
+        x[0] = -x[0]
+        v[0] = u
+        return 0.5 * (u * u - vin * vin)
+    acc = (v[0] - v_old) / h
+    vt = 0.5 * (v_old + v[0])
+    tau = _crossing_time(x_old, vt, acc, h)
+    vc = vt + acc * tau
+    u = walls.outgoing_speed(m.kind, m.T_wall, rng, vc)
+    rest = h - tau
+    xn = u * rest + 0.5 * acc * rest * rest
+    if xn < 0.0:
+        xn = -xn
+    x[0] = xn
+    v[0] = u + acc * (0.5 * h - tau)
+    return 0.5 * (u * u - vc * vc)
 
-    ip: n_steps, sample_every, eq_steps, thermostat, period_steps, hist_bins, flags, plain, pmode,
-        adaptive, n_segments
-    fp: h, gamma, p, T_wall, L, r_crit, nh_tau, tether_k, x_tether, hist_vmax,
-        h_max, h_ref, T_ref, sample_dt, t_end, t_eq   (the last six: adaptive step only)
-    wst: wall particle x_w, p(t-h/2), zeta
-    cnt: left hits, right hits, thermostat events, nh contact steps, samples, eq samples,
-         speed overflow, wall-v overflow; then, counted with the boundary energy (after
-         eq_steps): left wall hits, nh contact steps, nh contacts begun
-    acc: boundary energy net, boundary energy abs, steps counted, time counted
-    out_h: adaptive: the step of each sample interval
-    hst: adaptive, on return: h of the last step, time of the last sample
-    """
+
+@numba.njit(cache=True, inline="always")
+def _right_wall(x, v, x_old, v_old, h, m):
+    """The last particle crossed the reflecting right wall at L during the step: reflect it."""
+    n = x.shape[0] - 1
+    if m.plain:
+        x[n] = 2.0 * m.L - x[n]
+        v[n] = -v[n]
+        return
+    acc = -(v[n] - v_old) / h
+    wt = -0.5 * (v_old + v[n])
+    tau = _crossing_time(m.L - x_old, wt, acc, h)
+    u = -(wt + acc * tau)
+    rest = h - tau
+    yn = u * rest + 0.5 * acc * rest * rest
+    if yn < 0.0:
+        yn = -yn
+    x[n] = m.L - yn
+    v[n] = -(u + acc * (0.5 * h - tau))
+
+
+@numba.njit(cache=True, inline="always")
+def _add_energy(sums, dE):
+    sums[S_BE] += dE
+    sums[S_BE_ABS] += abs(dE)
+
+
+@numba.njit(cache=True)
+def _kernel(st, m, c, rec, rng, cq, dp):
+    """The time loop from state `st` (its x and v_half are advanced in place). Returns
+    (status, step, index, value, x_w, p_w, zeta, h, t_sample): the first failure (status OK:
+    step = steps taken), the wall particle, the step h of the last step and the time of the
+    last sample (adaptive)."""
+    x = st.x
+    v = st.v_half
     N = x.shape[0]
-    n_steps = ip[0]
-    sample_every = ip[1]
-    eq_steps = ip[2]
-    kind = ip[3]
-    period = ip[4]
-    nb = ip[5]
-    flags = ip[6]
-    plain = ip[7] != 0
-    pmode = ip[8]
-    h = fp[0]
-    gamma = fp[1]
-    p = fp[2]
-    T_wall = fp[3]
-    L = fp[4]
-    rcrit = fp[5]
-    nh_tau = fp[6]
-    kt = fp[7]
-    x0 = fp[8]
-    vmax = fp[9]
-    adaptive = ip[9] != 0
-    n_seg_total = ip[10]
-    h_max = fp[10]
-    h_ref = fp[11]
-    T_ref = fp[12]
-    sdt = fp[13]
-    t_end = fp[14]
-    t_eq = fp[15]
-    seg_left = 0
+    cnt = rec.counts
+    nh = m.kind == walls.WALL_PARTICLE_NH
+    do_sample = (rec.flags & F_SAMPLED) != 0
+    do_wh = (rec.flags & F_WH) != 0
+    do_be = (rec.flags & F_BE) != 0
+    h = c.h
+    rcrit = r_crit(h)
+    x_w, p_w, zeta = st.x_w, st.p_w, st.zeta
+    inv_tau2 = 1.0 / (m.nh_tau * m.nh_tau)
+    # contact with the wall particle at the previous step (x(t - h) = x(t) - h v(t - h/2)), so
+    # a continuation does not count again a contact begun before it
+    touching = nh and (x[0] - h * v[0]) - (x_w - h * p_w) < RC
+    k = 0  # samples taken
+    seg_left = 0  # adaptive: steps left in the sample interval, taken in it, its start
     jseg = 0
     t_seg = 0.0
-    h2 = 0.5 * h
-    dissip = gamma > 0.0
-    nh = kind == walls.WALL_PARTICLE_NH
-    hard_left = not nh
-    freq = kind == walls.FREQUENCY
-    do_T = (flags & 1) != 0
-    do_com = (flags & 2) != 0
-    do_en = (flags & 4) != 0
-    do_pke = (flags & 8) != 0
-    do_vh = (flags & 16) != 0
-    do_wh = (flags & 32) != 0
-    do_be = (flags & 64) != 0
-    do_prof = (flags & 128) != 0
-    do_dis = (flags & 256) != 0
-    do_sample = (flags & (1 | 2 | 4 | 8 | 16 | 32 | 128 | 256)) != 0
-    vscale = nb / (2.0 * vmax)
-    xscale = nb / L
-    inv_tau2 = 1.0 / (nh_tau * nh_tau)
-    xw = wst[0]
-    pw = wst[1]
-    zeta = wst[2]
-    # contact with the wall particle at the previous step (x(t - h) = x(t) - h v(t - h/2)), so a
-    # continuation does not count again a contact begun before it
-    touching = nh and (x[0] - h * v[0]) - (xw - h * pw) < RC
-    isamp = 0
-    for step in range(n_steps):
-        if adaptive:
-            # a sample (and a new step) at every sample_dt; stop after the last interval
-            resync = seg_left == 0
-            if resync:
-                if isamp >= n_seg_total:
-                    wst[0] = xw
-                    wst[1] = pw
-                    wst[2] = zeta
-                    hst[0] = h
-                    return OK, step, -1, 0.0
-                t_now = isamp * sdt
-            else:
-                t_now = t_seg + jseg * h
-            sample = resync
-            in_eq = t_now >= t_eq
+    for step in range(c.n_steps):
+        if c.adaptive:  # a sample (and a new step) at every sample_dt
+            sample = seg_left == 0
+            if sample and k >= c.n_samples:
+                return OK, step, -1, 0.0, x_w, p_w, zeta, h, t_seg
+            t_now = k * c.sample_dt if sample else t_seg + jseg * h
+            in_eq = t_now >= c.t_eq
         else:
-            sample = do_sample and (step % sample_every == 0)
-            in_eq = step >= eq_steps
-        # ---- pass 1: forces at x(t), dissipation coefficients, Thomas forward sweep
-        gmin = np.inf
-        imin = -1
-        fw0 = 0.0
+            sample = do_sample and step % c.sample_every == 0
+            t_now = step * h
+            in_eq = step >= c.eq_steps
+        f_w0 = 0.0
         if nh:
-            r = x[0] - xw
+            r = x[0] - x_w
             if not r > rcrit:
-                return ERR_GAP, step, -1, r
+                return ERR_GAP, step, -1, r, x_w, p_w, zeta, h, t_seg
             if r < RC:
-                ir = 1.0 / r
-                ir2 = ir * ir
-                ir6 = ir2 * ir2 * ir2
-                fw0 = 24.0 * ir * ir6 * (2.0 * ir6 - 1.0)
-                cnt[3] += 1
+                f_w0 = _wca_force(r)
+                cnt[C_NH_STEPS] += 1
                 if do_be and in_eq:
-                    cnt[9] += 1
+                    cnt[C_BE_NH_STEPS] += 1
                     if not touching:
-                        cnt[10] += 1
-                touching = True
-            else:
-                touching = False
-        f_left = fw0
-        gl = 0.0
-        cq_prev = 0.0
-        dp_prev = 0.0
-        v_prev = 0.0
-        v_i = v[0]
-        for i in range(N):
-            if i < N - 1:
-                v_next = v[i + 1]
-                r = x[i + 1] - x[i]
-                if r < gmin:
-                    gmin = r
-                    imin = i
-                if r < RC:
-                    ir = 1.0 / r
-                    ir2 = ir * ir
-                    ir6 = ir2 * ir2 * ir2
-                    F = 24.0 * ir * ir6 * (2.0 * ir6 - 1.0)
-                    if dissip:
-                        gr = h2 * _g_of(RC - r, gamma, pmode, p)
-                        if gr > 0.5 * DAMP_MAX:
-                            return ERR_DAMP, step, i, 2.0 * gr
-                    else:
-                        gr = 0.0
-                else:
-                    F = 0.0
-                    gr = 0.0
-            else:
-                v_next = 0.0
-                F = 0.0
-                gr = 0.0
-            a = f_left - F
-            rhs = v_i * (1.0 - gl - gr) + gl * v_prev + gr * v_next + h * a
-            if gl == 0.0:
-                inv = 1.0 / (1.0 + gr)
-                cq_prev = gr * inv
-                dp_prev = rhs * inv
-            else:
-                inv = 1.0 / (1.0 + gl + gr - gl * cq_prev)
-                cq_prev = gr * inv
-                dp_prev = (rhs + gl * dp_prev) * inv
-            cq[i] = cq_prev
-            dp[i] = dp_prev
-            f_left = F
-            gl = gr
-            v_prev = v_i
-            v_i = v_next
-        if not gmin > rcrit:
-            return ERR_GAP, step, imin, gmin
-        # ---- pass 2: back substitution, drift, sampling
-        x0_old = x[0]
-        xN_old = x[N - 1]
-        v0_old = v[0]
-        vN_old = v[N - 1]
-        vn = 0.0
+                        cnt[C_BE_NH_BEGUN] += 1
+            touching = r < RC
+        status, index, value = _sweep_forward(x, v, cq, dp, f_w0, h, m, rcrit)
+        if status != OK:
+            return status, step, index, value, x_w, p_w, zeta, h, t_seg
+        x0_old, xN_old, v0_old, vN_old = x[0], x[N - 1], v[0], v[N - 1]
         if not sample:
-            for i in range(N - 1, -1, -1):
-                vn = dp[i] + cq[i] * vn
-                v[i] = vn
-                x[i] += h * vn
+            _back_drift(x, v, cq, dp, h)
         else:
-            s_v2 = 0.0
-            s_x = 0.0
-            s_pe = 0.0
-            s_dis = 0.0
-            x_next_old = 0.0
-            vt_next = 0.0
-            for i in range(N - 1, -1, -1):
-                vn = dp[i] + cq[i] * vn
-                vt = 0.5 * (v[i] + vn)
-                xi = x[i]
-                v2 = vt * vt
-                s_v2 += v2
-                s_x += xi
-                if do_en and i < N - 1:
-                    r = x_next_old - xi
-                    if r < RC:
-                        ir2 = 1.0 / (r * r)
-                        ir6 = ir2 * ir2 * ir2
-                        s_pe += 4.0 * (ir6 * ir6 - ir6) + 1.0
-                if do_dis and dissip and i < N - 1:
-                    # the power the implicit friction removes this step: g (v_i - v_j)^2 at v(t)
-                    r = x_next_old - xi
-                    if r < RC:
-                        dv = vt_next - vt
-                        s_dis += _g_of(RC - r, gamma, pmode, p) * dv * dv
-                vt_next = vt
-                if in_eq:
-                    if do_pke:
-                        pke[i] += 0.5 * v2
-                    if do_vh:
-                        b = math.floor((vt + vmax) * vscale)
-                        if b >= 0 and b < nb:
-                            vhist[b] += 1
-                        else:
-                            cnt[6] += 1
-                    if do_prof:
-                        b = min(max(math.floor(xi * xscale), 0), nb - 1)
-                        prof_n[b] += 1
-                        prof_v2[b] += v2
-                x_next_old = xi
-                v[i] = vn
-                if adaptive:
-                    dp[i] = vt  # the drift follows once the new step is known
-                else:
-                    x[i] = xi + h * vn
-            if not math.isfinite(s_v2):
-                return ERR_NAN, step, -1, s_v2
-            out_t[isamp] = t_now if adaptive else step * h
-            if do_T:
-                out_T[isamp] = s_v2 / N
-            if do_com:
-                out_com[isamp] = s_x / N
-            if do_dis:
-                out_dis[isamp] = s_dis
-            if do_en:
-                ke = 0.5 * s_v2
-                out_part[isamp] = ke + s_pe  # the particles alone, without the wall particle
-                if nh:
-                    pn = (pw * (1.0 - h2 * zeta) + h * (-kt * (xw - x0) - fw0)) / (1.0 + h2 * zeta)
-                    pt = 0.5 * (pw + pn)
-                    ke += 0.5 * pt * pt
-                    s_pe += 0.5 * kt * (xw - x0) * (xw - x0)
-                    r = x0_old - xw
-                    if r < RC:
-                        ir2 = 1.0 / (r * r)
-                        ir6 = ir2 * ir2 * ir2
-                        s_pe += 4.0 * (ir6 * ir6 - ir6) + 1.0
-                out_ke[isamp] = ke
-                out_pe[isamp] = s_pe
-                out_tot[isamp] = ke + s_pe
-            isamp += 1
-            cnt[4] += 1
+            sums = _back_sample(x, v, cq, dp, h, m, rec, in_eq, c.adaptive)
+            if not math.isfinite(sums[0]):
+                return ERR_NAN, step, -1, sums[0], x_w, p_w, zeta, h, t_seg
+            _record(rec, k, t_now, N, sums, nh, x_w, p_w, zeta, f_w0, x0_old, h, m)
+            k += 1
+            cnt[C_SAMPLES] += 1
             if in_eq:
-                cnt[5] += 1
-            if adaptive:
-                # new step from T(t): h = min(h_max, h_ref sqrt(T_ref / T)), fitted to the
-                # interval [t_k, t_k+1]; leap-frog re-synchronised at t = t_k:
-                # v(t + h'/2) = v(t) + (h'/h) [v(t + h/2) - v(t)] (same implicit force)
-                T_now = s_v2 / N
-                h_t = h_max
-                if T_now > 0.0:
-                    h_t = min(h_max, h_ref * math.sqrt(T_ref / T_now))
-                if isamp < n_seg_total:
-                    seg = sdt
-                else:
-                    seg = t_end - t_now
-                n_seg = max(1, int(math.ceil(seg / h_t)))
-                h_new = seg / n_seg
-                ratio = h_new / h
-                for i in range(N):
-                    vt = dp[i]
-                    vn = vt + ratio * (v[i] - vt)
-                    v[i] = vn
-                    x[i] += h_new * vn
+                cnt[C_SAMPLES_EQ] += 1
+            if c.adaptive:
+                h_new, seg_left = _resync(x, v, dp, h, c, sums[0] / N, t_now, k >= c.n_samples)
                 v0_old = 2.0 * dp[0] - v[0]
                 vN_old = 2.0 * dp[N - 1] - v[N - 1]
                 if h_new != h:
                     h = h_new
-                    h2 = 0.5 * h
-                    rcrit = _r_crit_nb(h)
-                out_h[isamp - 1] = h
-                seg_left = n_seg
+                    rcrit = r_crit(h)
+                rec.h[k - 1] = h
                 jseg = 0
                 t_seg = t_now
-                hst[0] = h
-                hst[1] = t_now
-        # ---- boundaries
-        # left end
+        # ---- boundaries: the left one (wall particle, thermostat wall), the right wall
         if nh:
-            fw = -kt * (xw - x0) - fw0
-            pn = (pw * (1.0 - h2 * zeta) + h * fw) / (1.0 + h2 * zeta)
+            p_new = _wall_particle_kick(x_w, p_w, zeta, f_w0, h, m)
             if sample and do_wh and in_eq:
-                pt = 0.5 * (pw + pn)
-                b = math.floor((pt + vmax) * vscale)
-                if b >= 0 and b < nb:
-                    whist[b] += 1
-                else:
-                    cnt[7] += 1
+                cnt[C_WH_OVER] += _hist_add(rec.wall_v_hist, 0.5 * (p_w + p_new), rec.vmax,
+                                            rec.nb / (2.0 * rec.vmax), rec.nb)
             if do_be and in_eq:
-                dE = fw0 * 0.5 * (v0_old + v[0]) * h
-                acc[0] += dE
-                acc[1] += abs(dE)
-            zeta += h * inv_tau2 * (pn * pn / T_wall - 1.0)
-            pw = pn
-            xw += h * pn
+                _add_energy(rec.sums, f_w0 * 0.5 * (v0_old + v[0]) * h)
+            zeta += h * inv_tau2 * (p_new * p_new / m.T_wall - 1.0)
+            p_w = p_new
+            x_w += h * p_new
         elif x[0] < 0.0:
-            cnt[0] += 1
-            if plain:
-                vin = v[0]
-                u = walls.outgoing_speed(kind, T_wall, rng, vin)
-                x[0] = -x[0]
-                v[0] = u
-                dE = 0.5 * (u * u - vin * vin)
-            else:
-                acc_e = (v[0] - v0_old) / h
-                vt = 0.5 * (v0_old + v[0])
-                tau = _crossing_time(x0_old, vt, acc_e, h)
-                vc = vt + acc_e * tau
-                u = walls.outgoing_speed(kind, T_wall, rng, vc)
-                rest = h - tau
-                xn = u * rest + 0.5 * acc_e * rest * rest
-                if xn < 0.0:
-                    xn = -xn
-                x[0] = xn
-                v[0] = u + acc_e * (h2 - tau)
-                dE = 0.5 * (u * u - vc * vc)
-            if kind != walls.REFLECTING and kind != walls.FREQUENCY:
-                cnt[2] += 1
+            cnt[C_LEFT] += 1
+            dE = _left_wall(x, v, x0_old, v0_old, h, m, rng)
+            if m.kind != walls.REFLECTING and m.kind != walls.FREQUENCY:
+                cnt[C_THERMO] += 1
             if do_be and in_eq:
-                acc[0] += dE
-                acc[1] += abs(dE)
-                cnt[8] += 1
-        if freq and (step + 1) % period == 0:
+                _add_energy(rec.sums, dE)
+                cnt[C_BE_LEFT] += 1
+        if m.kind == walls.FREQUENCY and (step + 1) % m.period == 0:
             vin = v[0]
-            u = math.sqrt(T_wall) * rng.standard_normal()
-            v[0] = u
-            cnt[2] += 1
+            v[0] = math.sqrt(m.T_wall) * rng.standard_normal()
+            cnt[C_THERMO] += 1
             if do_be and in_eq:
-                dE = 0.5 * (u * u - vin * vin)
-                acc[0] += dE
-                acc[1] += abs(dE)
-        # right end (reflecting)
-        if x[N - 1] > L:
-            cnt[1] += 1
-            if plain:
-                x[N - 1] = 2.0 * L - x[N - 1]
-                v[N - 1] = -v[N - 1]
-            else:
-                acc_e = -(v[N - 1] - vN_old) / h
-                wt = -0.5 * (vN_old + v[N - 1])
-                tau = _crossing_time(L - xN_old, wt, acc_e, h)
-                wc = wt + acc_e * tau
-                u = -wc
-                rest = h - tau
-                yn = u * rest + 0.5 * acc_e * rest * rest
-                if yn < 0.0:
-                    yn = -yn
-                x[N - 1] = L - yn
-                v[N - 1] = -(u + acc_e * (h2 - tau))
-        if hard_left and not x[0] >= 0.0:
-            return ERR_BOX, step, 0, x[0]
-        if not x[N - 1] <= L:
-            return ERR_BOX, step, N - 1, x[N - 1]
+                _add_energy(rec.sums, 0.5 * (v[0] * v[0] - vin * vin))
+        if x[N - 1] > m.L:
+            cnt[C_RIGHT] += 1
+            _right_wall(x, v, xN_old, vN_old, h, m)
+        if not nh and not x[0] >= 0.0:
+            return ERR_BOX, step, 0, x[0], x_w, p_w, zeta, h, t_seg
+        if not x[N - 1] <= m.L:
+            return ERR_BOX, step, N - 1, x[N - 1], x_w, p_w, zeta, h, t_seg
         if do_be and in_eq:
-            acc[2] += 1.0
-            acc[3] += h
-        if adaptive:
-            seg_left -= 1
-            jseg += 1
-    wst[0] = xw
-    wst[1] = pw
-    wst[2] = zeta
-    if adaptive:
-        hst[0] = h
-        if seg_left > 0 or isamp < n_seg_total:
-            return ERR_BUDGET, n_steps, -1, t_seg + jseg * h
-    return OK, n_steps, -1, 0.0
+            rec.sums[S_BE_STEPS] += 1.0
+            rec.sums[S_BE_TIME] += h
+        seg_left -= 1
+        jseg += 1
+    if c.adaptive and (seg_left > 0 or k < c.n_samples):
+        return ERR_BUDGET, c.n_steps, -1, t_seg + jseg * h, x_w, p_w, zeta, h, t_seg
+    return OK, c.n_steps, -1, 0.0, x_w, p_w, zeta, h, t_seg
 
 
 # --------------------------------------------------------------------------- Python side
@@ -714,7 +802,8 @@ def maxwell_boltzmann(N, T, rng):
 
 
 def _forces(x, xw, nh):
-    """WCA accelerations at x (and the wall particle's force on particle 0), vectorised."""
+    """WCA accelerations at x (and the wall particle's force on particle 0), vectorised: the
+    start's half kick only (the time loop has its own, `_wca_force`)."""
     r = np.diff(x)
     F = np.zeros_like(r)
     m = r < RC
@@ -781,85 +870,14 @@ def _raise(status, step, index, value, h, T_last, t=None):
     )
 
 
-def simulate(params, observables, rng, *, x_init=None, v_init=None, state=None,
-             return_state=False):
-    """Run one soft-particle simulation; see the module docstring for the model and scheme.
-
-    params: plain numbers/strings (keys and ranges: `params.SOFT`), observables: names
-    from `OBSERVABLES`, rng: numpy Generator (consumed by the compiled loop).
-    x_init / v_init (optional arrays of length N) replace the lattice / Maxwell-Boltzmann start
-    (tests use them); v_init is taken as v(0). `state` (a dict {"x", "v_half", "wall"} as
-    returned under "state" with return_state=True) continues a run exactly where it stopped:
-    x(t), v(t - h/2), the wall particle's [x_w, p(t - h/2), zeta] and t (sample times and
-    eq_steps count from the segment's start; keep segment lengths multiples of sample_every
-    for one sample grid); with the same rng
-    (pickled alongside) the continuation is bit-identical to one long run of the same steps.
-
-    Returns {"series": {...}, "counts": {...}, "attrs": {...}}. Samples are taken at
-    t = k * sample_every * h, k = 0, 1, ... < n_steps / sample_every, from x(t) and
-    v(t) = [v(t-h/2) + v(t+h/2)]/2. Series by observable:
-      temperature: "t", "T" ((1/N) sum v^2, wall particle excluded)
-      com: "t", "com" (<x>, box [0, L])
-      energy: "t", "kinetic" (particles + wall particle), "potential" (pairs, tether, wall
-              particle WCA), "total", "particle_energy" (particles' kinetic + pair energy:
-              what the boundary energy and the dissipation change)
-      particle_ke: "particle_ke" (per particle, mean of v^2/2 over samples with step >= eq_steps)
-      speed_hist: "speed_hist", "speed_hist_edges" (v in [-hist_vmax, hist_vmax], hist_bins bins,
-              all particles, samples after eq_steps; out of range counted in counts)
-      wall_v_hist: "wall_v_hist", "wall_v_hist_edges" (the wall particle's velocity)
-      boundary_energy: attrs "boundary_energy_per_step" (net kinetic energy handed to the
-              particles by the boundary per step after eq_steps: wall collisions
-              (u^2 - v_c^2)/2, frequency replacements, or the wall particle's work
-              F_w0 v_0(t) h) and "boundary_energy_abs_per_step" (same with |dE|), their
-              sums "boundary_energy_total", "boundary_energy_abs_total" over the
-              "boundary_time"; counts over the same steps: "boundary_steps",
-              "boundary_wall_hits" (left wall), "boundary_contact_steps" and
-              "boundary_contacts" (contacts begun) with the wall particle
-      dissipation: "t", "dissipation" (power removed by the contact friction,
-              sum over pairs in contact of gamma D^p (v_i - v_j)^2 at v(t): the implicit
-              step removes exactly h times this from the kinetic energy when a = 0)
-      profiles: "profile_x" (bin centres of X/L), "profile_density" (rho(X)/rho),
-              "profile_T" (mean v^2 in the bin, 0 where empty), "profile_counts"
-    """
-    q = resolve_params(params, observables)
-    obs = tuple(dict.fromkeys(observables))
-    if not isinstance(rng, np.random.Generator):
-        raise ConfigError("rng: must be a numpy.random.Generator")
+def init(params, rng, *, x_init=None, v_init=None):
+    """The start of a run (module docstring, "Initial state"): lattice (or x_init) positions,
+    Maxwell-Boltzmann (or v_init, taken as v(0)) velocities drawn from rng, v(-h/2) =
+    v(0) - (h/2) a(0), and the wall particle at its tether with a Maxwell-Boltzmann velocity."""
+    q = resolve_params(params)
     N = q["N"]
     L = N / q["rho"]
-    kind = walls.code(q["thermostat"], walls.SOFT_THERMOSTATS)
-    nh = kind == walls.WALL_PARTICLE_NH
-    x_tether = -RC
-
-    if state is not None:
-        x, v, wst = _check_state(state, N, L, nh, x_tether)
-        t_offset = float(state.get("t", 0.0))
-        h_start = state.get("h")
-    else:
-        x, v, wst = _initial_state(q, rng, x_init, v_init, N, L, nh, x_tether)
-        t_offset = 0.0
-        h_start = None
-    return _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offset,
-                h_start)
-
-
-def _check_state(state, N, L, nh, x_tether):
-    try:
-        x = np.array(state["x"], dtype=np.float64)
-        v = np.array(state["v_half"], dtype=np.float64)
-        wst = np.array(state.get("wall", (x_tether, 0.0, 0.0)), dtype=np.float64)
-    except (KeyError, TypeError, ValueError) as exc:
-        raise ConfigError(f"state: needs arrays x, v_half (and wall): {exc}") from None
-    if x.shape != (N,) or v.shape != (N,) or wst.shape != (3,):
-        raise ConfigError(f"state: x and v_half must have length N = {N}, wall length 3")
-    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(v)) and np.all(np.isfinite(wst))):
-        raise ConfigError("state: values must be finite")
-    if np.any(np.diff(x) <= 0.0) or x[0] < (-np.inf if nh else 0.0) or x[-1] > L:
-        raise ConfigError(f"state: positions must be ordered inside the box [0, {L:.6g}]")
-    return x, v, wst
-
-
-def _initial_state(q, rng, x_init, v_init, N, L, nh, x_tether):
+    nh = walls.code(q["thermostat"], walls.SOFT_THERMOSTATS) == walls.WALL_PARTICLE_NH
     h = q["h"]
     if x_init is None:
         x = lattice(N, L)
@@ -885,17 +903,39 @@ def _initial_state(q, rng, x_init, v_init, N, L, nh, x_tether):
             f" choose a start with spacing >= 1 (lattice: rho <= 1); a smaller step only "
             f"softens the blow-up (try h <= {suggest_h(h, gap=max(g, 0.06))})"
         )
-    xw = x_tether
+    x_w = X_TETHER
     pw0 = math.sqrt(q["T_wall"]) * rng.standard_normal() if nh else 0.0
-    if nh and x[0] - xw < RC:
+    if nh and x[0] - x_w < RC:
         raise InstabilityError(
             f"particle 0 starts overlapping the wall particle (x0 = {x[0]:.4g} < 0)"
         )
-    a0, fw0 = _forces(x, xw, nh)
+    a0, fw0 = _forces(x, x_w, nh)
     v = v0 - 0.5 * h * a0
-    pw = pw0 - 0.5 * h * (-q["tether_k"] * (xw - x_tether) - fw0) if nh else 0.0
-    wst = np.array([xw, pw, 0.0])
-    return x, v, wst
+    p_w = pw0 - 0.5 * h * (-q["tether_k"] * (x_w - X_TETHER) - fw0) if nh else 0.0
+    return State(x, v, float(x_w), float(p_w), 0.0, 0.0, h, 0)
+
+
+def _checked(state, q):
+    """The state as the time loop takes it (float arrays, copies); ConfigError if it does not
+    fit the parameters."""
+    N = q["N"]
+    L = N / q["rho"]
+    nh = q["thermostat"] == "wall_particle_nh"
+    if not isinstance(state, State):
+        raise ConfigError(f"state: must be a soft.State (from soft.init or a run), got "
+                          f"{type(state).__name__}")
+    x = np.array(state.x, dtype=np.float64)
+    v = np.array(state.v_half, dtype=np.float64)
+    wall = (state.x_w, state.p_w, state.zeta)
+    if x.shape != (N,) or v.shape != (N,):
+        raise ConfigError(f"state: x and v_half must have length N = {N}")
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(v)) and np.all(np.isfinite(wall))
+            and math.isfinite(state.t) and math.isfinite(state.h) and state.h >= 0.0):
+        raise ConfigError("state: values must be finite (h >= 0)")
+    if np.any(np.diff(x) <= 0.0) or x[0] < (-np.inf if nh else 0.0) or x[-1] > L:
+        raise ConfigError(f"state: positions must be ordered inside the box [0, {L:.6g}]")
+    return State(x, v, *(float(w) for w in wall), float(state.t), float(state.h),
+                 int(state.steps))
 
 
 def _n_segments(t_end, sample_dt):
@@ -903,166 +943,157 @@ def _n_segments(t_end, sample_dt):
     return max(1, math.ceil(t_end / sample_dt * (1.0 - 1e-9)))
 
 
-def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offset,
-         h_start=None):
+def _records(q, flags, N):
+    """Model, Clock and empty Recorders of a run."""
+    adaptive = q["h_mode"] == "adaptive"
+    p = q["dis_exponent"]
+    model = Model(N / q["rho"], q["gamma"], p, {0.5: 0, 1.5: 1, 1.0: 2}.get(p, 3),
+                  walls.code(q["thermostat"], walls.SOFT_THERMOSTATS), q["T_wall"], q["nh_tau"],
+                  q["tether_k"], X_TETHER, q["wall_reflection"] == "plain", q["period_steps"])
+    n = (_n_segments(q["t_end"], q["sample_dt"]) if adaptive
+         else -(-q["n_steps"] // q["sample_every"]))
+    clock = Clock(q["n_steps"], q["sample_every"], q["eq_steps"], q["h"], adaptive,
+                  n if adaptive else 0, q["h_max"], q["h"], q["T0"], q["sample_dt"], q["t_end"],
+                  q["t_eq"])
+    nb = q["hist_bins"]
+
+    def arr(flag, size, dtype=np.float64):
+        return np.zeros(size if flags & flag else 0, dtype=dtype)
+
+    rec = Recorders(
+        flags, nb, q["hist_vmax"],
+        t=np.zeros(max(n, 1)),  # the loop writes sample times whenever it samples
+        T=arr(F_T, n), com=arr(F_COM, n),
+        kinetic=arr(F_EN, n), potential=arr(F_EN, n), total=arr(F_EN, n),
+        particle_energy=arr(F_EN, n), dissipation=arr(F_DIS, n),
+        h=np.zeros(n if adaptive else 0), particle_ke=arr(F_PKE, N),
+        speed_hist=arr(F_VH, nb, np.int64), wall_v_hist=arr(F_WH, nb, np.int64),
+        profile_n=arr(F_PROF, nb, np.int64), profile_v2=arr(F_PROF, nb),
+        counts=np.zeros(len(COUNTERS), dtype=np.int64), sums=np.zeros(len(SUMS)))
+    return model, clock, rec
+
+
+def run(state, params, observables, rng):
+    """Continue `state` for the run `params` records (module docstring; observables from
+    `OBSERVABLES`; rng: numpy Generator, consumed by the compiled loop). Returns (State,
+    result): the state after the run and {"series", "counts", "attrs", "params"} as
+    `simulate` describes. Sample times count from state.t; eq_steps / t_eq from the start of
+    this run. A continuation with the same rng (pickled alongside) is bit-identical to one
+    long run of the same steps (keep the run lengths multiples of sample_every)."""
+    q = resolve_params(params, observables)
+    obs = tuple(dict.fromkeys(observables))
+    if not isinstance(rng, np.random.Generator):
+        raise ConfigError("rng: must be a numpy.random.Generator")
+    st = _checked(state, q)
+    N = q["N"]
     h = q["h"]
     adaptive = q["h_mode"] == "adaptive"
-    h_kernel = h if (h_start is None or not adaptive) else float(h_start)
-
+    if not (adaptive and st.h > 0.0):
+        st = st._replace(h=h)  # a fixed-h run (or a fresh state) takes the parameters' h
     flags = 0
     for name in obs:
-        flags |= _FLAG_OF.get(name, 0)  # final_state needs nothing of the kernel
-    sample_every = q["sample_every"]
-    n_steps = q["n_steps"]
-    if adaptive:
-        nsamp = _n_segments(q["t_end"], q["sample_dt"])
-    else:
-        nsamp = -(-n_steps // sample_every)
-    nb = q["hist_bins"]
-    p = q["dis_exponent"]
-    pmode = {0.5: 0, 1.5: 1, 1.0: 2}.get(p, 3)
-
-    def arr(flag, n, dtype=np.float64):
-        return np.zeros(n if flags & flag else 0, dtype=dtype)
-
-    has_series = flags & (F_T | F_COM | F_EN | F_DIS)
-    out_t = np.zeros(nsamp if has_series else 0)
-    out_T = arr(F_T, nsamp)
-    out_com = arr(F_COM, nsamp)
-    out_ke = arr(F_EN, nsamp)
-    out_pe = arr(F_EN, nsamp)
-    out_tot = arr(F_EN, nsamp)
-    out_part = arr(F_EN, nsamp)
-    out_dis = arr(F_DIS, nsamp)
-    pke = arr(F_PKE, N)
-    vhist = arr(F_VH, nb, np.int64)
-    whist = arr(F_WH, nb, np.int64)
-    prof_n = arr(F_PROF, nb, np.int64)
-    prof_v2 = arr(F_PROF, nb)
-    cnt = np.zeros(11, dtype=np.int64)
-    acc = np.zeros(4)
-    out_h = np.zeros(nsamp if adaptive else 0)
-    hst = np.array([h_kernel, 0.0])
-    ip = np.array(
-        [n_steps, sample_every, q["eq_steps"], kind, q["period_steps"], nb, flags,
-         q["wall_reflection"] == "plain", pmode, adaptive, nsamp if adaptive else 0],
-        dtype=np.int64,
-    )
-    fp = np.array(
-        [h_kernel, q["gamma"], p, q["T_wall"], L, r_crit(h_kernel), q["nh_tau"], q["tether_k"],
-         x_tether, q["hist_vmax"], q["h_max"], h, q["T0"], q["sample_dt"], q["t_end"],
-         q["t_eq"]],
-        dtype=np.float64,
-    )
-    cq = np.empty(N)
-    dp = np.empty(N)
-    if not has_series:
-        out_t = np.zeros(max(nsamp, 1))  # the kernel writes sample times whenever it samples
+        flags |= _FLAG_OF.get(name, 0)  # final_state needs nothing of the loop
+    model, clock, rec = _records(q, flags, N)
+    clock = clock._replace(h=st.h)
     t_start = time.perf_counter()
-    status, step, index, value = _kernel(
-        x, v, wst, rng, ip, fp, cq, dp, out_t, out_T, out_com, out_ke, out_pe, out_tot,
-        out_part, out_dis, pke, vhist, whist, prof_n, prof_v2, cnt, acc, out_h, hst,
-    )
+    status, step, index, value, x_w, p_w, zeta, h_last, t_sample = _kernel(
+        st, model, clock, rec, rng, np.empty(N), np.empty(N))
     wall_time = time.perf_counter() - t_start
+    x, v = st.x, st.v_half
     if status != OK:
         T_last = float(np.mean(v * v)) if np.all(np.isfinite(v)) else float("nan")
         if adaptive:
-            _raise(status, step, index, value, float(hst[0]), T_last, t=float(hst[1]))
+            _raise(status, step, index, value, h_last, T_last, t=t_sample)
         _raise(status, step, index, value, h, T_last)
-    steps_taken = int(step)
-
-    ns = int(cnt[4])
-    ns_eq = int(cnt[5])
+    steps = int(step)
+    cnt = dict(zip(COUNTERS, rec.counts.tolist()))
+    acc = dict(zip(SUMS, rec.sums.tolist()))
+    ns, ns_eq = cnt["n_samples"], cnt["n_samples_eq"]
+    nb = q["hist_bins"]
     series = {}
-    if has_series:
-        series["t"] = out_t[:ns] + t_offset
-    if adaptive and has_series:
-        series["h"] = out_h
+    if flags & (F_T | F_COM | F_EN | F_DIS):
+        series["t"] = rec.t[:ns] + st.t
+        if adaptive:
+            series["h"] = rec.h
     if flags & F_T:
-        series["T"] = out_T
+        series["T"] = rec.T
     if flags & F_COM:
-        series["com"] = out_com
+        series["com"] = rec.com
     if flags & F_DIS:
-        series["dissipation"] = out_dis
+        series["dissipation"] = rec.dissipation
     if flags & F_EN:
-        series["kinetic"] = out_ke
-        series["potential"] = out_pe
-        series["total"] = out_tot
-        series["particle_energy"] = out_part
+        for key in ("kinetic", "potential", "total", "particle_energy"):
+            series[key] = getattr(rec, key)
     if flags & F_PKE:
-        series["particle_ke"] = pke / max(ns_eq, 1)
+        series["particle_ke"] = rec.particle_ke / max(ns_eq, 1)
     edges = np.linspace(-q["hist_vmax"], q["hist_vmax"], nb + 1)
     if flags & F_VH:
-        series["speed_hist"] = vhist
+        series["speed_hist"] = rec.speed_hist
         series["speed_hist_edges"] = edges
     if flags & F_WH:
-        series["wall_v_hist"] = whist
+        series["wall_v_hist"] = rec.wall_v_hist
         series["wall_v_hist_edges"] = edges
     if flags & F_PROF:
+        prof_n = rec.profile_n
         series["profile_x"] = (np.arange(nb) + 0.5) / nb
         series["profile_counts"] = prof_n
         series["profile_density"] = prof_n * nb / (N * max(ns_eq, 1))
-        series["profile_T"] = np.divide(
-            prof_v2, prof_n, out=np.zeros(nb), where=prof_n > 0
-        )
-    counts = {
-        "n_steps": steps_taken,
-        "n_samples": ns,
-        "n_samples_eq": ns_eq,
-        "wall_hits_left": int(cnt[0]),
-        "wall_hits_right": int(cnt[1]),
-        "thermostat_events": int(cnt[2]),
-        "wall_particle_contact_steps": int(cnt[3]),
-    }
+        series["profile_T"] = np.divide(rec.profile_v2, prof_n, out=np.zeros(nb),
+                                        where=prof_n > 0)
+    counts = {"n_steps": steps, "n_samples": ns, "n_samples_eq": ns_eq}
+    for key in ("wall_hits_left", "wall_hits_right", "thermostat_events",
+                "wall_particle_contact_steps"):
+        counts[key] = cnt[key]
     if flags & F_VH:
-        counts["speed_hist_overflow"] = int(cnt[6])
+        counts["speed_hist_overflow"] = cnt["speed_hist_overflow"]
     if flags & F_WH:
-        counts["wall_v_hist_overflow"] = int(cnt[7])
+        counts["wall_v_hist_overflow"] = cnt["wall_v_hist_overflow"]
     if flags & F_BE:
         # the same steps as the boundary energy (after eq_steps), unlike the counts above
-        counts["boundary_steps"] = int(acc[2])
-        counts["boundary_wall_hits"] = int(cnt[8])
-        counts["boundary_contact_steps"] = int(cnt[9])
-        counts["boundary_contacts"] = int(cnt[10])
+        counts["boundary_steps"] = int(acc["boundary_steps"])
+        for key in ("boundary_wall_hits", "boundary_contact_steps", "boundary_contacts"):
+            counts[key] = cnt[key]
+    nh = model.kind == walls.WALL_PARTICLE_NH
     attrs = {
         "engine": "soft",
-        "L": L,
+        "L": model.L,
         "x_left": 0.0,
-        "x_right": L,
-        "x_tether": x_tether if nh else 0.0,
+        "x_right": model.L,
+        "x_tether": X_TETHER if nh else 0.0,
         "h": h,
         "gamma": q["gamma"],
-        "dis_exponent": p,
+        "dis_exponent": q["dis_exponent"],
         "thermostat": q["thermostat"],
         "T_wall": q["T_wall"],
         "wall_reflection": q["wall_reflection"],
-        "r_crit": float(fp[5]),
+        "r_crit": float(r_crit(clock.h)),
         "wall_time_s": wall_time,
-        "ns_per_particle_step": wall_time * 1e9 / (steps_taken * N),
-        "sim_time": q["t_end"] if adaptive else steps_taken * h,  # as rigid's
+        "ns_per_particle_step": wall_time * 1e9 / (steps * N),
+        "sim_time": q["t_end"] if adaptive else steps * h,  # as rigid's
     }
     if adaptive:
         attrs.update({
             "h_mode": "adaptive",
             "h_max": q["h_max"],
-            "h_final": float(hst[0]),
-            "h_min_used": float(out_h.min()),
-            "h_max_used": float(out_h.max()),
+            "h_final": float(h_last),
+            "h_min_used": float(rec.h.min()),
+            "h_max_used": float(rec.h.max()),
             "t_end": q["t_end"],
         })
     if nh:
-        attrs["zeta_final"] = float(wst[2])
+        attrs["zeta_final"] = float(zeta)
     if flags & F_BE:
-        n_be = max(acc[2], 1.0)
-        attrs["boundary_energy_per_step"] = float(acc[0] / n_be)
-        attrs["boundary_energy_abs_per_step"] = float(acc[1] / n_be)
-        attrs["boundary_energy_total"] = float(acc[0])
-        attrs["boundary_energy_abs_total"] = float(acc[1])
-        attrs["boundary_time"] = float(acc[3])
+        net, absolute, t_be = (acc[k] for k in ("boundary_energy_total",
+                                                "boundary_energy_abs_total", "boundary_time"))
+        n_be = max(acc["boundary_steps"], 1.0)
+        attrs["boundary_energy_per_step"] = float(net / n_be)
+        attrs["boundary_energy_abs_per_step"] = float(absolute / n_be)
+        attrs["boundary_energy_total"] = float(net)
+        attrs["boundary_energy_abs_total"] = float(absolute)
+        attrs["boundary_time"] = float(t_be)
         if adaptive:
-            t_be = max(acc[3], 1e-300)
-            attrs["boundary_energy_per_time"] = float(acc[0] / t_be)
-            attrs["boundary_energy_abs_per_time"] = float(acc[1] / t_be)
+            attrs["boundary_energy_per_time"] = float(net / max(t_be, 1e-300))
+            attrs["boundary_energy_abs_per_time"] = float(absolute / max(t_be, 1e-300))
     for key, val in attrs.items():
         if isinstance(val, float) and not math.isfinite(val):
             raise InstabilityError(f"{key} is not finite; try h <= {suggest_h(h)}")
@@ -1072,13 +1103,58 @@ def _run(q, obs, rng, x, v, wst, N, L, kind, nh, x_tether, return_state, t_offse
     if "final_state" in obs:
         series["x_final"] = x.copy()
         series["v_final"] = v.copy()  # the leap-frog's v(t_end - h/2)
-    out = {"series": series, "counts": counts, "attrs": attrs, "params": q}
+    t_end = st.t + (q["t_end"] if adaptive else q["n_steps"] * h)
+    new = State(x, v, float(x_w), float(p_w), float(zeta), t_end, float(h_last),
+                st.steps + steps)
+    return new, {"series": series, "counts": counts, "attrs": attrs, "params": q}
+
+
+def simulate(params, observables, rng, *, x_init=None, v_init=None, state=None,
+             return_state=False):
+    """Run one soft-particle simulation: `init` (or `state`) and `run`; see the module
+    docstring for the model and scheme.
+
+    params: plain numbers/strings (keys and ranges: `params.SOFT`), observables: names
+    from `OBSERVABLES`, rng: numpy Generator (consumed by the compiled loop).
+    x_init / v_init (optional arrays of length N) replace the lattice / Maxwell-Boltzmann start
+    (tests use them); v_init is taken as v(0). `state` (a `State`, as returned under "state"
+    with return_state=True) continues a run exactly where it stopped (see `run`).
+
+    Returns {"series": {...}, "counts": {...}, "attrs": {...}, "params": {...}} (and
+    "state": the `State` after the run, with return_state=True). Samples are taken at
+    t = k * sample_every * h, k = 0, 1, ... < n_steps / sample_every, from x(t) and
+    v(t) = [v(t-h/2) + v(t+h/2)]/2. Series by observable:
+      temperature: "t", "T" ((1/N) sum v^2, wall particle excluded)
+      com: "t", "com" (<x>, box [0, L])
+      energy: "t", "kinetic" (particles + wall particle), "potential" (pairs, tether, wall
+              particle WCA), "total", "particle_energy" (particles' kinetic + pair energy:
+              what the boundary energy and the dissipation change)
+      particle_ke: "particle_ke" (per particle, mean of v^2/2 over samples with step >= eq_steps)
+      speed_hist: "speed_hist", "speed_hist_edges" (v in [-hist_vmax, hist_vmax], hist_bins bins,
+              all particles, samples after eq_steps; out of range counted in counts)
+      wall_v_hist: "wall_v_hist", "wall_v_hist_edges" (the wall particle's velocity)
+      boundary_energy: attrs "boundary_energy_per_step" (net kinetic energy handed to the
+              particles by the boundary per step after eq_steps: wall collisions
+              (u^2 - v_c^2)/2, frequency replacements, or the wall particle's work
+              F_w0 v_0(t) h) and "boundary_energy_abs_per_step" (same with |dE|), their
+              sums "boundary_energy_total", "boundary_energy_abs_total" over the
+              "boundary_time"; counts over the same steps: "boundary_steps",
+              "boundary_wall_hits" (left wall), "boundary_contact_steps" and
+              "boundary_contacts" (contacts begun) with the wall particle
+      dissipation: "t", "dissipation" (power removed by the contact friction,
+              sum over pairs in contact of gamma D^p (v_i - v_j)^2 at v(t): the implicit
+              step removes exactly h times this from the kinetic energy when a = 0)
+      profiles: "profile_x" (bin centres of X/L), "profile_density" (rho(X)/rho),
+              "profile_T" (mean v^2 in the bin, 0 where empty), "profile_counts"
+    """
+    resolve_params(params, observables)  # the parameter errors first
+    if not isinstance(rng, np.random.Generator):
+        raise ConfigError("rng: must be a numpy.random.Generator")
+    if state is None:
+        state = init(params, rng, x_init=x_init, v_init=v_init)
+    state, out = run(state, params, observables, rng)
     if return_state:
-        if adaptive:
-            out["state"] = {"x": x, "v_half": v, "wall": wst, "t": t_offset + q["t_end"],
-                            "h": float(hst[0])}
-        else:
-            out["state"] = {"x": x, "v_half": v, "wall": wst, "t": t_offset + n_steps * h}
+        out["state"] = state
     return out
 
 
