@@ -36,6 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .codehash import code_hash
 from .errors import ConfigError
 
 # Series sampled in time: concatenated across segments (engines' names).
@@ -98,15 +99,12 @@ def checkpoint_dir(out):
 
 def fingerprint(params, observables, n, rng, simulate=None):
     """Hash of what a checkpoint belongs to: parameters, observables, n, the rng's start
-    and the source of the engine's package (every .py file beside the engine's module:
-    conservative, so edited code never continues segments of the old code)."""
+    and the engine's code (codehash: its module and every package module it imports,
+    docstrings and comments aside), so edited physics never continues old segments."""
     source = ""
     if simulate is not None:
-        folder = Path(inspect.getsourcefile(inspect.unwrap(simulate))).parent
-        code = hashlib.sha256()
-        for path in sorted(folder.glob("*.py")):
-            code.update(path.name.encode() + path.read_bytes())
-        source = code.hexdigest()
+        module = inspect.unwrap(simulate).__module__.rsplit(".", 1)[-1]
+        source = code_hash([module])
     text = json.dumps({"format": FORMAT, "params": params, "observables": list(observables),
                        "segments": n, "rng": rng.bit_generator.state, "engine": source},
                       sort_keys=True, default=str)

@@ -39,6 +39,7 @@ rule table2_windows:
     benchmark:
         out("benchmarks/table2_windows.tsv")
     params:
+        code=code_of("table2_windows"),
         paper=PAPER["table2"],
         grid=config["scenes"]["cooling_soft"]["fit"]["window_grid_gamma_t"],
         fidelity=FIDELITY,

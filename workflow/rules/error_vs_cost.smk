@@ -19,6 +19,7 @@ rule error_vs_cost:
     benchmark:
         out("benchmarks/error_vs_cost.tsv")
     params:
+        code=code_of("error_vs_cost"),
         fit=fit_settings("cooling_rigid"),
         fidelity=FIDELITY,
     threads: 1

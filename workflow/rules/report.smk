@@ -14,6 +14,7 @@ rule report:
     benchmark:
         out("benchmarks/report.tsv")
     params:
+        code=code_of("report"),
         paper=PAPER,
         fidelity=FIDELITY,
     threads: 1

@@ -40,6 +40,7 @@ rule gaussian_wall:
     benchmark:
         out("benchmarks/gaussian_wall.tsv")
     params:
+        code=code_of("gaussian_wall"),
         case=case_of("table1_rigid", "gaussian"),
         paper=PAPER["table1"]["rigid"]["gaussian"],
         fidelity=FIDELITY,
