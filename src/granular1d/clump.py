@@ -1,0 +1,149 @@
+"""Fig. 4's statistics: centre of mass, density tenths and verdicts of the rigid inelastic
+gas, per replica and over replicas (rule fig4 reads runs, calls `fig4_table`, plots).
+
+Per replica, over the averaging window t >= t_eq (the scene sets t_eq = t_end / 2):
+  com_mean   time average of <x>(t); com_rms its rms fluctuation about that average;
+  frac_right fraction of the particles in the right-most tenth of the box (X/L > 0.4),
+             from the time-averaged density profile (uniform gas: 0.1);
+  T_mean     time average of T = (1/N) sum v^2;
+  tenths     fraction of the particles in each tenth of the box (uniform: 0.1 each);
+  period     mean-crossing period of <x>(t): 2 x window / number of crossings of its mean
+             (given for (c) and the variant, whose oscillations the text compares);
+  t_coll     mean time between two collisions of one particle, N t_end / (2 collisions).
+  drift      com_mean over the first half of the window minus that over the second half.
+Every value is the mean over independent replicas with the replica standard error
+(ddof = 1); steady = |drift| <= 3 standard errors (a drift test on the two half-window
+means). MSER is not used here: the clump of (b) breaks up now and then (<x> dips to
+~0.3 for a few time units, ~1/40 of the time) and MSER then puts the end of the
+"transient" after the last dip, beyond half of the run, although <x> reached its level by
+t ~ 300.
+
+Rules of the verdicts (`RULES`, stated in the provenance as well):
+  clump:   frac_right >= 0.5 (the majority of the particles in the right-most tenth,
+           five times its uniform share); otherwise "no clump";
+  uniform: every tenth's fraction within 3 x max(its standard error, sqrt(0.09 / (N R)))
+           of 0.1. The second term is the spread of the replica mean of R uniform
+           snapshots (binomial, p = 0.1), which bounds that of time averages of a uniform
+           gas: it guards against a small or zero replica spread (frozen cooling state,
+           lattice start whose replicas agree) calling a chance deviation significant;
+  larger oscillation (variant row): osc_ratio = com_rms(variant) / com_rms(c) exceeds 1
+           by more than 3 standard errors of the ratio.
+"""
+
+import numpy as np
+import pandas as pd
+
+from .analysis import replica_mean
+from .collect import wall_seconds
+
+CLUMP_FRACTION = 0.5
+N_SIGMA = 3.0
+RULES = {
+    "clump": f"frac_right >= {CLUMP_FRACTION} (majority in the right-most tenth)",
+    "uniform": f"every tenth's fraction within {N_SIGMA} x max(err, sqrt(0.09 / (N R))) of 0.1",
+    "larger_oscillation": f"com_rms(variant) / com_rms(c) - 1 > {N_SIGMA} err of the ratio",
+    "steady": f"|drift| <= {N_SIGMA} err: replica-mean <x> over the two halves of the window",
+    "errors": "replica standard error (ddof = 1) of per-replica time averages over t >= t_eq",
+}
+STATS = ("com_mean", "com_rms", "frac_right", "T_mean", "period", "t_coll", "drift",
+         *(f"tenth{k}" for k in range(10)))
+FIRST_COLUMNS = ["panel", "case", "e", "thermostat", "init", "com_mean", "com_err",
+                 "frac_right", "frac_right_err", "T", "T_err", "verdict", "paper_verdict",
+                 "agrees"]
+
+
+def crossing_period(t, x):
+    """2 x duration / number of crossings of the mean (a triangle wave: its period)."""
+    above = x > x.mean()
+    n = np.count_nonzero(above[1:] != above[:-1])
+    return 2.0 * (t[-1] - t[0]) / n if n else np.nan
+
+
+def replica_values(series, attrs, params):
+    """The per-replica statistics of one run over t >= t_eq (see the module docstring)."""
+    t, com = series["t"], series["com"]
+    keep = t >= params["t_eq"]
+    mid = 0.5 * (params["t_eq"] + params["t_end"])
+    right = series["profile_x"] > 0.4
+    counts = series["profile_counts"]
+    tenths = counts.reshape(10, -1).sum(axis=1) / counts.sum()
+    return {
+        "com_mean": com[keep].mean(),
+        "com_rms": com[keep].std(),
+        "frac_right": counts[right].sum() / counts.sum(),
+        "T_mean": series["T"][keep].mean(),
+        "period": crossing_period(t[keep], com[keep]),
+        "t_coll": params["N"] * params["t_end"] / (2.0 * attrs["count_collisions"]),
+        "drift": com[keep & (t < mid)].mean() - com[t >= mid].mean(),
+        **{f"tenth{k}": tenths[k] for k in range(10)},
+    }
+
+
+def replica_summary(reps):
+    """Replica mean and standard error of every statistic: {name, name_err}."""
+    values = pd.DataFrame([replica_values(*rep) for rep in reps])
+    out = {}
+    for name in STATS:
+        out[name], out[f"{name}_err"], _ = replica_mean(values[name])
+    return out
+
+
+def is_uniform(s, N, n_replicas):
+    """(uniform, max deviation): the `uniform` rule on a replica summary."""
+    deviation = np.array([abs(s[f"tenth{k}"] - 0.1) for k in range(10)])
+    snapshot_sd = np.sqrt(0.09 / (N * n_replicas))
+    tolerance = N_SIGMA * np.array([max(s[f"tenth{k}_err"], snapshot_sd) for k in range(10)])
+    return bool(np.all(deviation <= tolerance)), float(deviation.max())
+
+
+def oscillation_ratio(variant, c):
+    """com_rms(variant) / com_rms(c) with its propagated error, and the verdict."""
+    ratio = variant["com_rms"] / c["com_rms"]
+    err = ratio * np.hypot(variant["com_rms_err"] / variant["com_rms"],
+                           c["com_rms_err"] / c["com_rms"])
+    return ratio, err, "yes" if ratio - 1 > N_SIGMA * err else "no"
+
+
+def panel_row(panel, case, s, reps, paper):
+    """One row of fig4.csv from a replica summary `s` of the runs `reps` of `case`."""
+    params = reps[0][2]
+    uniform, max_dev = is_uniform(s, params["N"], len(reps))
+    oscillating = panel in ("c", "variant")
+    verdict = "clump" if s["frac_right"] >= CLUMP_FRACTION else "no clump"
+    paper_verdict = "clump" if paper[case]["clump"] else "no clump"
+    return {
+        "panel": panel, "case": case, "e": params["e"], "thermostat": params["thermostat"],
+        "init": params["init"],
+        "com_mean": s["com_mean"], "com_err": s["com_mean_err"],
+        "frac_right": s["frac_right"], "frac_right_err": s["frac_right_err"],
+        "T": s["T_mean"], "T_err": s["T_mean_err"],
+        "verdict": verdict, "paper_verdict": paper_verdict, "agrees": verdict == paper_verdict,
+        "uniform": uniform, "max_tenth_deviation": max_dev,
+        "com_rms": s["com_rms"], "com_rms_err": s["com_rms_err"],
+        "period": s["period"] if oscillating else np.nan,
+        "period_err": s["period_err"] if oscillating else np.nan,
+        "collision_time": s["t_coll"],
+        "period_in_collision_times": s["period"] / s["t_coll"] if oscillating else np.nan,
+        "osc_ratio_to_c": np.nan, "osc_ratio_err": np.nan, "larger_oscillation": "",
+        "paper_period_in_collision_times": np.nan,
+        "t_avg_start": params["t_eq"], "t_end": params["t_end"],
+        "drift": s["drift"], "drift_err": s["drift_err"],
+        "steady": bool(abs(s["drift"]) <= N_SIGMA * s["drift_err"]),
+        "collapse": params["collapse"], "n_replicas": len(reps),
+        "wall_s": wall_seconds(reps), "paper_reads": paper[case]["reads"],
+    }
+
+
+def fig4_table(runs, panels, paper):
+    """(fig4.csv as a DataFrame, replica summaries by panel) from {case: [(series, attrs,
+    params), ...]}, panels {panel: case} (a, b, c, variant) and paper.yaml's fig4 block."""
+    stats = {panel: replica_summary(runs[case]) for panel, case in panels.items()}
+    table = pd.DataFrame([panel_row(panel, case, stats[panel], runs[case], paper)
+                          for panel, case in panels.items()])
+    ratio, err, larger = oscillation_ratio(stats["variant"], stats["c"])
+    vi = table.index[table.panel == "variant"][0]
+    table.loc[vi, ["osc_ratio_to_c", "osc_ratio_err"]] = ratio, err
+    table.loc[vi, "larger_oscillation"] = larger
+    table.loc[vi, "paper_period_in_collision_times"] = paper["variant_period_collision_times"]
+    table = table[FIRST_COLUMNS + [c for c in table.columns if c not in FIRST_COLUMNS]]
+    return table, stats

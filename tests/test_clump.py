@@ -1,0 +1,73 @@
+"""Fig. 4's statistics and verdict rules (granular1d.clump) on series whose answers are
+known: a sine's period, a gas all in the right-most tenth, a uniform one."""
+import numpy as np
+import pytest
+
+from granular1d import clump
+
+BINS = 50  # profile bins (a multiple of 10, as the pipeline checks)
+
+
+def run(rng, com, counts, T=1.0, N=100, t_end=100.0, collisions=5000):
+    t = np.linspace(0.0, t_end, com.size)
+    series = {"t": t, "com": com, "T": np.full(t.size, T),
+              "profile_x": (np.arange(BINS) + 0.5) / BINS - 0.5,
+              "profile_counts": counts.astype(float)}
+    params = {"t_eq": t_end / 2, "t_end": t_end, "N": N, "e": 0.005, "thermostat": "stochastic",
+              "init": "random", "collapse": "stop"}
+    return series, {"count_collisions": collisions, "wall_s": 1.0}, params
+
+
+def uniform_counts(rng):
+    return rng.multinomial(100_000, np.full(BINS, 1.0 / BINS))
+
+
+def clumped_counts():
+    counts = np.zeros(BINS)
+    counts[-BINS // 10:] = 1000.0  # every particle in the right-most tenth (X/L > 0.4)
+    return counts
+
+
+def test_crossing_period_of_a_sine():
+    t = np.linspace(0.0, 100.0, 100_001)
+    assert clump.crossing_period(t, np.sin(2 * np.pi * t / 4.0)) == pytest.approx(4.0, rel=1e-3)
+    assert np.isnan(clump.crossing_period(t, t * 0 + 1.0))
+
+
+def test_replica_values_of_a_clump_and_its_collision_time():
+    com = np.full(1001, 0.45)
+    v = clump.replica_values(*run(None, com, clumped_counts()))
+    assert v["frac_right"] == 1.0 and v["tenth9"] == 1.0 and v["com_mean"] == pytest.approx(0.45)
+    assert abs(v["drift"]) < 1e-15 and v["com_rms"] < 1e-15
+    assert v["t_coll"] == pytest.approx(100 * 100.0 / (2 * 5000))
+
+
+def test_uniform_rule_passes_a_uniform_gas_and_fails_a_clump():
+    rng = np.random.default_rng(4)
+    reps = [run(rng, rng.normal(0, 0.01, 1001), uniform_counts(rng)) for _ in range(4)]
+    s = clump.replica_summary(reps)
+    assert clump.is_uniform(s, 100, 4)[0]
+    s_clump = clump.replica_summary([run(rng, np.full(1001, 0.45), clumped_counts())] * 4)
+    uniform, deviation = clump.is_uniform(s_clump, 100, 4)
+    assert not uniform and deviation == pytest.approx(0.9)
+
+
+def test_fig4_table_verdicts_and_oscillation_ratio():
+    rng = np.random.default_rng(5)
+    t = np.linspace(0.0, 100.0, 1001)
+    quiet = [run(rng, 0.01 * np.sin(2 * np.pi * t / 4) + rng.normal(0, 1e-4, t.size),
+                 uniform_counts(rng)) for _ in range(3)]
+    loud = [run(rng, 0.03 * np.sin(2 * np.pi * t / 4) + rng.normal(0, 1e-4, t.size),
+                uniform_counts(rng)) for _ in range(3)]
+    runs = {"A": quiet, "B": [run(rng, np.full(1001, 0.45), clumped_counts())] * 3,
+            "C": quiet, "V": loud}
+    paper = {case: {"clump": case == "B", "reads": "test"} for case in runs}
+    paper["variant_period_collision_times"] = 16
+    table, _ = clump.fig4_table(runs, {"a": "A", "b": "B", "c": "C", "variant": "V"}, paper)
+    table = table.set_index("panel")
+    assert list(table.verdict) == ["no clump", "clump", "no clump", "no clump"]
+    assert table.agrees.all() and table.loc["c", "uniform"] and not table.loc["b", "uniform"]
+    v = table.loc["variant"]
+    assert v.osc_ratio_to_c == pytest.approx(3.0, rel=0.01) and v.larger_oscillation == "yes"
+    assert v.period == pytest.approx(4.0, rel=0.05)  # 25 crossings in the window, +- 1
+    assert np.isnan(table.loc["a", "period"]) and table.loc["c", "steady"]
