@@ -70,4 +70,4 @@ def test_fig4_table_verdicts_and_oscillation_ratio():
     v = table.loc["variant"]
     assert v.osc_ratio_to_c == pytest.approx(3.0, rel=0.01) and v.larger_oscillation == "yes"
     assert v.period == pytest.approx(4.0, rel=0.05)  # 25 crossings in the window, +- 1
-    assert np.isnan(table.loc["a", "period"]) and table.loc["c", "steady"]
+    assert np.isnan(table.loc["a", "period"]) and table.loc["b", "steady"]
