@@ -70,4 +70,16 @@ def test_fig4_table_verdicts_and_oscillation_ratio():
     v = table.loc["variant"]
     assert v.osc_ratio_to_c == pytest.approx(3.0, rel=0.01) and v.larger_oscillation == "yes"
     assert v.period == pytest.approx(4.0, rel=0.05)  # 25 crossings in the window, +- 1
-    assert np.isnan(table.loc["a", "period"]) and table.loc["b", "steady"]
+    assert np.isnan(table.loc["a", "period"])
+
+
+def test_steady_rule_flags_a_drifting_centre_of_mass():
+    rng = np.random.default_rng(6)
+    t = np.linspace(0.0, 100.0, 1001)
+    noisy = [run(rng, rng.normal(0, 0.01, t.size), uniform_counts(rng)) for _ in range(4)]
+    drifting = [run(rng, 0.002 * t + rng.normal(0, 0.01, t.size), uniform_counts(rng))
+                for _ in range(4)]
+    paper = {"clump": False, "reads": "test"}
+    steady = clump.panel_row("a", "A", clump.replica_summary(noisy), noisy, {"A": paper})
+    moving = clump.panel_row("a", "A", clump.replica_summary(drifting), drifting, {"A": paper})
+    assert steady["steady"] and not moving["steady"]
