@@ -4,6 +4,7 @@ import math
 import numpy as np
 import pytest
 
+from granular1d import convergence
 from granular1d.convergence import drift_rate, error_vs_length, error_vs_replicas
 
 
@@ -53,3 +54,19 @@ def test_drift_rate_recovers_a_known_drift():
     E = 1.0 + 3e-5 * t + 1e-3 * rng.standard_normal(t.size)
     slope, err = drift_rate(t, E)
     assert abs(slope - 3e-5) < 3 * err and err < 3e-6
+
+
+def test_stationary_rows_error_falls_with_length_and_cost_is_pro_rata():
+    """White-noise replicas of T = 1 +- 0.1: the error of the longest prefix is near
+    0.1 / sqrt(all samples) (within 30 %), below the shortest's; cpu_s of the full length
+    is every replica's cpu_s."""
+    rng = np.random.default_rng(11)
+    t = np.arange(4096) * 0.5
+    reps = [({"t": t, "T": 1.0 + 0.1 * rng.standard_normal(t.size)}, {"cpu_s": 2.0},
+             {"t_end": t[-1] + 0.5, "h": 0.01}) for _ in range(4)]
+    rows = convergence.stationary_rows("T", reps, 0)
+    first, last = rows[0], rows[-1]
+    assert last["err"] < first["err"]
+    assert last["err"] == pytest.approx(0.1 / np.sqrt(4 * t.size), rel=0.3)
+    assert abs(last["value"] - 1.0) < 4 * last["err"]
+    assert last["cpu_s"] == pytest.approx(8.0) and last["sim_time"] == pytest.approx(4 * 2048)
