@@ -1,7 +1,7 @@
 """Scale-out: every rule's threads and resources, the SLURM profile's dry run, and the
 pipeline run for real through a single-node SLURM cluster (bin/slurm-local): the quick
-profile's fig1 and table1 via profiles/slurm, checked in the scheduler's records, against
-a local run with the same seeds, and a job failing at run time failing the run."""
+profile's fig1 (rigid) and fig2 (soft) via profiles/slurm, checked in the scheduler's
+records, against a local run with the same seeds, and a job failing at run time failing the run."""
 import os
 import re
 import subprocess
@@ -18,8 +18,8 @@ from matplotlib.image import imread
 
 ROOT = Path(__file__).resolve().parents[1]
 SLURM_LOCAL = ROOT / "bin/slurm-local"
-TARGETS = ["fig1", "table1"]
-SCENES = ["fig1", "table1_rigid", "table1_soft"]  # the scenes those targets read
+TARGETS = ["fig1", "fig2"]  # one artifact per engine: few jobs, each engine through SLURM
+SCENES = ["fig1", "fig2"]  # the scenes those targets read
 QUICK = ["--config", "fidelity=quick"]
 # Table columns that record the run, not its result (a job's wall time differs per run).
 PROVENANCE_COLUMNS = ["wall_s"]
@@ -103,7 +103,7 @@ def cluster(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def runs(results, cluster, tmp_path_factory):
-    """fig1 and table1 of the quick profile through SLURM, and the local quick-profile run
+    """fig1 and fig2 of the quick profile through SLURM, and the local quick-profile run
     of every artifact (conftest.results, shared with tests/test_pipeline.py): same seeds."""
     slurm = copy_workflow(tmp_path_factory.mktemp("via_slurm"))
     out = snakemake(slurm, *TARGETS, "--profile", "profiles/slurm", *QUICK, env=cluster)
@@ -114,7 +114,8 @@ def runs(results, cluster, tmp_path_factory):
 @pytest.mark.slurm
 def test_every_job_went_through_slurm(runs, cluster):
     local, slurm = runs
-    expected = {"rule_compile_engine_wildcards_rigid", "rule_compile_engine_wildcards_soft", *(f"rule_{t}" for t in TARGETS)}
+    expected = {"rule_compile_engine_wildcards_rigid", "rule_compile_engine_wildcards_soft",
+                *(f"rule_{t}" for t in TARGETS)}
     for scene in SCENES:  # every replica the local run made for these targets
         for f in (local / "runs" / scene).glob("*/seed*.h5"):
             expected.add(f"rule_simulate_wildcards_{scene}_{f.parent.name}_"
@@ -139,10 +140,13 @@ def test_slurm_outputs_equal_the_local_ones(runs):
                 assert np.array_equal(ours[key], theirs[key]), (name, key)
             params = sorted(k for k in a.attrs if k.startswith("param_"))
             assert params and all(np.array_equal(a.attrs[k], b.attrs[k]) for k in params)
-    ours, theirs = (pd.read_csv(d / "tables/table1.csv").drop(columns=PROVENANCE_COLUMNS)
-                    for d in (local, slurm))
-    pd.testing.assert_frame_equal(ours, theirs, check_exact=True)
-    assert np.array_equal(imread(local / "figures/fig1.png"), imread(slurm / "figures/fig1.png"))
+    for target in TARGETS:
+        ours, theirs = (pd.read_csv(d / f"tables/{target}.csv") for d in (local, slurm))
+        ours, theirs = (t.drop(columns=[c for c in PROVENANCE_COLUMNS if c in t])
+                        for t in (ours, theirs))
+        pd.testing.assert_frame_equal(ours, theirs, check_exact=True)
+        assert np.array_equal(imread(local / f"figures/{target}.png"),
+                              imread(slurm / f"figures/{target}.png"))
 
 
 @pytest.mark.slurm
