@@ -126,3 +126,26 @@ def test_boundary_counts_cover_the_same_steps_as_the_energy():
         key = "per_hit" if thermostat == "stochastic" else "per_contact_step"
         assert rates[key] == pytest.approx(second["attrs"]["boundary_energy_total"]
                                            / second["counts"][count], rel=1e-12)
+
+
+def test_loading_ratios_propagate_errors_and_read_the_claim_per_event():
+    import pandas as pd
+
+    from granular1d.steady import loading_ratios
+
+    def row(thermostat, per_event, err):
+        return {"gamma": 0.01, "thermostat": thermostat, "steady": True,
+                "input_per_time": 2.0, "input_per_time_err": 0.2,
+                "input_per_time_balance": 2.0, "input_per_time_balance_err": 0.1,
+                "per_event": per_event, "per_event_err": err,
+                "per_contact": 0.5, "per_contact_err": 0.05}
+    table = pd.DataFrame([row("stochastic", 3.0, 0.3), row("wall_particle_nh", 0.01, 0.001)])
+    out = loading_ratios(table, {"claim": "orders of magnitude", "min_ratio": 100}).iloc[0]
+    assert out.ratio_per_event == pytest.approx(300.0)
+    assert out.ratio_per_event_err == pytest.approx(300.0 * np.hypot(0.1, 0.1))
+    assert out.ratio_per_time == pytest.approx(1.0) and out.log10_ratio_per_event == \
+        pytest.approx(np.log10(300.0))
+    assert out.ratio_hit_per_contact == pytest.approx(6.0)
+    assert out.per_event_meets_claim and out.steady_both
+    table.loc[0, "per_event"] = 0.5  # 50x: below the claim's factor 100
+    assert not loading_ratios(table, {"claim": "", "min_ratio": 100}).iloc[0].per_event_meets_claim

@@ -16,11 +16,15 @@ steady = (1) and (2) and (3) passed; `reason` names the first that failed.
 Errors: T over the window by blocking (`T_err`); profiles bin by bin and boundary rates from
 the spread of the window's segments (segments as blocks, sem over segments; valid when a
 segment is longer than the correlation time, which the drift test's blocking also checks).
+
+Energy loading (rule energy_loading): `loading_row` per run over its steady window,
+`loading_ratios` stochastic wall / wall particle at each gamma with propagated errors.
 """
 
 import math
 
 import numpy as np
+import pandas as pd
 
 from .analysis import NotEquilibratedError, block_average, equilibration_index
 
@@ -180,3 +184,65 @@ def energy_balance(series, first):
             "residual": float(resid), "residual_err": float(err),
             "z": float(resid / err) if err > 0 else math.nan,
             "n_segments": int(starts.size - 1 - first)}
+
+
+# The boundary event each thermostat hands energy over in: (name, key of boundary_rates).
+EVENT = {"stochastic": ("wall hit", "hit"), "wall_particle_nh": ("contact step", "contact_step")}
+
+
+def loading_row(case, series, params, window):
+    """energy_loading.csv's row of one run over its steady window (a fig5.csv row:
+    t_steady, steady, T_mean): input per time, event and contact, the energy balance."""
+    first = int(np.searchsorted(series["segment_t_start"], window["t_steady"] * (1 - 1e-12)))
+    r = boundary_rates(series, first)
+    b = energy_balance(series, first)
+    event, key = EVENT[params["thermostat"]]
+    return {
+        "case": case, "thermostat": params["thermostat"], "gamma": params["gamma"],
+        "N": params["N"], "steady": bool(window["steady"]), "t_steady": window["t_steady"],
+        "window_time": series["segment_t_end"][-1] - window["t_steady"],
+        "T_mean": window["T_mean"],
+        "input_per_time": r["rate"], "input_per_time_err": r["rate_err"],
+        "event": event, "per_event": r[f"per_{key}"], "per_event_err": r[f"per_{key}_err"],
+        "n_events": r[f"n_{key}s"],
+        "per_contact": r["per_contact"], "per_contact_err": r["per_contact_err"],
+        "n_contacts": r["n_contacts"],
+        "dissipation_per_time": b["dissipation"], "dissipation_per_time_err":
+            b["dissipation_err"], "dE_dt": b["dE_dt"], "dE_dt_err": b["dE_dt_err"],
+        "balance_residual": b["residual"], "balance_residual_err": b["residual_err"],
+        "balance_z": b["z"],
+        # the same input per unit time from the balance: dissipation + dE/dt, less noisy
+        # than the boundary's own lumps of energy in a steady window
+        "input_per_time_balance": b["dissipation"] + b["dE_dt"],
+        "input_per_time_balance_err": np.hypot(b["dissipation_err"], b["dE_dt_err"]),
+    }
+
+
+def ratio(a, da, b, db):
+    """a / b with the propagated error of independent a and b."""
+    q = a / b
+    return q, abs(q) * np.hypot(da / a, db / b)
+
+
+def loading_ratios(table, paper):
+    """Stochastic wall / wall particle + NH at each gamma of an energy_loading table: per
+    time (boundary and balance), per event, per hit against per contact; the paper's
+    claim ({claim, min_ratio}) read per event."""
+    out = []
+    for gamma, grp in table.groupby("gamma"):
+        st = grp[grp.thermostat == "stochastic"].iloc[0]
+        nh = grp[grp.thermostat == "wall_particle_nh"].iloc[0]
+        row = {"gamma": gamma, "steady_both": bool(st.steady and nh.steady)}
+        for name, col, nh_col in (("per_time", "input_per_time", "input_per_time"),
+                                  ("per_time_balance", "input_per_time_balance",
+                                   "input_per_time_balance"),
+                                  ("per_event", "per_event", "per_event"),
+                                  ("hit_per_contact", "per_event", "per_contact")):
+            q, dq = ratio(st[col], st[f"{col}_err"], nh[nh_col], nh[f"{nh_col}_err"])
+            row[f"ratio_{name}"], row[f"ratio_{name}_err"] = q, dq
+            row[f"log10_ratio_{name}"] = np.log10(q) if q > 0 else np.nan
+        row["paper_claim"] = paper["claim"]
+        row["paper_min_ratio"] = paper["min_ratio"]
+        row["per_event_meets_claim"] = bool(row["ratio_per_event"] >= paper["min_ratio"])
+        out.append(row)
+    return pd.DataFrame(out)

@@ -18,71 +18,22 @@ import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from granular1d.collect import runs_by_case  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.steady import boundary_rates, energy_balance  # noqa: E402
+from granular1d.steady import loading_ratios, loading_row  # noqa: E402
 
 sm = snakemake  # noqa: F821
 runs = runs_by_case(sm.input.runs, sm.config)
 windows = pd.read_csv(sm.input.fig5).set_index("case")
-EVENT = {"stochastic": ("wall hit", "hit"), "wall_particle_nh": ("contact step", "contact_step")}
-
 rows, summaries = [], []
 for case, reps in runs.items():
     (series, attrs, params), = reps
     summaries.append(run_summary(attrs))
-    w = windows.loc[case]
-    first = int(np.searchsorted(series["segment_t_start"], w["t_steady"] * (1 - 1e-12)))
-    r = boundary_rates(series, first)
-    b = energy_balance(series, first)
-    event, key = EVENT[params["thermostat"]]
-    rows.append({
-        "case": case, "thermostat": params["thermostat"], "gamma": params["gamma"],
-        "N": params["N"], "steady": bool(w["steady"]), "t_steady": w["t_steady"],
-        "window_time": series["segment_t_end"][-1] - w["t_steady"], "T_mean": w["T_mean"],
-        "input_per_time": r["rate"], "input_per_time_err": r["rate_err"],
-        "event": event, "per_event": r[f"per_{key}"], "per_event_err": r[f"per_{key}_err"],
-        "n_events": r[f"n_{key}s"],
-        "per_contact": r["per_contact"], "per_contact_err": r["per_contact_err"],
-        "n_contacts": r["n_contacts"],
-        "dissipation_per_time": b["dissipation"], "dissipation_per_time_err":
-            b["dissipation_err"], "dE_dt": b["dE_dt"], "dE_dt_err": b["dE_dt_err"],
-        "balance_residual": b["residual"], "balance_residual_err": b["residual_err"],
-        "balance_z": b["z"],
-        # the same input per unit time from the balance: dissipation + dE/dt, less noisy
-        # than the boundary's own lumps of energy in a steady window
-        "input_per_time_balance": b["dissipation"] + b["dE_dt"],
-        "input_per_time_balance_err": np.hypot(b["dissipation_err"], b["dE_dt_err"]),
-    })
+    rows.append(loading_row(case, series, params, windows.loc[case]))
 table = pd.DataFrame(rows).sort_values(["gamma", "thermostat"])
-
-
-def ratio(a, da, b, db):
-    q = a / b
-    return q, abs(q) * np.hypot(da / a, db / b)
-
-
-ratios = []
-for gamma, grp in table.groupby("gamma"):
-    st = grp[grp.thermostat == "stochastic"].iloc[0]
-    nh = grp[grp.thermostat == "wall_particle_nh"].iloc[0]
-    out = {"gamma": gamma, "steady_both": bool(st.steady and nh.steady)}
-    for name, col, nh_col in (("per_time", "input_per_time", "input_per_time"),
-                              ("per_time_balance", "input_per_time_balance",
-                               "input_per_time_balance"),
-                              ("per_event", "per_event", "per_event"),
-                              ("hit_per_contact", "per_event", "per_contact")):
-        q, dq = ratio(st[col], st[f"{col}_err"], nh[nh_col], nh[f"{nh_col}_err"])
-        out[f"ratio_{name}"], out[f"ratio_{name}_err"] = q, dq
-        out[f"log10_ratio_{name}"] = np.log10(q) if q > 0 else np.nan
-    out["paper_claim"] = sm.params.paper["claim"]
-    out["paper_min_ratio"] = sm.params.paper["min_ratio"]
-    out["per_event_meets_claim"] = bool(out["ratio_per_event"] >= sm.params.paper["min_ratio"])
-    ratios.append(out)
-ratio_table = pd.DataFrame(ratios)
+ratio_table = loading_ratios(table, sm.params.paper)
 
 fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), constrained_layout=True)
 for th, label, m in (("stochastic", "stochastic wall (per hit)", "o"),
