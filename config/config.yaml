@@ -85,16 +85,16 @@ scenes:
       # The report's common windows in gamma t (rule table2_windows): every case fitted
       # over the same windows, so alpha's dependence on the window is visible.
       window_grid_gamma_t: [[1, 3], [3, 10], [10, 30], [30, 100], [100, 300], [300, 1000]]
-    # CI: quick-profile alphas recorded with fixed seeds (4 replicas, window gamma t
-    # [3, 10]; err = replica standard error); tests/test_pipeline.py
+    # CI: quick-profile alphas recorded with fixed seeds (N = 500, 4 replicas, window
+    # gamma t [3, 10]; err = replica standard error); tests/test_pipeline.py
     expect:
       quick:
-        rho0.2_gamma0.001: {alpha: 0.13096, err: 0.00020}
-        rho0.2_gamma0.01: {alpha: 0.13043, err: 0.00044}
-        rho0.2_gamma0.1: {alpha: 0.13142, err: 0.00089}
-        rho0.83_gamma0.001: {alpha: 1.03527, err: 0.00105}
-        rho0.83_gamma0.01: {alpha: 1.03709, err: 0.00088}
-        rho0.83_gamma0.1: {alpha: 1.03513, err: 0.00235}
+        rho0.2_gamma0.001: {alpha: 0.13186, err: 0.00053}
+        rho0.2_gamma0.01: {alpha: 0.12935, err: 0.00064}
+        rho0.2_gamma0.1: {alpha: 0.13120, err: 0.00130}
+        rho0.83_gamma0.001: {alpha: 1.02588, err: 0.00312}
+        rho0.83_gamma0.01: {alpha: 1.03550, err: 0.00148}
+        rho0.83_gamma0.1: {alpha: 1.02786, err: 0.00090}
     lengths:
       paper:
         replicas: 8
@@ -104,7 +104,8 @@ scenes:
           rho0.2_gamma0.001: {gamma_t_end: 100.0}
           rho0.83_gamma0.001: {gamma_t_end: 100.0}
           rho0.83_gamma0.01: {gamma_t_end: 300.0}
-      quick:
+      quick:  # N = 500 (paper: 1000): the quick profile's largest cost, halved
+        N: 500
         replicas: 4
         gamma_sample_dt: 0.01
         gamma_t_end: 30.0
