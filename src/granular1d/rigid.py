@@ -345,7 +345,8 @@ def simulate(params, observables, rng):
             "Use a smaller e or N, or set collapse: tc with a tc > 0 (TC model)."
         )
         err.time, err.cause = t_reached, ("slow_approach" if slow else "collision_rate")
-        err.counts = dict(zip(("collisions", "wall_hits_left", "wall_hits_right"), map(int, counts[:3])))
+        err.counts = dict(zip(("collisions", "wall_hits_left", "wall_hits_right"),
+                              map(int, counts[:3])))
         raise err
 
     series = {}
