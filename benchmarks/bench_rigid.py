@@ -3,7 +3,9 @@
 Cases: elastic and e = 0.005, stochastic wall, T_wall = 1. At e = 0.005 the gas
 collapses above N ~ 600 (McNamara & Young), so N >= 1000 runs with the TC model
 (tc = 1e-6), which changes the physics of clusters, not the cost of an event.
-Each figure is the best of `repeats` runs of about 2e7 collisions on one core.
+Each figure is the best of `repeats` runs of about 2e7 collisions on one core. With
+`against` (a git ref) the engine of that commit runs too, each repeat alternating old and
+new, so both see the same machine load; the row gets the old figure and new / old.
 """
 
 import os
@@ -26,20 +28,24 @@ def _params(N, e, t_end):
     return p
 
 
-def ns_per_collision(N, e, repeats=3):
-    from granular1d import rigid
+def ns_per_collision(N, e, repeats=3, engines=None):
+    """Best ns per collision of each engine module in `engines` (default: this one)."""
+    if engines is None:
+        from granular1d import rigid
 
+        engines = [rigid]
     # Collision rate of the elastic gas at T = 1 is about 0.56 N^2 / L per unit time.
     t_end = TARGET_COLLISIONS / (0.56 * N * N)
     if e > 0:
         t_end *= 3  # cooling lowers the rate
-    best = np.inf
+    best = [np.inf] * len(engines)
     for seed in range(repeats):
-        rng = np.random.default_rng(seed)
-        start = time.perf_counter()
-        r = rigid.simulate(_params(N, e, t_end), [], rng)
-        elapsed = time.perf_counter() - start
-        best = min(best, elapsed / max(r["counts"]["collisions"], 1) * 1e9)
+        for k, engine in enumerate(engines):
+            rng = np.random.default_rng(seed)
+            start = time.perf_counter()
+            r = engine.simulate(_params(N, e, t_end), [], rng)
+            elapsed = time.perf_counter() - start
+            best[k] = min(best[k], elapsed / max(r["counts"]["collisions"], 1) * 1e9)
     return best
 
 
@@ -55,8 +61,17 @@ def compile_seconds():
     return cold, warm
 
 
-def run():
-    """Rows of {"engine", "N", "case", "ns_per_unit", "unit"}."""
+def run(against=None):
+    """Rows of {"engine", "N", "case", "ns_per_unit", "unit"}; with `against` (a git ref)
+    the collision rows also carry "against", "ns_per_unit_against" and "ratio" (new / old).
+    """
+    from granular1d import rigid
+
+    engines = [rigid]
+    if against:
+        import ref_engine
+
+        engines.append(ref_engine.load(against, "rigid"))
     cold, warm = compile_seconds()
     rows = [
         {"engine": "rigid", "N": 4, "case": "compile (empty cache)", "ns_per_unit": cold * 1e9,
@@ -64,9 +79,14 @@ def run():
         {"engine": "rigid", "N": 4, "case": "load from cache", "ns_per_unit": warm * 1e9,
          "unit": "run"},
     ]
-    ns_per_collision(100, 0.0, repeats=1)  # warm up
+    ns_per_collision(100, 0.0, repeats=1, engines=engines)  # warm up (and compile the old)
     for name, e in CASES:
         for N in SIZES:
-            rows.append({"engine": "rigid", "N": N, "case": name,
-                         "ns_per_unit": ns_per_collision(N, e), "unit": "collision"})
+            best = ns_per_collision(N, e, engines=engines)
+            row = {"engine": "rigid", "N": N, "case": name, "ns_per_unit": best[0],
+                   "unit": "collision"}
+            if against:
+                row.update(against=against, ns_per_unit_against=best[1],
+                           ratio=best[0] / best[1])
+            rows.append(row)
     return rows

@@ -1,10 +1,13 @@
-"""Physics of the rigid engine: exact conservation laws, wall laws, thermostat temperatures."""
+"""Physics of the rigid engine: exact conservation laws, wall laws, thermostat temperatures;
+its State: continued runs equal one run bit for bit."""
+import pickle
+
 import numpy as np
 import pytest
 from scipy import stats
 
 from granular1d import rigid
-from granular1d.errors import CollapseError
+from granular1d.errors import CollapseError, ConfigError
 from granular1d.fit import late_exponent
 
 
@@ -234,16 +237,102 @@ def test_collapse_time_does_not_depend_on_the_detector_tolerance():
         assert found[1].counts["collisions"] > found[0].counts["collisions"]
 
 
-def test_reflecting_walls_mirror_symmetry_is_exact(rng, monkeypatch):
+def test_reflecting_walls_mirror_symmetry_is_exact(rng):
     """Reflecting walls treat both sides alike: the mirrored start (x -> -x, v -> -v, order
     reversed) gives <x>(t) -> -<x>(t) to round-off, here for a cooling gas (e = 0.005,
     t = 1000, ~1e5 collisions), so a mean <x> away from 0 in Fig. 4(a) is a fluctuation."""
     x, v = rigid.initial_state({"N": 100, "L": 1.0, "T0": 1.0, "init": "random"}, rng)
-    coms = []
-    for start in ((x, v), (-x[::-1], -v[::-1])):
-        monkeypatch.setattr(rigid, "initial_state", lambda p, r, s=start: (s[0].copy(),
-                                                                           s[1].copy()))
-        r = run(rng, e=0.005, thermostat="reflecting", t_end=1000.0, observables=("com",))
-        coms.append(r["series"]["com"])
+    p = {"N": 100, "e": 0.005, "thermostat": "reflecting", "t_end": 1000.0, "sample_dt": 0.5}
+    coms = [rigid.simulate(p, ["com"], rng, x_init=a, v_init=b)["series"]["com"]
+            for a, b in ((x, v), (-x[::-1], -v[::-1]))]
     assert np.abs(coms[0]).max() > 0.01
     np.testing.assert_allclose(coms[1], -coms[0], rtol=0, atol=1e-12)
+
+
+def test_given_start_is_checked():
+    p = {"N": 3, "t_end": 1.0, "sample_dt": 0.5}
+    with pytest.raises(ConfigError, match="x_init: must be sorted"):
+        rigid.simulate(p, [], np.random.default_rng(0), x_init=[0.1, 0.0, 0.2])
+    with pytest.raises(ConfigError, match="v_init: must be 3 finite numbers"):
+        rigid.simulate(p, [], np.random.default_rng(0), v_init=[1.0, 2.0])
+
+
+# Continuation: a run of T in pieces is the run of T, event for event.
+PIECES_OBS = ["temperature", "com", "wall_energy", "final_state", "profiles", "particle_ke"]
+
+
+def in_pieces(params, n, seed, observables=PIECES_OBS):
+    """One run of params and the same run as n continued runs of t_end / n."""
+    one = rigid.simulate(params, observables, np.random.default_rng(seed), return_state=True)
+    rng = np.random.default_rng(seed)
+    piece = {**params, "t_end": params["t_end"] / n}
+    state, parts = None, []
+    for _ in range(n):
+        r = rigid.simulate(piece, observables, rng, state=state, return_state=True)
+        state = r["state"]
+        parts.append(r)
+    return one, parts
+
+
+@pytest.mark.parametrize("params", [
+    {"thermostat": "stochastic", "e": 0.001},
+    {"thermostat": "frequency", "period": 0.0243, "e": 0.001},
+    {"thermostat": "gaussian", "e": 0.3, "collapse": "tc", "tc": 1e-4},
+], ids=["stochastic", "frequency", "tc"])
+def test_a_run_in_pieces_equals_one_run_bit_for_bit(params):
+    """N = 20, t = 400 in 8 pieces: the sample grid (k sample_dt) goes on across pieces, the
+    energy sums are cumulative, counts and averages per piece; the collapse-rate window
+    (every 1000 N events), the frequency draws and the TC times carry over."""
+    p = {"N": 20, "t_end": 400.0, "sample_dt": 0.5, **params}
+    one, parts = in_pieces(p, 8, seed=5)
+    for name in ("t", "T", "com", "wall_energy"):
+        np.testing.assert_array_equal(np.concatenate([r["series"][name] for r in parts]),
+                                      one["series"][name], err_msg=name)
+    assert one["series"]["t"].size == 801
+    for name in ("x_final", "v_final"):
+        np.testing.assert_array_equal(parts[-1]["series"][name], one["series"][name])
+    for name in ("dissipated_energy", "wall_energy_total", "T_final", "U0"):
+        assert parts[-1]["attrs"][name] == one["attrs"][name], name
+    for name, value in one["counts"].items():
+        assert sum(r["counts"][name] for r in parts) == value, name
+    np.testing.assert_array_equal(sum(r["series"]["profile_counts"] for r in parts),
+                                  one["series"]["profile_counts"])
+    ke = sum(r["series"]["particle_ke"] * r["counts"]["samples_averaged"] for r in parts)
+    np.testing.assert_allclose(ke / one["counts"]["samples_averaged"],
+                               one["series"]["particle_ke"], rtol=1e-12)
+    s1, s8 = one["state"], parts[-1]["state"]
+    assert s8.t == pytest.approx(400.0, rel=1e-15) and s8.k_sample == 801
+    for name in ("x", "v", "tl", "t_last", "tree_t", "tree_k"):
+        np.testing.assert_array_equal(getattr(s8, name), getattr(s1, name), err_msg=name)
+    assert (s8.n_events, s8.next_check, s8.t_check) == (s1.n_events, s1.next_check, s1.t_check)
+    if "tc" not in p:
+        assert s1.n_events > 3 * 20 * 1000  # the rate check ran, across pieces
+    if p["thermostat"] == "frequency":
+        assert s8.t_freq == s1.t_freq and one["counts"]["thermostat_events"] == 16460
+
+
+def test_state_pickles_and_run_leaves_it_alone():
+    p = {"N": 10, "t_end": 5.0, "sample_dt": 1.0, "thermostat": "stochastic"}
+    state = rigid.init(p, np.random.default_rng(1))
+    before = pickle.loads(pickle.dumps(state))
+    after, result = rigid.run(state, p, ["temperature"], np.random.default_rng(2))
+    for name, value in before._asdict().items():
+        np.testing.assert_array_equal(getattr(state, name), value, err_msg=name)
+    assert after.t == 5.0 and result["counts"]["collisions"] > 0
+    again = pickle.loads(pickle.dumps(after))
+    assert isinstance(again, rigid.State) and again.t == 5.0
+
+
+def test_a_log_grid_does_not_continue():
+    p = {"N": 10, "t_end": 5.0, "sample_dt": 0.01, "sample_grid": "log"}
+    r = rigid.simulate(p, ["temperature"], np.random.default_rng(1), return_state=True)
+    with pytest.raises(ConfigError, match="sample_grid: log cannot continue"):
+        rigid.simulate(p, ["temperature"], np.random.default_rng(1), state=r["state"])
+
+
+def test_the_last_grid_time_is_sampled_when_it_passes_t_end_by_round_off():
+    """t_end = 0.3, sample_dt = 0.1: the last grid time 3 x 0.1 = 0.30000000000000004 lies
+    past t_end; it is still sampled (elastic, reflecting: T stays T0 = 1)."""
+    r = run(np.random.default_rng(0), N=10, t_end=0.3, sample_dt=0.1, thermostat="reflecting")
+    assert r["series"]["t"][-1] > 0.3
+    np.testing.assert_allclose(r["series"]["T"], 1.0, rtol=1e-12)

@@ -22,23 +22,37 @@ particle's previous collision is elastic; that bounds the sequences of inelastic
 collisions, so neither check applies (dense clusters with tiny relative speeds are then
 legitimate).
 
-Timed events (samples on a fixed grid, frequency-thermostat draws) are kept outside
-the tree; the loop compares the tree's minimum with the next timed event.
+Timed events (samples on a grid, frequency-thermostat draws) are kept outside the
+tree; the loop compares the tree's minimum with the next timed event.
 
 Profiles (observable `profiles`): at every sample time from t_eq on, each particle's
 position is binned in `hist_bins` bins of X/L over [-1/2, 1/2] with its v^2; the run
 returns rho(X)/rho (bin mean 1: counts x bins / (N x samples)) and the local T (mean
 v^2 of the particles found in a bin).
+
+State and continuation. `init(params, rng) -> State` and `run(state, params,
+observables, rng) -> (State, result)`, as the soft engine. A State is everything the
+event loop needs to go on exactly: each particle's position at its local time (not
+advanced to `t`: advancing would round every later event time differently from a run
+never stopped; `positions(state)` gives them at `t`), the tournament tree, the TC
+model's last-collision times, the next frequency draw, the index of the next sample on
+the grid, the collapse-rate check's window, and the running energy sums. `run` advances
+by params["t_end"] from state.t: every event at a time <= state.t + t_end is done, the
+rest stays pending in the tree, so n runs of T/n are one run of T event for event (the
+n ends n x (T/n) may differ from T in the last bit). A linear sample grid is global
+(k sample_dt, k counted on across runs); a log grid spans one run from t = 0 and cannot
+be continued. Counts and recordings are per run; the energy sums are cumulative.
 """
 
 import math
 import time
+from typing import NamedTuple
 
 import numba
 import numpy as np
 
 from . import walls
-from .errors import CollapseError
+from .errors import CollapseError, ConfigError
 from .params import check_rigid
 
 # Status codes returned by the compiled loop.
@@ -48,6 +62,60 @@ COLLAPSE_RATE = 2
 
 SAMPLED = ("temperature", "com", "particle_ke", "speed_hist", "wall_energy", "profiles")
 
+# Slots of the per-run counters the compiled loop increments (names: COUNTERS).
+COLLISIONS, WALL_LEFT, WALL_RIGHT, FREQUENCY_DRAWS, SAMPLES_AVERAGED, WALL_SPEEDS_STORED = range(6)
+COUNTERS = ("collisions", "wall_hits_left", "wall_hits_right", "frequency_draws",
+            "samples_averaged", "wall_speeds_stored")
+
+
+class State(NamedTuple):
+    """A rigid gas at time t, ready to continue (module docstring, "State")."""
+    t: float
+    x: np.ndarray  # position of particle i at its local time tl[i]
+    v: np.ndarray
+    tl: np.ndarray
+    t_last: np.ndarray  # time of each particle's last collision (TC model)
+    tree_t: np.ndarray  # tournament tree: event times, leaves from index P = size / 2
+    tree_k: np.ndarray  # and the slot each node's minimum comes from
+    t_freq: float  # next frequency-thermostat draw (inf: other walls)
+    k_sample: int  # index of the next time on the (linear) sample grid
+    n_events: int  # tree events so far, and the collapse-rate check's window:
+    next_check: int  # event count and time of its next and last check
+    t_check: float
+    dissipated: float  # kinetic energy dissipated in collisions since t = 0
+    wall_energy: float  # energy given by the left wall / frequency thermostat since t = 0
+    U0: float  # mean speed at t = 0, enters Eq. (17)
+
+
+class Params(NamedTuple):
+    """What the compiled loop reads of the checked parameters."""
+    L: float
+    e: float
+    tc: float
+    use_tc: bool
+    collapse_tol: float
+    wall_kind: int
+    T_wall: float
+    period: float
+    t_eq: float
+    t_end: float  # absolute time this run ends at
+    hist_vmax: float
+
+
+class Recorder(NamedTuple):
+    """Sample times of this run and the buffers; an empty buffer records nothing."""
+    times: np.ndarray
+    T: np.ndarray  # per sample
+    com: np.ndarray
+    wall_energy: np.ndarray
+    ke_sum: np.ndarray  # per particle, summed over samples from t_eq on
+    hist: np.ndarray  # velocity histogram counts
+    prof_n: np.ndarray  # particles per position bin
+    prof_v2: np.ndarray  # and their v^2
+    wall_speeds: np.ndarray  # speeds emitted by the left wall
+
+
+# ---------------------------------------------------------------- event times and tree
 
 @numba.njit(cache=True, inline="always")
 def collide(ui, uj, e):
@@ -71,24 +139,27 @@ def _pair_time(x, v, tl, i, t):
 
 
 @numba.njit(cache=True, inline="always")
-def _slot_time(x, v, tl, k, t, N, xl, xr):
+def _slot_time(x, v, tl, k, t, L):
     """Event time of slot k: 0 left wall, 1..N-1 pair (k-1, k), N right wall."""
+    N = x.shape[0]
     if k == 0:
         if v[0] < 0.0:
-            return tl[0] + (xl - x[0]) / v[0]
+            return tl[0] + (-0.5 * L - x[0]) / v[0]
         return np.inf
     if k == N:
         if v[N - 1] > 0.0:
-            return tl[N - 1] + (xr - x[N - 1]) / v[N - 1]
+            return tl[N - 1] + (0.5 * L - x[N - 1]) / v[N - 1]
         return np.inf
     return _pair_time(x, v, tl, k - 1, t)
 
 
 @numba.njit(cache=True, inline="always")
-def _tree_update(tt, ti, P, lo, hi, x, v, tl, t, N, xl, xr):
-    """Recompute slots lo..hi and their ancestors in the tournament tree."""
+def _tree_update(s, lo, hi, t, L):
+    """Recompute slots lo..hi at time t and their ancestors in the tournament tree."""
+    tt, ti = s.tree_t, s.tree_k
+    P = tt.shape[0] >> 1
     for k in range(lo, hi + 1):
-        tt[P + k] = _slot_time(x, v, tl, k, t, N, xl, xr)
+        tt[P + k] = _slot_time(s.x, s.v, s.tl, k, t, L)
     a = (P + lo) >> 1
     b = (P + hi) >> 1
     while a >= 1:
@@ -106,10 +177,12 @@ def _tree_update(tt, ti, P, lo, hi, x, v, tl, t, N, xl, xr):
 
 
 @numba.njit(cache=True)
-def _tree_build(tt, ti, P, x, v, tl, N, xl, xr):
+def _tree_build(tt, ti, x, v, tl, L):
+    N = x.shape[0]
+    P = tt.shape[0] >> 1
     for k in range(P):
         ti[P + k] = k
-        tt[P + k] = _slot_time(x, v, tl, k, 0.0, N, xl, xr) if k <= N else np.inf
+        tt[P + k] = _slot_time(x, v, tl, k, 0.0, L) if k <= N else np.inf
     for n in range(P - 1, 0, -1):
         left = 2 * n
         if tt[left] <= tt[left + 1]:
@@ -120,156 +193,218 @@ def _tree_build(tt, ti, P, x, v, tl, N, xl, xr):
             ti[n] = ti[left + 1]
 
 
-@numba.njit(cache=True)
-def _loop(x, v, L, e, tc, use_tc, collapse_tol, wall_kind, T_wall, period, t_end, sample_times,
-          t_eq, rng, rec_T, rec_com, rec_ke, rec_hist, rec_wall, T_out, com_out, ke_sum, hist,
-          hist_vmax, wall_out, wall_speeds, counts, sums, rec_prof, prof_n, prof_v2):
-    """The compiled event loop. Returns (status, time reached).
+# ---------------------------------------------------------------- events
 
-    counts: [pair collisions, left-wall hits, right-wall hits, frequency-thermostat draws,
-             samples averaged, wall speeds stored]; sums: [dissipated energy,
-             energy given by the left wall / frequency thermostat].
-    """
+@numba.njit(cache=True, inline="always")
+def _left_wall(s, p, rec, counts, rng, t):
+    """Particle 0 hits the left wall at t; returns the energy the wall gave."""
+    vin = s.v[0]
+    vout = walls.outgoing_speed(p.wall_kind, p.T_wall, rng, vin)
+    s.x[0] = -0.5 * p.L
+    s.tl[0] = t
+    s.v[0] = vout
+    if counts[WALL_SPEEDS_STORED] < rec.wall_speeds.shape[0]:
+        rec.wall_speeds[counts[WALL_SPEEDS_STORED]] = vout
+        counts[WALL_SPEEDS_STORED] += 1
+    counts[WALL_LEFT] += 1
+    _tree_update(s, 0, 1, t, p.L)
+    return 0.5 * (vout * vout - vin * vin)
+
+
+@numba.njit(cache=True, inline="always")
+def _right_wall(s, p, counts, t):
+    """The last particle reflects off the right wall at t."""
+    N = s.x.shape[0]
+    s.x[N - 1] = 0.5 * p.L
+    s.tl[N - 1] = t
+    s.v[N - 1] = -s.v[N - 1]
+    counts[WALL_RIGHT] += 1
+    _tree_update(s, N - 1, N, t, p.L)
+
+
+@numba.njit(cache=True, inline="always")
+def _friction(s, p, i, t):
+    """e of the collision of i and i+1 at t: 0 under the TC rule, else p.e."""
+    if not p.use_tc:
+        return p.e
+    j = i + 1
+    ee = p.e
+    if t - s.t_last[i] < p.tc or t - s.t_last[j] < p.tc:
+        ee = 0.0
+    s.t_last[i] = t
+    s.t_last[j] = t
+    return ee
+
+
+@numba.njit(cache=True, inline="always")
+def _pair(s, p, counts, i, t):
+    """Particles i and i+1 collide at t; returns the energy dissipated, or -1.0 when the
+    approach is too slow (collapse, not with the TC model)."""
+    j = i + 1
+    xc = s.x[i] + s.v[i] * (t - s.tl[i])
+    s.x[i] = xc
+    s.x[j] = xc
+    s.tl[i] = t
+    s.tl[j] = t
+    ui = s.v[i]
+    uj = s.v[j]
+    ee = _friction(s, p, i, t)
+    lost = 0.0
+    if ee > 0.0:
+        du = ui - uj
+        if not p.use_tc and du < p.collapse_tol * (abs(ui) + abs(uj)):
+            return -1.0
+        lost = ee * (1.0 - ee) * du * du
+    s.v[i], s.v[j] = collide(ui, uj, ee)
+    counts[COLLISIONS] += 1
+    _tree_update(s, i, i + 2, t, p.L)
+    return lost
+
+
+@numba.njit(cache=True, inline="always")
+def _frequency_draw(s, p, counts, rng, t):
+    """Frequency thermostat at t: particle 0 gets a Maxwell-Boltzmann velocity; returns
+    the energy given."""
+    s.x[0] += s.v[0] * (t - s.tl[0])
+    s.tl[0] = t
+    vin = s.v[0]
+    s.v[0] = math.sqrt(p.T_wall) * rng.standard_normal()
+    counts[FREQUENCY_DRAWS] += 1
+    _tree_update(s, 0, 1, t, p.L)
+    return 0.5 * (s.v[0] * s.v[0] - vin * vin)
+
+
+@numba.njit(cache=True, inline="always")
+def _rate_too_high(v, L, events, dt):
+    """Collapse backstop: `events` in time dt, far above the gas estimate N^2 sqrt(T) / L."""
+    N = v.shape[0]
+    T_now = 0.0
+    for m in range(N):
+        T_now += v[m] * v[m]
+    T_now /= N
+    return events / max(dt, 1e-300) > 1e6 * N * N * math.sqrt(T_now) / L
+
+
+@numba.njit(cache=True, inline="always")
+def _sample(s, p, rec, counts, j, ts, wall_energy):
+    """Record sample j of this run at time ts (positions extrapolated from local times)."""
+    x, v, tl = s.x, s.v, s.tl
     N = x.shape[0]
-    xl = -0.5 * L
-    xr = 0.5 * L
-    tl = np.zeros(N)
-    tlast = np.full(N, -np.inf)
-    P = 1
-    while P < N + 1:
-        P *= 2
-    tt = np.empty(2 * P)
-    ti = np.empty(2 * P, dtype=np.int64)
-    _tree_build(tt, ti, P, x, v, tl, N, xl, xr)
+    if rec.T.shape[0] > 0 or rec.com.shape[0] > 0:
+        s2 = 0.0
+        sx = 0.0
+        for m in range(N):
+            s2 += v[m] * v[m]
+            sx += x[m] + v[m] * (ts - tl[m])
+        if rec.T.shape[0] > 0:
+            rec.T[j] = s2 / N
+        if rec.com.shape[0] > 0:
+            rec.com[j] = sx / N
+    if rec.wall_energy.shape[0] > 0:
+        rec.wall_energy[j] = wall_energy
+    ke, hist, prof = rec.ke_sum.shape[0] > 0, rec.hist.shape[0] > 0, rec.prof_n.shape[0] > 0
+    if ts >= p.t_eq and (ke or hist or prof):
+        counts[SAMPLES_AVERAGED] += 1
+        nbins = rec.hist.shape[0]
+        nprof = rec.prof_n.shape[0]
+        for m in range(N):
+            if ke:
+                rec.ke_sum[m] += 0.5 * v[m] * v[m]
+            if hist:
+                b = int((v[m] + p.hist_vmax) / (2.0 * p.hist_vmax) * nbins)
+                if 0 <= b < nbins:
+                    rec.hist[b] += 1
+            if prof:
+                # a particle at the right wall (x = L/2) counts in the last bin
+                b = min(int((x[m] + v[m] * (ts - tl[m]) + 0.5 * p.L) / p.L * nprof), nprof - 1)
+                rec.prof_n[b] += 1
+                rec.prof_v2[b] += v[m] * v[m]
 
-    k_sample = 0
-    n_samples = sample_times.shape[0]
-    t_sample = sample_times[0] if n_samples > 0 else np.inf
-    freq = wall_kind == walls.FREQUENCY
-    t_freq = period if freq else np.inf
-    nbins = hist.shape[0]
-    nprof = prof_n.shape[0]
-    sqrtT = math.sqrt(T_wall)
 
+# ---------------------------------------------------------------- the time loop
+
+@numba.njit(cache=True)
+def _loop(s, p, rec, counts, rng):
+    """Events in time order up to p.t_end; returns (status, time reached, State)."""
+    N = s.x.shape[0]
+    t, t_freq = s.t, s.t_freq
+    n_events, next_check, t_check = s.n_events, s.next_check, s.t_check
+    dissipated, wall_energy = s.dissipated, s.wall_energy
     window = 1000 * N
-    next_check = window
-    t_check = 0.0
-    n_events = 0
-    t = 0.0
+    n_samples = rec.times.shape[0]
+    j = 0
+    t_sample = rec.times[0] if n_samples > 0 else np.inf
+    status = OK
     while True:
-        t_ev = tt[1]
+        t_ev = s.tree_t[1]
         t_timed = t_sample if t_sample < t_freq else t_freq
-        if t_ev < t_timed and t_ev <= t_end:
+        if t_ev < t_timed and t_ev <= p.t_end:
             t = t_ev
-            k = ti[1]
+            k = s.tree_k[1]
             n_events += 1
             if k == 0:
-                vin = v[0]
-                vout = walls.outgoing_speed(wall_kind, T_wall, rng, vin)
-                x[0] = xl
-                tl[0] = t
-                v[0] = vout
-                sums[1] += 0.5 * (vout * vout - vin * vin)
-                if counts[5] < wall_speeds.shape[0]:
-                    wall_speeds[counts[5]] = vout
-                    counts[5] += 1
-                counts[1] += 1
-                _tree_update(tt, ti, P, 0, 1, x, v, tl, t, N, xl, xr)
+                wall_energy += _left_wall(s, p, rec, counts, rng, t)
             elif k == N:
-                x[N - 1] = xr
-                tl[N - 1] = t
-                v[N - 1] = -v[N - 1]
-                counts[2] += 1
-                _tree_update(tt, ti, P, N - 1, N, x, v, tl, t, N, xl, xr)
+                _right_wall(s, p, counts, t)
             else:
-                i = k - 1
-                j = k
-                xc = x[i] + v[i] * (t - tl[i])
-                x[i] = xc
-                x[j] = xc
-                tl[i] = t
-                tl[j] = t
-                ui = v[i]
-                uj = v[j]
-                ee = e
-                if use_tc:
-                    if t - tlast[i] < tc or t - tlast[j] < tc:
-                        ee = 0.0
-                    tlast[i] = t
-                    tlast[j] = t
-                if ee > 0.0:
-                    du = ui - uj
-                    if not use_tc and du < collapse_tol * (abs(ui) + abs(uj)):
-                        return COLLAPSE_SLOW_APPROACH, t
-                    sums[0] += ee * (1.0 - ee) * du * du
-                v[i], v[j] = collide(ui, uj, ee)
-                counts[0] += 1
-                _tree_update(tt, ti, P, k - 1, k + 1, x, v, tl, t, N, xl, xr)
-            if n_events >= next_check and not use_tc:
-                # Backstop against collapse: collision rate far above the gas estimate.
-                T_now = 0.0
-                for m in range(N):
-                    T_now += v[m] * v[m]
-                T_now /= N
-                rate = window / max(t - t_check, 1e-300)
-                if rate > 1e6 * N * N * math.sqrt(T_now) / L:
-                    return COLLAPSE_RATE, t
+                lost = _pair(s, p, counts, k - 1, t)
+                if lost < 0.0:
+                    status = COLLAPSE_SLOW_APPROACH
+                    break
+                dissipated += lost
+            if n_events >= next_check and not p.use_tc:
+                if _rate_too_high(s.v, p.L, window, t - t_check):
+                    status = COLLAPSE_RATE
+                    break
                 t_check = t
                 next_check += window
-        elif t_timed <= t_end:
+        elif t_timed <= p.t_end:
             if t_freq < t_sample:
                 t = t_freq
-                x[0] += v[0] * (t - tl[0])
-                tl[0] = t
-                vin = v[0]
-                v[0] = sqrtT * rng.standard_normal()
-                sums[1] += 0.5 * (v[0] * v[0] - vin * vin)
-                counts[3] += 1
-                t_freq += period
-                _tree_update(tt, ti, P, 0, 1, x, v, tl, t, N, xl, xr)
+                wall_energy += _frequency_draw(s, p, counts, rng, t)
+                t_freq += p.period
             else:
-                ts = t_sample
-                if rec_T or rec_com:
-                    s2 = 0.0
-                    sx = 0.0
-                    for m in range(N):
-                        s2 += v[m] * v[m]
-                        sx += x[m] + v[m] * (ts - tl[m])
-                    if rec_T:
-                        T_out[k_sample] = s2 / N
-                    if rec_com:
-                        com_out[k_sample] = sx / N
-                if rec_wall:
-                    wall_out[k_sample] = sums[1]
-                if ts >= t_eq and (rec_ke or rec_hist or rec_prof):
-                    counts[4] += 1
-                    for m in range(N):
-                        if rec_ke:
-                            ke_sum[m] += 0.5 * v[m] * v[m]
-                        if rec_hist:
-                            b = int((v[m] + hist_vmax) / (2.0 * hist_vmax) * nbins)
-                            if 0 <= b < nbins:
-                                hist[b] += 1
-                        if rec_prof:
-                            # a particle at the right wall (x = L/2) counts in the last bin
-                            b = min(int((x[m] + v[m] * (ts - tl[m]) - xl) / L * nprof), nprof - 1)
-                            prof_n[b] += 1
-                            prof_v2[b] += v[m] * v[m]
-                k_sample += 1
-                t_sample = sample_times[k_sample] if k_sample < n_samples else np.inf
+                _sample(s, p, rec, counts, j, t_sample, wall_energy)
+                j += 1
+                t_sample = rec.times[j] if j < n_samples else np.inf
         else:
             break
-    # Bring every particle to t_end.
-    for m in range(N):
-        x[m] += v[m] * (t_end - tl[m])
-    return OK, t_end
+    while status == OK and j < n_samples:  # a grid time past t_end by round-off
+        _sample(s, p, rec, counts, j, rec.times[j], wall_energy)
+        j += 1
+    if status == OK:
+        t = p.t_end
+    out = State(t, s.x, s.v, s.tl, s.t_last, s.tree_t, s.tree_k, t_freq, s.k_sample + j,
+                n_events, next_check, t_check, dissipated, wall_energy, s.U0)
+    return status, t, out
 
 
-def sample_grid(p):
-    """Sample times: t = 0, sample_dt, 2 sample_dt, ... <= t_end (linear), or t = 0 and
-    samples_per_decade log-spaced times from sample_dt to t_end (log: cooling spans decades)."""
+@numba.njit(cache=True)
+def _positions(x, v, tl, t):
+    out = np.empty_like(x)
+    for m in range(x.shape[0]):
+        out[m] = x[m] + v[m] * (t - tl[m])
+    return out
+
+
+def positions(state):
+    """Particle positions at state.t."""
+    return _positions(state.x, state.v, state.tl, state.t)
+
+
+# ---------------------------------------------------------------- Python side
+
+def sample_grid(p, k0=0, t_stop=None):
+    """Sample times up to t_stop (default t_end).
+
+    linear: k sample_dt for k = k0, k0 + 1, ... with k sample_dt <= t_stop (to 1e-9 of a
+    step); log: t = 0 and samples_per_decade log-spaced times from sample_dt to t_end
+    (cooling spans decades; one run from t = 0 only).
+    """
+    t_stop = p["t_end"] if t_stop is None else t_stop
     if p["sample_grid"] == "linear":
-        return np.arange(int(math.floor(p["t_end"] / p["sample_dt"] + 1e-9)) + 1) * p["sample_dt"]
+        last = int(math.floor(t_stop / p["sample_dt"] + 1e-9))
+        return np.arange(k0, last + 1) * p["sample_dt"]
     decades = math.log10(p["t_end"] / p["sample_dt"])
     n = max(int(math.ceil(decades * p["samples_per_decade"])), 1) + 1
     return np.concatenate(([0.0], np.geomspace(p["sample_dt"], p["t_end"], n)))
@@ -296,105 +431,178 @@ def initial_state(p, rng):
     return x, v
 
 
-def simulate(params, observables, rng):
-    """Run one rigid-particle simulation; return {"series", "counts", "attrs"}.
+def _given(name, value, N, L):
+    a = np.array(value, dtype=np.float64)
+    if a.shape != (N,) or not np.all(np.isfinite(a)):
+        raise ConfigError(f"{name}: must be {N} finite numbers (N = {N})")
+    if name == "x_init" and (np.any(np.diff(a) < 0) or a[0] < -0.5 * L or a[-1] > 0.5 * L):
+        raise ConfigError(f"{name}: must be sorted and inside [-L/2, L/2] = "
+                          f"[{-0.5 * L:g}, {0.5 * L:g}]")
+    return a
 
-    params: see params.RIGID and params.RIGID_CHOICES (checked here, before any work).
-    observables: names from observe.names("rigid"); only those are recorded.
-    """
+
+def init(params, rng, *, x_init=None, v_init=None):
+    """The State at t = 0: positions and velocities from `initial_state` (or x_init,
+    v_init as given), the event tree built, nothing recorded yet."""
+    p = check_rigid(params)
+    N, L = p["N"], float(p["L"])
+    if x_init is None or v_init is None:
+        x, v = initial_state(p, rng)
+    if x_init is not None:
+        x = _given("x_init", x_init, N, L)
+    if v_init is not None:
+        v = _given("v_init", v_init, N, L)
+    size = 2
+    while size < 2 * (N + 1):
+        size *= 2
+    tree_t, tree_k = np.empty(size), np.empty(size, dtype=np.int64)
+    tl = np.zeros(N)
+    _tree_build(tree_t, tree_k, x, v, tl, L)
+    freq = p["thermostat"] == "frequency"
+    return State(t=0.0, x=x, v=v, tl=tl, t_last=np.full(N, -np.inf), tree_t=tree_t,
+                 tree_k=tree_k, t_freq=float(p["period"]) if freq else np.inf, k_sample=0,
+                 n_events=0, next_check=1000 * N, t_check=0.0, dissipated=0.0,
+                 wall_energy=0.0, U0=float(np.mean(np.abs(v))))
+
+
+def _recorder(p, obs, times, N):
+    def buf(name, n, dtype=np.float64):
+        return np.zeros(n if name in obs else 0, dtype=dtype)
+
+    n = times.size
+    return Recorder(times=times, T=buf("temperature", n), com=buf("com", n),
+                    wall_energy=buf("wall_energy", n), ke_sum=buf("particle_ke", N),
+                    hist=buf("speed_hist", p["hist_bins"], np.int64),
+                    prof_n=buf("profiles", p["hist_bins"], np.int64),
+                    prof_v2=buf("profiles", p["hist_bins"]),
+                    wall_speeds=buf("wall_speeds", p["wall_record_max"]))
+
+
+def _loop_params(p, t_stop):
+    return Params(L=float(p["L"]), e=float(p["e"]), tc=float(p["tc"]),
+                  use_tc=p["collapse"] == "tc", collapse_tol=float(p["collapse_tol"]),
+                  wall_kind=walls.code(p["thermostat"], walls.RIGID_THERMOSTATS),
+                  T_wall=float(p["T_wall"]), period=float(p["period"]),
+                  t_eq=float(p["t_eq"]), t_end=float(t_stop),
+                  hist_vmax=float(p["hist_vmax"]))
+
+
+def _copy(state):
+    return state._replace(**{f: getattr(state, f).copy() for f in
+                             ("x", "v", "tl", "t_last", "tree_t", "tree_k")})
+
+
+def run(state, params, observables, rng):
+    """Advance `state` by params["t_end"]; return (State, result) with result
+    {"series", "counts", "attrs", "params"} of this run. `state` is not modified."""
     p = check_rigid(params, observables)
     obs = set(observables)
-    x, v = initial_state(p, rng)
-    U0 = float(np.mean(np.abs(v)))  # initial mean speed, enters Eq. (17)
-    t_grid = sample_grid(p)
-    n_samples = t_grid.size
-    sampled = obs & set(SAMPLED)
-
-    def buf(name, n):
-        return np.zeros(n if name in obs else 0)
-
-    T_out = buf("temperature", n_samples)
-    com_out = buf("com", n_samples)
-    wall_out = buf("wall_energy", n_samples)
-    ke_sum = buf("particle_ke", p["N"])
-    hist = np.zeros(p["hist_bins"] if "speed_hist" in obs else 1, dtype=np.int64)
-    wall_speeds = np.zeros(p["wall_record_max"] if "wall_speeds" in obs else 0)
-    counts = np.zeros(6, dtype=np.int64)
-    sums = np.zeros(2)
-    n_prof = p["hist_bins"] if "profiles" in obs else 1
-    prof_n = np.zeros(n_prof, dtype=np.int64)
-    prof_v2 = np.zeros(n_prof)
-    wall_kind = walls.code(p["thermostat"], walls.RIGID_THERMOSTATS)
-
+    N = p["N"]
+    if state.x.shape != (N,):
+        raise ConfigError(f"N = {N}: the state holds {state.x.size} particles")
+    t_stop = state.t + p["t_end"]
+    sampled = bool(obs & set(SAMPLED))
+    if p["sample_grid"] == "log" and state.t > 0 and sampled:
+        raise ConfigError("sample_grid: log cannot continue from a state (its times span "
+                          "one run from t = 0); allowed here: linear")
+    t_grid = sample_grid(p, state.k_sample, t_stop)
+    rec = _recorder(p, obs, t_grid if sampled else t_grid[:0], N)
+    counts = np.zeros(len(COUNTERS), dtype=np.int64)
     start = time.perf_counter()
-    status, t_reached = _loop(
-        x, v, p["L"], p["e"], p["tc"], p["collapse"] == "tc", p["collapse_tol"], wall_kind,
-        p["T_wall"], p["period"], p["t_end"], t_grid if sampled else t_grid[:0], p["t_eq"], rng,
-        "temperature" in obs, "com" in obs, "particle_ke" in obs, "speed_hist" in obs,
-        "wall_energy" in obs, T_out, com_out, ke_sum,
-        hist, p["hist_vmax"], wall_out, wall_speeds, counts, sums,
-        "profiles" in obs, prof_n, prof_v2,
-    )
+    status, t_reached, out = _loop(_copy(state), _loop_params(p, t_stop), rec, counts, rng)
     wall_s = time.perf_counter() - start
+    c = dict(zip(COUNTERS, map(int, counts)))
     if status != OK:
-        slow = status == COLLAPSE_SLOW_APPROACH
-        why = (f"approach speed below {p['collapse_tol']:g} of the pair's speeds" if slow
-               else "collision rate above 1e6 x the gas estimate")
-        err = CollapseError(
-            f"inelastic collapse at t = {t_reached:.6g} (e = {p['e']}, N = {p['N']}): {why}. "
-            "Use a smaller e or N, or set collapse: tc with a tc > 0 (TC model)."
-        )
-        err.time, err.cause = t_reached, ("slow_approach" if slow else "collision_rate")
-        err.counts = dict(zip(("collisions", "wall_hits_left", "wall_hits_right"),
-                              map(int, counts[:3])))
-        raise err
+        raise _collapse(p, status, t_reached, c)
+    if not sampled:
+        out = out._replace(k_sample=state.k_sample + t_grid.size)
+    return out, _result(p, obs, out, rec, t_grid, c, wall_s)
 
+
+def _collapse(p, status, t, c):
+    slow = status == COLLAPSE_SLOW_APPROACH
+    why = (f"approach speed below {p['collapse_tol']:g} of the pair's speeds" if slow
+           else "collision rate above 1e6 x the gas estimate")
+    err = CollapseError(
+        f"inelastic collapse at t = {t:.6g} (e = {p['e']}, N = {p['N']}): {why}. "
+        "Use a smaller e or N, or set collapse: tc with a tc > 0 (TC model)."
+    )
+    err.time, err.cause = t, ("slow_approach" if slow else "collision_rate")
+    err.counts = {k: c[k] for k in ("collisions", "wall_hits_left", "wall_hits_right")}
+    return err
+
+
+def _result(p, obs, s, rec, t_grid, c, wall_s):
+    """The run's result dict from its final State and recorder."""
     series = {}
     if obs & {"temperature", "com", "wall_energy"}:
         series["t"] = t_grid
     if "temperature" in obs:
-        series["T"] = T_out
+        series["T"] = rec.T
     if "com" in obs:
-        series["com"] = com_out
+        series["com"] = rec.com
     if "wall_energy" in obs:
-        series["wall_energy"] = wall_out
-    n_avg = int(counts[4])
+        series["wall_energy"] = rec.wall_energy
+    n_avg = c["samples_averaged"]
     if "particle_ke" in obs:
-        series["particle_ke"] = ke_sum / max(n_avg, 1)
+        series["particle_ke"] = rec.ke_sum / max(n_avg, 1)
     if "speed_hist" in obs:
-        series["speed_hist"] = hist
+        series["speed_hist"] = rec.hist
         series["speed_hist_edges"] = np.linspace(-p["hist_vmax"], p["hist_vmax"],
                                                  p["hist_bins"] + 1)
     if "profiles" in obs:
         nb = p["hist_bins"]
         series["profile_x"] = (np.arange(nb) + 0.5) / nb - 0.5  # bin centres of X/L
-        series["profile_counts"] = prof_n
-        series["profile_density"] = prof_n * nb / (p["N"] * max(n_avg, 1))  # rho(X)/rho
-        series["profile_T"] = np.divide(prof_v2, prof_n, out=np.zeros(nb), where=prof_n > 0)
+        series["profile_counts"] = rec.prof_n
+        series["profile_density"] = rec.prof_n * nb / (p["N"] * max(n_avg, 1))  # rho(X)/rho
+        series["profile_T"] = np.divide(rec.prof_v2, rec.prof_n, out=np.zeros(nb),
+                                        where=rec.prof_n > 0)
     if "final_state" in obs:
-        series["x_final"] = x
-        series["v_final"] = v
+        series["x_final"] = positions(s)
+        series["v_final"] = s.v.copy()
     if "wall_speeds" in obs:
-        series["wall_speeds"] = wall_speeds[: counts[5]]
+        series["wall_speeds"] = rec.wall_speeds[: c["wall_speeds_stored"]]
     # Count names and meanings: observe.COUNTS (shared with the soft engine).
     wall_sets_speed = p["thermostat"] in ("gaussian", "stochastic", "constant")
     return {
         "series": series,
         "counts": {
-            "collisions": int(counts[0]),
-            "wall_hits_left": int(counts[1]),
-            "wall_hits_right": int(counts[2]),
-            "thermostat_events": int(counts[3] + (counts[1] if wall_sets_speed else 0)),
-            "samples_averaged": int(counts[4]),
-            "wall_speeds_stored": int(counts[5]),
+            "collisions": c["collisions"],
+            "wall_hits_left": c["wall_hits_left"],
+            "wall_hits_right": c["wall_hits_right"],
+            "thermostat_events": c["frequency_draws"] + (c["wall_hits_left"]
+                                                         if wall_sets_speed else 0),
+            "samples_averaged": n_avg,
+            "wall_speeds_stored": c["wall_speeds_stored"],
         },
         "attrs": {
-            "dissipated_energy": float(sums[0]),
-            "wall_energy_total": float(sums[1]),
-            "T_final": float(np.mean(v * v)),
-            "U0": U0,
+            "dissipated_energy": float(s.dissipated),
+            "wall_energy_total": float(s.wall_energy),
+            "T_final": float(np.mean(s.v * s.v)),
+            "U0": s.U0,
             "sim_time": p["t_end"],
-            "loop_wall_s": wall_s,
+            "wall_time_s": wall_s,
         },
         "params": p,
     }
+
+
+def simulate(params, observables, rng, *, x_init=None, v_init=None, state=None,
+             return_state=False):
+    """Run one rigid-particle simulation; return {"series", "counts", "attrs", "params"}.
+
+    params: see params.RIGID and params.RIGID_CHOICES (checked here, before any work).
+    observables: names from observe.names("rigid"); only those are recorded.
+    x_init, v_init: start from these instead of `initial_state` (not with `state`).
+    state: continue from a State (returned under "state" with return_state=True) for
+    params["t_end"] more; see the module docstring.
+    """
+    p = check_rigid(params, observables)
+    if state is None:
+        state = init(p, rng, x_init=x_init, v_init=v_init)
+    elif x_init is not None or v_init is not None:
+        raise ConfigError("x_init, v_init: not allowed when continuing from a state")
+    state, result = run(state, p, observables, rng)
+    if return_state:
+        result["state"] = state
+    return result
