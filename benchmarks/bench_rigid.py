@@ -3,7 +3,9 @@
 Cases: elastic and e = 0.005, stochastic wall, T_wall = 1. At e = 0.005 the gas
 collapses above N ~ 600 (McNamara & Young), so N >= 1000 runs with the TC model
 (tc = 1e-6), which changes the physics of clusters, not the cost of an event.
-Each figure is the best of `repeats` runs of about 2e7 collisions on one core. With
+Each figure is the best of `repeats` runs of about 2e7 collisions on one core, timed in
+CPU time of this process (on an idle machine its wall time; on a shared one less
+disturbed by the others). With
 `against` (a git ref) the engine of that commit runs too, each repeat alternating old and
 new, so both see the same machine load; the row gets the old figure and new / old.
 """
@@ -42,9 +44,9 @@ def ns_per_collision(N, e, repeats=3, engines=None):
     for seed in range(repeats):
         for k, engine in enumerate(engines):
             rng = np.random.default_rng(seed)
-            start = time.perf_counter()
+            start = time.process_time()
             r = engine.simulate(_params(N, e, t_end), [], rng)
-            elapsed = time.perf_counter() - start
+            elapsed = time.process_time() - start
             best[k] = min(best[k], elapsed / max(r["counts"]["collisions"], 1) * 1e9)
     return best
 

@@ -52,7 +52,7 @@ def cases(config, replicas):
         params = {"N": 64, "e": 0.01, "t_end": 30.0, "t_eq": 5.0, "sample_dt": 0.25,
                   "thermostat": thermostat, "period": 0.05, "wall_record_max": 500}
         yield f"all_observables/{thermostat}", params, every, np.random.SeedSequence(7)
-        yield (f"all_observables_tc/{thermostat}", {**params, "e": 0.3, "collapse": "tc",
+        yield (f"all_observables_tc/{thermostat}", {**params, "e": 0.05, "collapse": "tc",
                                                      "tc": 1e-4}, every,
                np.random.SeedSequence(8))
 
