@@ -4,7 +4,7 @@
 
 Prints one line per figure, or with --json one JSON list of
 {"engine", "N", "case", "ns_per_unit", "unit"} objects for other scripts to compare.
-`--against REF` (soft) also times the engine as of git REF (benchmarks/gitref.py) in the
+`--against REF` also times the engines as of git REF (benchmarks/gitref.py) in the
 same run, case by case, and prints old, new and old / new. Run it on an otherwise idle
 machine; every figure is on one core.
 """
@@ -23,18 +23,18 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--json", action="store_true", help="print one JSON list")
     parser.add_argument("--engine", choices=("rigid", "soft", "all"), default="all")
-    parser.add_argument("--against", metavar="REF", help="soft: also time the engine at REF")
+    parser.add_argument("--against", metavar="REF", help="also time the engines at REF")
     args = parser.parse_args()
     rows = []
+    if args.against:
+        import gitref
     if args.engine in ("rigid", "all"):
-        rows += bench_rigid.run()
+        rows += bench_rigid.run(gitref.engine_at(args.against, "rigid") if args.against else None)
     if args.engine in ("soft", "all"):
         import bench_soft
 
         old = None
         if args.against:
-            import gitref
-
             old = gitref.engine_at(args.against, "soft")
         rows += bench_soft.rows(old)
     if args.json:

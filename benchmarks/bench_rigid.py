@@ -5,9 +5,9 @@ collapses above N ~ 600 (McNamara & Young), so N >= 1000 runs with the TC model
 (tc = 1e-6), which changes the physics of clusters, not the cost of an event.
 Each figure is the best of `repeats` runs of about 2e7 collisions on one core, timed in
 CPU time of this process (on an idle machine its wall time; on a shared one less
-disturbed by the others). With
-`against` (a git ref) the engine of that commit runs too, each repeat alternating old and
-new, so both see the same machine load; the row gets the old figure and new / old.
+disturbed by the others). With `old` (the rigid module at another commit,
+benchmarks/gitref.py) each repeat runs old and new in turn, so both see the same machine
+load; the row gains "ns_old" and "ratio" (old / new).
 """
 
 import os
@@ -63,17 +63,12 @@ def compile_seconds():
     return cold, warm
 
 
-def run(against=None):
-    """Rows of {"engine", "N", "case", "ns_per_unit", "unit"}; with `against` (a git ref)
-    the collision rows also carry "against", "ns_per_unit_against" and "ratio" (new / old).
-    """
+def run(old=None):
+    """Rows of {"engine", "N", "case", "ns_per_unit", "unit"}; the collision rows gain
+    "ns_old" and "ratio" (old / new) when `old` (a rigid module) is given."""
     from granular1d import rigid
 
-    engines = [rigid]
-    if against:
-        import ref_engine
-
-        engines.append(ref_engine.load(against, "rigid"))
+    engines = [rigid] + ([old] if old else [])
     cold, warm = compile_seconds()
     rows = [
         {"engine": "rigid", "N": 4, "case": "compile (empty cache)", "ns_per_unit": cold * 1e9,
@@ -87,8 +82,7 @@ def run(against=None):
             best = ns_per_collision(N, e, engines=engines)
             row = {"engine": "rigid", "N": N, "case": name, "ns_per_unit": best[0],
                    "unit": "collision"}
-            if against:
-                row.update(against=against, ns_per_unit_against=best[1],
-                           ratio=best[0] / best[1])
+            if old:
+                row.update(ns_old=best[1], ratio=best[1] / best[0])
             rows.append(row)
     return rows

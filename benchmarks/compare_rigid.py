@@ -15,7 +15,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-import ref_engine  # noqa: E402
+import gitref  # noqa: E402
 
 from granular1d import observe, rigid, scenes  # noqa: E402
 from granular1d.errors import CollapseError  # noqa: E402
@@ -85,7 +85,7 @@ def main():
     parser.add_argument("--against", default="334e0ae", help="git ref of the old engine")
     parser.add_argument("--replicas", type=int, default=2, help="replicas per case")
     args = parser.parse_args()
-    old = ref_engine.load(args.against, "rigid")
+    old = gitref.engine_at(args.against, "rigid")
     config = scenes.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
     failed = n = 0
     for label, params, observables, seed in cases(config, args.replicas):

@@ -144,8 +144,15 @@ def test_segment_parameters_are_checked():
         segments.split(dict(p, eq_steps=100), 4)
     with pytest.raises(ConfigError, match=r"segments = 0: must be an integer in \[1, inf\)"):
         segments.split(p, 0)
-    with pytest.raises(ConfigError, match="engine 'rigid' cannot continue"):
-        check_segments("rigid", {"N": 10, "t_end": 10.0, "sample_dt": 1.0}, 2)
+    rigid = {"N": 10, "t_end": 10.0, "sample_dt": 1.0}
+    assert check_segments("rigid", rigid, 2, ["temperature"])["t_end"] == 5.0
+    with pytest.raises(ConfigError, match="sample_grid: log cannot continue"):
+        check_segments("rigid", dict(rigid, sample_dt=0.01, sample_grid="log"), 2, ["temperature"])
+    with pytest.raises(ConfigError, match="wall_speeds cannot continue"):
+        check_segments("rigid", rigid, 2, ["wall_speeds"])
+    if "wall_energy" not in segments.TIME_SERIES:
+        with pytest.raises(ConfigError, match="wall_energy is not joined across segments"):
+            check_segments("rigid", rigid, 2, ["wall_energy"])
 
 
 def test_snapshot_of_an_unfinished_run_is_its_first_segments(tmp_path):

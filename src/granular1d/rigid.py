@@ -503,9 +503,8 @@ def run(state, params, observables, rng):
         raise ConfigError(f"N = {N}: the state holds {state.x.size} particles")
     t_stop = state.t + p["t_end"]
     sampled = bool(obs & set(SAMPLED))
-    if p["sample_grid"] == "log" and state.t > 0 and sampled:
-        raise ConfigError("sample_grid: log cannot continue from a state (its times span "
-                          "one run from t = 0); allowed here: linear")
+    if state.t > 0:
+        check_continuable(p, obs)
     t_grid = sample_grid(p, state.k_sample, t_stop)
     rec = _recorder(p, obs, t_grid if sampled else t_grid[:0], N)
     counts = np.zeros(len(COUNTERS), dtype=np.int64)
@@ -518,6 +517,16 @@ def run(state, params, observables, rng):
     if not sampled:
         out = out._replace(k_sample=state.k_sample + t_grid.size)
     return out, _result(p, obs, out, rec, t_grid, c, wall_s)
+
+
+def check_continuable(p, observables):
+    """ConfigError unless runs of `p` can continue one another (module docstring)."""
+    if p["sample_grid"] == "log" and set(observables) & set(SAMPLED):
+        raise ConfigError("sample_grid: log cannot continue from a state (its times span "
+                          "one run from t = 0); allowed here: linear")
+    if "wall_speeds" in observables:
+        raise ConfigError("observables: wall_speeds cannot continue from a state (its "
+                          "length differs from run to run); record it in one run")
 
 
 def _collapse(p, status, t, c):

@@ -11,7 +11,7 @@ from . import params as param_checks
 from .store import write_run
 
 ENGINES = param_checks.ENGINES
-RESUMABLE = ("soft",)  # engines that continue from a returned state (run in segments)
+RESUMABLE = ("rigid", "soft")  # engines that continue from a returned state (in segments)
 
 
 def engine_function(name):
@@ -48,7 +48,16 @@ def check_segments(engine, run_params, segments, observables=()):
     if segments > 1 and engine not in RESUMABLE:
         raise param_checks.ConfigError(f"segments = {segments}: engine {engine!r} cannot "
                                        f"continue from a state; allowed: {', '.join(RESUMABLE)}")
-    return check_params(engine, seg_params, observables)
+    q = check_params(engine, seg_params, observables)
+    if segments > 1 and engine == "rigid":
+        from .rigid import check_continuable
+
+        check_continuable(q, observables)
+        if "wall_energy" in observables and "wall_energy" not in seg.TIME_SERIES:
+            raise param_checks.ConfigError(f"segments = {segments}: observable wall_energy "
+                                           "is not joined across segments "
+                                           "(segments.TIME_SERIES); record it in one run")
+    return q
 
 
 def case_params(scene, case):

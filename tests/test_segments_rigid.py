@@ -1,0 +1,86 @@
+"""Checkpointed segments of the rigid engine: a run in n segments equals one long run bit
+for bit, and a run killed after its first checkpoint and rerun equals one never killed."""
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from granular1d import rigid, segments
+from granular1d.store import read_run
+
+OBS = ["temperature", "com", "profiles", "final_state"]
+
+
+@pytest.mark.parametrize("extra", [{"thermostat": "stochastic", "e": 0.001},
+                                   {"thermostat": "frequency", "period": 0.0243, "e": 0.0}],
+                         ids=["stochastic", "frequency"])
+def test_segmented_rigid_run_equals_one_long_run(extra, tmp_path):
+    p = {"N": 50, "t_end": 200.0, "sample_dt": 0.5, **extra}
+    one = rigid.simulate(p, OBS, np.random.default_rng(3))
+    seg = segments.run(rigid.simulate, p, OBS, np.random.default_rng(3), 8, tmp_path / "ck",
+                       log=lambda *_: None)
+    s1, s8 = one["series"], seg["series"]
+    for name in ("t", "T", "com"):  # the grid k sample_dt runs on
+        np.testing.assert_array_equal(s8[name], s1[name], err_msg=name)
+    np.testing.assert_array_equal(s8["segment_profile_counts"].sum(axis=0),
+                                  s1["profile_counts"])
+    for name in ("x_final", "v_final"):  # the last segment's end is the run's
+        np.testing.assert_array_equal(s8[f"segment_{name}"][-1], s1[name])
+    for name, value in one["counts"].items():
+        assert seg["counts"][name] == value, name
+    for name in ("dissipated_energy", "wall_energy_total", "T_final", "U0"):
+        assert seg["attrs"][name] == one["attrs"][name], name  # cumulative in the state
+    assert one["counts"]["collisions"] > 100_000 and one["counts"]["wall_hits_left"] > 100
+    np.testing.assert_allclose(s8["segment_t_end"], np.arange(1, 9) * 25.0, rtol=1e-15)
+    assert seg["params"]["t_end"] == 200.0 and seg["attrs"]["segments"] == 8
+
+
+RUN = """
+import sys
+from granular1d.runner import run_case
+p = dict(N=100, e=0.001, thermostat="stochastic", t_end=4000.0, sample_dt=1.0)
+run_case("rigid", p, {obs!r}, 1998, "test", "kill", 0, sys.argv[1], segments=40)
+"""
+
+
+def start_run(out):
+    return subprocess.Popen([sys.executable, "-c", RUN.format(obs=OBS), str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+def test_killed_rigid_run_resumes_bit_identical(tmp_path):
+    """SIGKILL a subprocess run (40 segments of ~5e5 collisions) once its first checkpoint
+    is on disk, rerun it, and compare every array with a run never killed."""
+    never = tmp_path / "never.h5"
+    ref = start_run(never)
+    killed = tmp_path / "killed.h5"
+    ck = segments.checkpoint_dir(killed)
+    proc = start_run(killed)
+    deadline = time.monotonic() + 300
+    while not (ck / "progress.pkl").exists():
+        assert proc.poll() is None, proc.stdout.read()
+        assert time.monotonic() < deadline
+        time.sleep(0.002)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not killed.exists()  # no run file until the run is complete
+    assert ref.wait(timeout=600) == 0, ref.stdout.read()
+    resumed = subprocess.run([sys.executable, "-c", RUN.format(obs=OBS), str(killed)],
+                             capture_output=True, text=True, timeout=600)
+    assert resumed.returncode == 0, resumed.stdout + resumed.stderr
+    assert "segments: resuming after segment" in resumed.stdout
+    assert "segment 40/40 (100%)" in resumed.stdout
+    assert not ck.exists()
+    s_ref, a_ref, _ = read_run(never)
+    s_res, a_res, _ = read_run(killed)
+    assert set(s_res) == set(s_ref) and s_ref["T"].size == 4001
+    for name, value in s_ref.items():
+        np.testing.assert_array_equal(s_res[name], value, err_msg=name)
+    for key, value in a_ref.items():
+        if key.startswith("count_"):
+            assert a_res[key] == value, key
+    assert a_ref["count_collisions"] > 10**6
