@@ -1,6 +1,6 @@
 """Speed figures of the engines (a script, not a test):
 
-    python benchmarks/bench.py [--engine soft] [--against REF] [--json]
+    python benchmarks/bench.py [--engine soft] [--against REF] [--contacts] [--json]
 
 Prints one line per figure, or with --json one JSON list of
 {"engine", "N", "case", "ns_per_unit", "unit"} objects for other scripts to compare.
@@ -19,11 +19,27 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import bench_rigid  # noqa: E402
 
 
+def contact_report(bench_soft, old):
+    print("soft N=1000 gamma=0.001 stochastic: ns per particle-step against the fraction of "
+          "pairs in contact")
+    print(f"{'rho':>5s} {'contact':>8s} {'old':>7s} {'chains':>7s} {'line':>7s} {'auto':>7s}"
+          f" {'old/auto':>9s}")
+    for r in bench_soft.contact_table(old):
+        print(f"{r['rho']:5.2f} {r['contact']:8.3f} {r['old']:7.2f} {r['chains']:7.2f} "
+              f"{r['line']:7.2f} {r['auto']:7.2f} {r['old'] / r['auto']:9.3f}")
+    print("soft free flight, N=1000, rho=0.2: ns per particle")
+    for name, ns in bench_soft.free_flight().items():
+        print(f"  {name:24s} {ns:6.2f}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--json", action="store_true", help="print one JSON list")
     parser.add_argument("--engine", choices=("rigid", "soft", "all"), default="all")
     parser.add_argument("--against", metavar="REF", help="also time the engines at REF")
+    parser.add_argument("--contacts", action="store_true",
+                        help="soft: cost against the fraction of pairs in contact, and the "
+                             "free-flight parts against a plain x += h * v")
     args = parser.parse_args()
     rows = []
     if args.against:
@@ -48,6 +64,8 @@ def main():
             text = (f"{r['ns_old']:6.2f} -> {per:6.2f} ns/{r['unit']}  "
                     f"(old/new {r['ratio']:.3f})")
         print(f"{r['engine']:6s} N={r['N']:<6d} {r['case']:24s} {text}{rate}")
+    if args.contacts and args.engine in ("soft", "all"):
+        contact_report(bench_soft, old)
 
 
 if __name__ == "__main__":

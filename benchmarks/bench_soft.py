@@ -80,3 +80,87 @@ def rows(old=None):
     records.append({"engine": "soft", "N": 4, "case": "load from cache",
                     "ns_per_unit": warm * 1e9, "unit": "run"})
     return records
+
+
+def _contact_fraction(engine, params, seed):
+    """ns per particle-step and the fraction of neighbour pairs closer than rc at the end."""
+    out = engine.simulate(params, ["temperature", "final_state"], np.random.default_rng(seed))
+    return (out["attrs"]["ns_per_particle_step"],
+            float(np.mean(np.diff(out["series"]["x_final"]) < soft.RC)))
+
+
+def contact_table(old=None, N=1000, densities=(0.2, 0.4, 0.6, 0.83), repeats=3):
+    """Per-step cost against the fraction of pairs in contact: N = 1000, gamma = 0.001,
+    stochastic wall, each density run by the old engine (if given) and the new one in its
+    three modes: chains only (soft.DENSE = inf), whole line only (DENSE = -1) and the
+    automatic switch (DENSE as shipped). Rows of {"rho", "contact", "old", "chains",
+    "line", "auto"} (ns per particle-step, best of `repeats`, taken alternately)."""
+    shipped = soft.DENSE
+    rows = []
+    try:
+        for rho in densities:
+            p = case_params(N, rho, 2e7)
+            best = {"old": np.inf, "chains": np.inf, "line": np.inf, "auto": np.inf}
+            fractions = []
+            for k in range(repeats):
+                for mode, dense in (("chains", np.inf), ("line", -1.0), ("auto", shipped)):
+                    soft.DENSE = dense
+                    ns, frac = _contact_fraction(soft, p, k)
+                    best[mode] = min(best[mode], ns)
+                    fractions.append(frac)
+                if old is not None:
+                    best["old"] = min(best["old"], _contact_fraction(old, p, k)[0])
+            rows.append({"rho": rho, "contact": float(np.mean(fractions)), **best})
+    finally:
+        soft.DENSE = shipped
+    return rows
+
+
+def free_flight(N=1000, reps=20000):
+    """ns per particle of the free-flight parts of a step at rho = 0.2 (numba loops over the
+    same arrays, `reps` times): the contact scan (`soft._contacts`), the drift
+    (`soft._drift`), a plain `x += h * v` inside numba, and the same from Python (NumPy)."""
+    import time
+
+    import numba
+
+    p = case_params(N, 0.2, 2e6)
+    st = soft.simulate(p, [], np.random.default_rng(0), return_state=True)["state"]
+    x, v = st.x.copy(), st.v_half.copy()
+    lo, hi = np.empty(N, np.int64), np.empty(N, np.int64)
+
+    @numba.njit
+    def scan(x, lo, hi, n):
+        s = 0
+        for _ in range(n):
+            s += soft._contacts(x, False, lo, hi)[0]
+        return s
+
+    @numba.njit
+    def drift(x, v, h, n):
+        for _ in range(n):
+            soft._drift(x, v, h)
+
+    @numba.njit
+    def plain(x, v, h, n):
+        for _ in range(n):
+            x += h * v
+
+    def numpy_from_python(x, v, h, n):
+        for _ in range(n):
+            x += h * v
+
+    out = {}
+    for name, fn, args in (("contact scan", scan, (x, lo, hi)),
+                           ("drift loop", drift, (x.copy(), v, 1e-300)),
+                           ("x += h * v (numba)", plain, (x.copy(), v, 1e-300)),
+                           ("x += h * v (NumPy)", numpy_from_python, (x.copy(), v, 1e-300))):
+        fn(*args, 1)
+        n = reps if name != "x += h * v (NumPy)" else reps // 10
+        best = np.inf
+        for _ in range(3):
+            t = time.perf_counter()
+            fn(*args, n)
+            best = min(best, time.perf_counter() - t)
+        out[name] = best * 1e9 / (n * N)
+    return out

@@ -1,13 +1,15 @@
 """Bit-identity of the soft engine against its code at a git ref (a check script, not a test).
 
-    python benchmarks/same_arrays.py [--against 334e0ae] [--budget 2e7]
+    python benchmarks/same_arrays.py [--against 334e0ae] [--budget 2e7] [--mode auto]
 
 Runs every soft scene case of config/config.yaml (replica 0 of the quick lengths, cut to
 about `--budget` particle-steps) and a few extra cases (all observables, plain wall
 reflection, other dissipation exponents, a wall-particle run continued over 4 segments)
 with the engine at `--against` and the working copy's, from the same seed, and compares
 every series array, count, attribute (timings aside) and the final state with
-np.array_equal / ==. Prints one line per case and exits 1 on any difference.
+np.array_equal / ==. Prints one line per case and exits 1 on any difference. `--mode`
+forces the working copy's step to the chains in contact (`chains`) or the whole line
+(`line`) at every step instead of its switch between the two (soft.DENSE).
 """
 
 import argparse
@@ -121,7 +123,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--against", default="334e0ae", help="git ref of the old engine")
     ap.add_argument("--budget", type=float, default=2e7, help="particle-steps per case")
+    ap.add_argument("--mode", choices=("auto", "chains", "line"), default="auto")
     a = ap.parse_args()
+    soft.DENSE = {"auto": soft.DENSE, "chains": math.inf, "line": -1.0}[a.mode]
     old = gitref.engine_at(a.against, "soft")
     failed = 0
     for label, params, obs, n_seg in cases(a.budget):

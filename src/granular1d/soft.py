@@ -81,16 +81,25 @@ Maxwell-Boltzmann velocities at T0, total momentum zero, rescaled so (1/N) sum v
 exactly. A lattice closer than sigma = 1 (rho > 1) is an overlapping start.
 
 Code: `init(params, rng) -> State` and `run(state, params, observables, rng) -> (State,
-result)` over typed records (`State`, `Model`, `Clock`, `Recorders`: NamedTuples numba
-compiles and caches); `simulate` is the two in one call. The time loop `_kernel` calls one
-small inlined function per job: `_sweep_forward` (forces + Thomas forward sweep),
-`_back_drift` / `_back_sample` (back substitution, drift, sums at sample steps), `_record`,
-`_resync` (adaptive step), `_left_wall`, `_right_wall`, `_wall_particle_kick`.
+result)` over typed records (`State`, `Model`, `Clock`, `Recorders`, `Work`: NamedTuples
+numba compiles and caches); `simulate` is the two in one call. The time loop `_kernel` calls
+one small inlined function per job: `_advance` (the particles' step: `_contacts`, the
+contact bookkeeping; `_kick`, the implicit step of the chains in contact, made of
+`_sweep_forward` (forces + Thomas forward sweep) and the back substitution; `_drift`; or
+`_sweep_all` + `_back_drift` for the whole line), `_sample` + `_record` (sums and
+recordings at sample steps), `_resync` (adaptive step), `_left_boundary`, `_right_wall`.
 
-Performance: the Thomas forward sweep skips the dependency on the previous pivot when a pair
-is out of contact (bit-identical result), which breaks the division chain (figures:
-benchmarks/bench.py, docs/validation.md). numba's on-disk cache holds the compiled loop; call
-`warmup()` once before starting parallel jobs so they load it instead of racing to write it.
+Performance: pay only for contacts. A particle out of contact on both sides has the identity
+as its row of the tridiagonal system (g = 0, no force), so v(t + h/2) = v(t - h/2) and it
+drifts, x += h v: bit-identical to solving the whole line. Each step finds the chains of
+particles in contact (`_contacts`, one branch-free scan) and solves only those; the Thomas
+sweep's rows start afresh at a chain's first particle (no division chain across chains).
+When most pairs are in contact (> DENSE) many short chains cost more than one sweep of the
+whole line, which then runs instead. The loop is compiled without numba's reference counting
+(it allocates nothing): with it, every call of a small function on arrays costs ~4 ns per
+array. Figures: benchmarks/bench.py, docs/validation.md. numba's on-disk cache holds the
+compiled loop; call `warmup()` once before starting parallel jobs so they load it instead of
+racing to write it.
 
 Stability: the run stops with `InstabilityError` (cause and a smaller h) when a gap r falls
 below r_crit(h), where h * sqrt(2 U''(r)) = 1.5 (the collision is resolved by < ~4 steps
@@ -124,6 +133,12 @@ OMEGA_H_MAX = 1.5  # stop when h * omega(closest gap) exceeds this
 # stop when a pair's h gamma D^p exceeds this: the implicit midpoint step multiplies the
 # pair's relative velocity by (1 - x) / (1 + x) < -1/2, a reversal instead of a decay
 DAMP_MAX = 3.0
+# Above this fraction of pairs in contact a step sweeps the whole line (`_sweep_all`) instead
+# of the chains in contact (`_contacts`, `_kick`): many short chains cost more than one long
+# sweep. The fraction is probed every PROBE_EVERY steps (and at samples). Crossover measured
+# with benchmarks/bench_soft.py (docs/validation.md).
+DENSE = 0.6
+PROBE_EVERY = 64
 
 OBSERVABLES = SOFT_OBSERVABLES
 
@@ -263,6 +278,7 @@ class Clock(NamedTuple):
     sample_dt: float
     t_end: float
     t_eq: float
+    dense: float  # fraction of pairs in contact above which a step sweeps the whole line
 
 
 class Recorders(NamedTuple):
@@ -287,6 +303,16 @@ class Recorders(NamedTuple):
     profile_v2: np.ndarray
     counts: np.ndarray
     sums: np.ndarray
+
+
+class Work(NamedTuple):
+    """Scratch arrays of the time loop (length N): Thomas coefficients, v(t - h/2) at sample
+    steps, the chains' first and last particles."""
+    cq: np.ndarray
+    dp: np.ndarray
+    v_old: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
 
 
 # counters of the loop (Recorders.counts), by slot; the last three (and the sums) only over
@@ -427,11 +453,100 @@ def _thomas_row(v_i, v_prev, v_next, gl, gr, a, h, cq_prev, dp_prev):
 
 
 @numba.njit(cache=True, inline="always")
-def _sweep_forward(x, v, cq, dp, f_left, h, m, rcrit):
-    """Pass 1 of a step: the pair forces at x(t), the couplings (h/2) gamma D^p and the Thomas
-    forward sweep, fused in one pass over the particles. f_left: the force on particle 0
-    from the wall particle. Returns (status, index, value): ERR_DAMP at the first pair with
-    h gamma D^p > DAMP_MAX, ERR_GAP at the closest pair if it is below rcrit."""
+def _contacts(x, wall_contact, lo, hi):
+    """The contact bookkeeping of a step: the chains of particles in contact at x(t), maximal
+    runs lo[k]..hi[k] in which every neighbour pair is closer than rc (particle 0 starts a
+    chain when it touches the wall particle); every particle outside them is in free flight.
+    Branch-free: a chain's ends are written at every pair and kept when the count moves on.
+    Returns (number of chains, pairs in contact)."""
+    N = x.shape[0]
+    starts = 1 if wall_contact else 0
+    ends = 0
+    pairs = 0
+    lo[0] = 0
+    inside = starts
+    for i in range(N - 1):
+        touch = 1 if x[i + 1] - x[i] < RC else 0
+        pairs += touch
+        lo[starts] = i
+        starts += touch & (1 - inside)
+        hi[ends] = i
+        ends += inside & (1 - touch)
+        inside = touch
+    hi[ends] = N - 1
+    return ends + inside, pairs
+
+
+@numba.njit(cache=True, inline="always")
+def _sweep_forward(x, v, cq, dp, lo, hi, f_left, h, m, gmin, imin):
+    """Pass 1 over one chain lo..hi (f_left: the force on particle lo from its left): the
+    pair forces at x(t), the couplings (h/2) gamma D^p and the Thomas forward sweep, fused.
+    Returns (status, index, value, gmin, imin): ERR_DAMP at the first pair with
+    h gamma D^p > DAMP_MAX; gmin, imin the closest pair so far."""
+    h2 = 0.5 * h
+    dissip = m.gamma > 0.0
+    gl = 0.0
+    cq_prev = 0.0
+    dp_prev = 0.0
+    v_prev = v[lo - 1] if lo > 0 else 0.0
+    v_i = v[lo]
+    for i in range(lo, hi + 1):  # (the last row inside the loop: 2.6x faster than after it)
+        F = 0.0
+        gr = 0.0
+        if i < hi:  # in contact with the right neighbour
+            v_next = v[i + 1]
+            r = x[i + 1] - x[i]
+            if r < gmin:
+                gmin = r
+                imin = i
+            F = _wca_force(r)
+            if dissip:
+                gr = h2 * _g_of(RC - r, m.gamma, m.pmode, m.p)
+                if gr > 0.5 * DAMP_MAX:
+                    return ERR_DAMP, i, 2.0 * gr, gmin, imin
+        else:
+            v_next = v[i + 1] if i < x.shape[0] - 1 else 0.0
+        cq_prev, dp_prev = _thomas_row(v_i, v_prev, v_next, gl, gr, f_left - F, h,
+                                       cq_prev, dp_prev)
+        cq[i] = cq_prev
+        dp[i] = dp_prev
+        f_left = F
+        gl = gr
+        v_prev = v_i
+        v_i = v_next
+    return OK, -1, 0.0, gmin, imin
+
+
+@numba.njit(cache=True, inline="always")
+def _kick(x, v, cq, dp, lo, hi, n, f_w0, h, m, rcrit):
+    """v(t + h/2) of every chain (forward sweeps, then back substitutions from the right);
+    the particles in free flight keep their velocity (their row of the system is the
+    identity). Returns (status, index, value): ERR_DAMP, or ERR_GAP at the closest pair if it
+    is below rcrit; v is untouched on an error."""
+    gmin = np.inf
+    imin = -1
+    for k in range(n):
+        status, index, value, gmin, imin = _sweep_forward(
+            x, v, cq, dp, lo[k], hi[k], f_w0 if lo[k] == 0 else 0.0, h, m, gmin, imin)
+        if status != OK:
+            return status, index, value
+    if not gmin > rcrit:
+        return ERR_GAP, imin, gmin
+    N = x.shape[0]
+    for k in range(n - 1, -1, -1):
+        vn = v[hi[k] + 1] if hi[k] < N - 1 else 0.0
+        for i in range(hi[k], lo[k] - 1, -1):
+            vn = dp[i] + cq[i] * vn
+            v[i] = vn
+    return OK, -1, 0.0
+
+
+@numba.njit(cache=True)
+def _sweep_all(x, v, cq, dp, f_left, h, m, rcrit):
+    """Pass 1 of a dense step (most pairs in contact): `_sweep_forward` over all particles,
+    checking every pair (f_left: the force on particle 0 from the wall particle). Returns
+    (status, index, value): ERR_DAMP at the first pair with h gamma D^p > DAMP_MAX,
+    ERR_GAP at the closest pair if it is below rcrit."""
     N = x.shape[0]
     h2 = 0.5 * h
     dissip = m.gamma > 0.0
@@ -471,14 +586,46 @@ def _sweep_forward(x, v, cq, dp, f_left, h, m, rcrit):
     return OK, -1, 0.0
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def _back_drift(x, v, cq, dp, h):
-    """Pass 2 of a step without a sample: back substitution v(t + h/2), drift x(t + h)."""
+    """Pass 2 of a dense step without a sample: back substitution v(t + h/2), drift x(t + h)."""
     vn = 0.0
     for i in range(x.shape[0] - 1, -1, -1):
         vn = dp[i] + cq[i] * vn
         v[i] = vn
         x[i] += h * vn
+
+
+@numba.njit(cache=True, inline="always")
+def _drift(x, v, h):
+    """x(t + h) = x(t) + h v(t + h/2)."""
+    for i in range(x.shape[0]):
+        x[i] += h * v[i]
+
+
+@numba.njit(cache=True, inline="always")
+def _advance(x, v, cq, dp, v_old, lo, hi, f_w0, touching, h, m, rcrit, sample, step, dense,
+             dense_above):
+    """The particles' step: v(t + h/2), and x(t + h) unless at a sample (v(t - h/2) is then
+    kept in v_old). Only the chains in contact are solved and the rest drifts; when more than
+    `dense_above` of the pairs were in contact at the last probe (every PROBE_EVERY steps and
+    at samples), the whole line is swept at once. Returns (status, index, value, dense)."""
+    probe = sample or step % PROBE_EVERY == 0
+    if dense and not probe:
+        status, index, value = _sweep_all(x, v, cq, dp, f_w0, h, m, rcrit)
+        if status == OK:
+            _back_drift(x, v, cq, dp, h)
+        return status, index, value, dense
+    if sample:
+        for i in range(x.shape[0]):
+            v_old[i] = v[i]
+    n, pairs = _contacts(x, touching, lo, hi)
+    if probe:
+        dense = pairs > dense_above * (x.shape[0] - 1)
+    status, index, value = _kick(x, v, cq, dp, lo, hi, n, f_w0, h, m, rcrit)
+    if status == OK and not sample:
+        _drift(x, v, h)
+    return status, index, value, dense
 
 
 @numba.njit(cache=True, inline="always")
@@ -492,11 +639,10 @@ def _hist_add(hist, value, vmax, scale, nb):
 
 
 @numba.njit(cache=True, inline="always")
-def _back_sample(x, v, cq, dp, h, m, rec, in_eq, adaptive):
-    """Pass 2 of a sample step: the back substitution as in `_back_drift`, and at x(t),
-    v(t) = [v(t-h/2) + v(t+h/2)]/2 the sums (v^2, x, pair energy, dissipated power) and the
-    per-particle recordings; then the drift (adaptive: v(t) is left in dp for `_resync`).
-    Returns the four sums."""
+def _sample(x, v_old, v, h, m, rec, in_eq, adaptive):
+    """A sample step after the kick: at x(t) and v(t) = [v(t-h/2) + v(t+h/2)]/2 (v_old: v(t-h/2))
+    the sums (v^2, x, pair energy, dissipated power) and the per-particle recordings; then
+    the drift (adaptive: v(t) is left in v_old for `_resync`). Returns the four sums."""
     N = x.shape[0]
     fl = rec.flags
     do_en = (fl & F_EN) != 0
@@ -513,10 +659,9 @@ def _back_sample(x, v, cq, dp, h, m, rec, in_eq, adaptive):
     s_dis = 0.0
     x_next_old = 0.0
     vt_next = 0.0
-    vn = 0.0
     for i in range(N - 1, -1, -1):
-        vn = dp[i] + cq[i] * vn
-        vt = 0.5 * (v[i] + vn)
+        vn = v[i]
+        vt = 0.5 * (v_old[i] + vn)
         xi = x[i]
         v2 = vt * vt
         s_v2 += v2
@@ -541,9 +686,8 @@ def _back_sample(x, v, cq, dp, h, m, rec, in_eq, adaptive):
                 rec.profile_n[b] += 1
                 rec.profile_v2[b] += v2
         x_next_old = xi
-        v[i] = vn
         if adaptive:
-            dp[i] = vt  # the drift follows once the new step is known
+            v_old[i] = vt  # the drift follows once the new step is known
         else:
             x[i] = xi + h * vn
     return s_v2, s_x, s_pe, s_dis
@@ -558,10 +702,16 @@ def _wall_particle_kick(x_w, p_w, zeta, f_w0, h, m):
 
 
 @numba.njit(cache=True, inline="always")
-def _record(rec, k, t, N, sums, nh, x_w, p_w, zeta, f_w0, x0, h, m):
-    """Write sample k at time t from the sums of `_back_sample` (x0: particle 0 at t)."""
+def _record(rec, k, t, N, sums, nh, wall, f_w0, x0, h, m, in_eq):
+    """Write sample k at time t from the sums of `_sample` (x0: particle 0 at t), and the
+    wall particle's velocity to its histogram."""
     s_v2, s_x, s_pe, s_dis = sums
+    x_w, p_w, zeta = wall
     fl = rec.flags
+    if nh and in_eq and (fl & F_WH) != 0:
+        p_new = _wall_particle_kick(x_w, p_w, zeta, f_w0, h, m)
+        rec.counts[C_WH_OVER] += _hist_add(rec.wall_v_hist, 0.5 * (p_w + p_new), rec.vmax,
+                                           rec.nb / (2.0 * rec.vmax), rec.nb)
     rec.t[k] = t
     if fl & F_T:
         rec.T[k] = s_v2 / N
@@ -670,27 +820,78 @@ def _add_energy(sums, dE):
     sums[S_BE_ABS] += abs(dE)
 
 
-@numba.njit(cache=True)
-def _kernel(st, m, c, rec, rng, cq, dp):
-    """The time loop from state `st` (its x and v_half are advanced in place). Returns
-    (status, step, index, value, x_w, p_w, zeta, h, t_sample): the first failure (status OK:
-    step = steps taken), the wall particle, the step h of the last step and the time of the
-    last sample (adaptive)."""
+@numba.njit(cache=True, inline="always")
+def _wall_particle_force(r, touching, counting, cnt):
+    """The wall particle's force on particle 0 at gap r (0 out of contact); counts the
+    contact steps (and, when `counting`, those and the contacts begun for the boundary
+    energy). Returns (force, in contact)."""
+    if not r < RC:
+        return 0.0, False
+    cnt[C_NH_STEPS] += 1
+    if counting:
+        cnt[C_BE_NH_STEPS] += 1
+        if not touching:
+            cnt[C_BE_NH_BEGUN] += 1
+    return _wca_force(r), True
+
+
+@numba.njit(cache=True, inline="always")
+def _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt, sums):
+    """The left boundary after the drift: the wall particle's step (wall = x_w, p_w, zeta;
+    returned updated), or the hard wall's reflection; then the frequency thermostat's draw.
+    sums: the boundary energy's (length 0 when this step does not count for it)."""
+    x_w, p_w, zeta = wall
+    be = sums.shape[0] > 0
+    if m.kind == walls.WALL_PARTICLE_NH:
+        p_new = _wall_particle_kick(x_w, p_w, zeta, f_w0, h, m)
+        if be:
+            _add_energy(sums, f_w0 * 0.5 * (v0_old + v[0]) * h)
+        zeta += h * (1.0 / (m.nh_tau * m.nh_tau)) * (p_new * p_new / m.T_wall - 1.0)
+        return x_w + h * p_new, p_new, zeta
+    if x[0] < 0.0:
+        cnt[C_LEFT] += 1
+        dE = _left_wall(x, v, x0_old, v0_old, h, m, rng)
+        if m.kind != walls.REFLECTING and m.kind != walls.FREQUENCY:
+            cnt[C_THERMO] += 1
+        if be:
+            _add_energy(sums, dE)
+            cnt[C_BE_LEFT] += 1
+    if m.kind == walls.FREQUENCY and (step + 1) % m.period == 0:
+        vin = v[0]
+        v[0] = math.sqrt(m.T_wall) * rng.standard_normal()
+        cnt[C_THERMO] += 1
+        if be:
+            _add_energy(sums, 0.5 * (v[0] * v[0] - vin * vin))
+    return wall
+
+
+# _nrt=False: the loop allocates nothing, and without numba's reference counting the calls of
+# the small functions on arrays cost nothing (with it: ~4 ns per array and call, 15 ns per
+# chain at rho = 0.83)
+@numba.njit(cache=True, _nrt=False)
+def _kernel(st, m, c, rec, rng, cq, dp, v_old, lo, hi):
+    """The time loop from state `st` (its x and v_half are advanced in place; the rest: `Work`).
+    Returns (status, step, index, value, x_w, p_w, zeta, h, t_sample): the first failure
+    (status OK: step = steps taken), the wall particle, the step h of the last step and the
+    time of the last sample (adaptive)."""
     x = st.x
     v = st.v_half
     N = x.shape[0]
-    cnt = rec.counts
     nh = m.kind == walls.WALL_PARTICLE_NH
     do_sample = (rec.flags & F_SAMPLED) != 0
-    do_wh = (rec.flags & F_WH) != 0
     do_be = (rec.flags & F_BE) != 0
+    # the arrays every step touches, out of rec (passing rec on costs a reference count per
+    # array and call: 90 ns a step)
+    cnt = rec.counts
+    sums = rec.sums
+    no_sums = sums[:0]
     h = c.h
     rcrit = r_crit(h)
-    x_w, p_w, zeta = st.x_w, st.p_w, st.zeta
-    inv_tau2 = 1.0 / (m.nh_tau * m.nh_tau)
+    wall = (st.x_w, st.p_w, st.zeta)
     # contact with the wall particle at the previous step (x(t - h) = x(t) - h v(t - h/2)), so
     # a continuation does not count again a contact begun before it
-    touching = nh and (x[0] - h * v[0]) - (x_w - h * p_w) < RC
+    touching = nh and (x[0] - h * v[0]) - (st.x_w - h * st.p_w) < RC
+    dense = False  # most pairs in contact at the last probe (`_advance`)
     k = 0  # samples taken
     seg_left = 0  # adaptive: steps left in the sample interval, taken in it, its start
     jseg = 0
@@ -699,7 +900,7 @@ def _kernel(st, m, c, rec, rng, cq, dp):
         if c.adaptive:  # a sample (and a new step) at every sample_dt
             sample = seg_left == 0
             if sample and k >= c.n_samples:
-                return OK, step, -1, 0.0, x_w, p_w, zeta, h, t_seg
+                return (OK, step, -1, 0.0) + wall + (h, t_seg)
             t_now = k * c.sample_dt if sample else t_seg + jseg * h
             in_eq = t_now >= c.t_eq
         else:
@@ -708,82 +909,52 @@ def _kernel(st, m, c, rec, rng, cq, dp):
             in_eq = step >= c.eq_steps
         f_w0 = 0.0
         if nh:
-            r = x[0] - x_w
+            r = x[0] - wall[0]
             if not r > rcrit:
-                return ERR_GAP, step, -1, r, x_w, p_w, zeta, h, t_seg
-            if r < RC:
-                f_w0 = _wca_force(r)
-                cnt[C_NH_STEPS] += 1
-                if do_be and in_eq:
-                    cnt[C_BE_NH_STEPS] += 1
-                    if not touching:
-                        cnt[C_BE_NH_BEGUN] += 1
-            touching = r < RC
-        status, index, value = _sweep_forward(x, v, cq, dp, f_w0, h, m, rcrit)
-        if status != OK:
-            return status, step, index, value, x_w, p_w, zeta, h, t_seg
+                return (ERR_GAP, step, -1, r) + wall + (h, t_seg)
+            f_w0, touching = _wall_particle_force(r, touching, in_eq and do_be, cnt)
         x0_old, xN_old, v0_old, vN_old = x[0], x[N - 1], v[0], v[N - 1]
-        if not sample:
-            _back_drift(x, v, cq, dp, h)
-        else:
-            sums = _back_sample(x, v, cq, dp, h, m, rec, in_eq, c.adaptive)
-            if not math.isfinite(sums[0]):
-                return ERR_NAN, step, -1, sums[0], x_w, p_w, zeta, h, t_seg
-            _record(rec, k, t_now, N, sums, nh, x_w, p_w, zeta, f_w0, x0_old, h, m)
+        status, index, value, dense = _advance(x, v, cq, dp, v_old, lo, hi, f_w0, touching, h,
+                                               m, rcrit, sample, step, dense, c.dense)
+        if status != OK:
+            return (status, step, index, value) + wall + (h, t_seg)
+        if sample:
+            totals = _sample(x, v_old, v, h, m, rec, in_eq, c.adaptive)
+            if not math.isfinite(totals[0]):
+                return (ERR_NAN, step, -1, totals[0]) + wall + (h, t_seg)
+            _record(rec, k, t_now, N, totals, nh, wall, f_w0, x0_old, h, m, in_eq)
             k += 1
             cnt[C_SAMPLES] += 1
             if in_eq:
                 cnt[C_SAMPLES_EQ] += 1
             if c.adaptive:
-                h_new, seg_left = _resync(x, v, dp, h, c, sums[0] / N, t_now, k >= c.n_samples)
-                v0_old = 2.0 * dp[0] - v[0]
-                vN_old = 2.0 * dp[N - 1] - v[N - 1]
+                h_new, seg_left = _resync(x, v, v_old, h, c, totals[0] / N, t_now,
+                                          k >= c.n_samples)
+                v0_old = 2.0 * v_old[0] - v[0]
+                vN_old = 2.0 * v_old[N - 1] - v[N - 1]
                 if h_new != h:
                     h = h_new
                     rcrit = r_crit(h)
                 rec.h[k - 1] = h
                 jseg = 0
                 t_seg = t_now
-        # ---- boundaries: the left one (wall particle, thermostat wall), the right wall
-        if nh:
-            p_new = _wall_particle_kick(x_w, p_w, zeta, f_w0, h, m)
-            if sample and do_wh and in_eq:
-                cnt[C_WH_OVER] += _hist_add(rec.wall_v_hist, 0.5 * (p_w + p_new), rec.vmax,
-                                            rec.nb / (2.0 * rec.vmax), rec.nb)
-            if do_be and in_eq:
-                _add_energy(rec.sums, f_w0 * 0.5 * (v0_old + v[0]) * h)
-            zeta += h * inv_tau2 * (p_new * p_new / m.T_wall - 1.0)
-            p_w = p_new
-            x_w += h * p_new
-        elif x[0] < 0.0:
-            cnt[C_LEFT] += 1
-            dE = _left_wall(x, v, x0_old, v0_old, h, m, rng)
-            if m.kind != walls.REFLECTING and m.kind != walls.FREQUENCY:
-                cnt[C_THERMO] += 1
-            if do_be and in_eq:
-                _add_energy(rec.sums, dE)
-                cnt[C_BE_LEFT] += 1
-        if m.kind == walls.FREQUENCY and (step + 1) % m.period == 0:
-            vin = v[0]
-            v[0] = math.sqrt(m.T_wall) * rng.standard_normal()
-            cnt[C_THERMO] += 1
-            if do_be and in_eq:
-                _add_energy(rec.sums, 0.5 * (v[0] * v[0] - vin * vin))
+        wall = _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt,
+                              sums if do_be and in_eq else no_sums)
         if x[N - 1] > m.L:
             cnt[C_RIGHT] += 1
             _right_wall(x, v, xN_old, vN_old, h, m)
         if not nh and not x[0] >= 0.0:
-            return ERR_BOX, step, 0, x[0], x_w, p_w, zeta, h, t_seg
+            return (ERR_BOX, step, 0, x[0]) + wall + (h, t_seg)
         if not x[N - 1] <= m.L:
-            return ERR_BOX, step, N - 1, x[N - 1], x_w, p_w, zeta, h, t_seg
+            return (ERR_BOX, step, N - 1, x[N - 1]) + wall + (h, t_seg)
         if do_be and in_eq:
-            rec.sums[S_BE_STEPS] += 1.0
-            rec.sums[S_BE_TIME] += h
+            sums[S_BE_STEPS] += 1.0
+            sums[S_BE_TIME] += h
         seg_left -= 1
         jseg += 1
     if c.adaptive and (seg_left > 0 or k < c.n_samples):
-        return ERR_BUDGET, c.n_steps, -1, t_seg + jseg * h, x_w, p_w, zeta, h, t_seg
-    return OK, c.n_steps, -1, 0.0, x_w, p_w, zeta, h, t_seg
+        return (ERR_BUDGET, c.n_steps, -1, t_seg + jseg * h) + wall + (h, t_seg)
+    return (OK, c.n_steps, -1, 0.0) + wall + (h, t_seg)
 
 
 # --------------------------------------------------------------------------- Python side
@@ -954,7 +1125,7 @@ def _records(q, flags, N):
          else -(-q["n_steps"] // q["sample_every"]))
     clock = Clock(q["n_steps"], q["sample_every"], q["eq_steps"], q["h"], adaptive,
                   n if adaptive else 0, q["h_max"], q["h"], q["T0"], q["sample_dt"], q["t_end"],
-                  q["t_eq"])
+                  q["t_eq"], DENSE)
     nb = q["hist_bins"]
 
     def arr(flag, size, dtype=np.float64):
@@ -997,7 +1168,8 @@ def run(state, params, observables, rng):
     clock = clock._replace(h=st.h)
     t_start = time.perf_counter()
     status, step, index, value, x_w, p_w, zeta, h_last, t_sample = _kernel(
-        st, model, clock, rec, rng, np.empty(N), np.empty(N))
+        st, model, clock, rec, rng, *Work(np.empty(N), np.empty(N), np.empty(N),
+                                          np.empty(N, np.int64), np.empty(N, np.int64)))
     wall_time = time.perf_counter() - t_start
     x, v = st.x, st.v_half
     if status != OK:
