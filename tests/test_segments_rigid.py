@@ -12,7 +12,7 @@ import pytest
 from granular1d import rigid, segments
 from granular1d.store import read_run
 
-OBS = ["temperature", "com", "profiles", "final_state"]
+OBS = ["temperature", "com", "profiles", "final_state", "wall_energy"]
 
 
 @pytest.mark.parametrize("extra", [{"thermostat": "stochastic", "e": 0.001},
@@ -24,7 +24,7 @@ def test_segmented_rigid_run_equals_one_long_run(extra, tmp_path):
     seg = segments.run(rigid.simulate, p, OBS, np.random.default_rng(3), 8, tmp_path / "ck",
                        log=lambda *_: None)
     s1, s8 = one["series"], seg["series"]
-    for name in ("t", "T", "com"):  # the grid k sample_dt runs on
+    for name in ("t", "T", "com", "wall_energy"):  # the grid k sample_dt runs on
         np.testing.assert_array_equal(s8[name], s1[name], err_msg=name)
     np.testing.assert_array_equal(s8["segment_profile_counts"].sum(axis=0),
                                   s1["profile_counts"])
@@ -37,6 +37,7 @@ def test_segmented_rigid_run_equals_one_long_run(extra, tmp_path):
     assert one["counts"]["collisions"] > 100_000 and one["counts"]["wall_hits_left"] > 100
     np.testing.assert_allclose(s8["segment_t_end"], np.arange(1, 9) * 25.0, rtol=1e-15)
     assert seg["params"]["t_end"] == 200.0 and seg["attrs"]["segments"] == 8
+    assert seg["attrs"]["sim_time"] == pytest.approx(one["attrs"]["sim_time"], rel=1e-12)
 
 
 RUN = """

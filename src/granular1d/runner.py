@@ -53,10 +53,6 @@ def check_segments(engine, run_params, segments, observables=()):
         from .rigid import check_continuable
 
         check_continuable(q, observables)
-        if "wall_energy" in observables and "wall_energy" not in seg.TIME_SERIES:
-            raise param_checks.ConfigError(f"segments = {segments}: observable wall_energy "
-                                           "is not joined across segments "
-                                           "(segments.TIME_SERIES); record it in one run")
     return q
 
 

@@ -41,7 +41,7 @@ from .errors import ConfigError
 
 # Series sampled in time: concatenated across segments (engines' names).
 TIME_SERIES = ("t", "h", "T", "com", "kinetic", "potential", "total", "particle_energy",
-               "dissipation")
+               "dissipation", "wall_energy")
 # Attributes that time the run, not the physics: per segment in attrs, not in the series.
 TIMINGS = ("wall_time_s", "ns_per_particle_step")
 # Attributes that differ from segment to segment: kept per segment as series.
@@ -212,8 +212,9 @@ def combine(results, params, n):
             attrs[f"segment_{name}"] = [r["attrs"][name] for r in results]
         elif name in PER_SEGMENT_ATTRS:
             series[f"segment_{name}"] = np.array([r["attrs"][name] for r in results])
-    if "wall_time_s" in attrs:
-        attrs["wall_time_s"] = float(sum(r["attrs"]["wall_time_s"] for r in results))
+    for name in ("wall_time_s", "sim_time"):  # the whole run's, not the last segment's
+        if name in attrs:
+            attrs[name] = float(sum(r["attrs"][name] for r in results))
     series["segment_t_start"] = np.array([r["t_span"][0] for r in results])
     series["segment_t_end"] = np.array([r["t_span"][1] for r in results])
     attrs["segments"] = n

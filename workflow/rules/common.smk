@@ -155,7 +155,7 @@ def report_inputs(wildcards):
 # so the same rules run on 2 cores or through profiles/slurm. A simulate job's are derived
 # from its run's work and memory (granular1d.cost); aggregation and plotting rules take
 # AGGREGATE. Per-unit costs measured in the quick-profile run files (ns_per_particle_step;
-# loop_wall_s over count_collisions): soft 20-60 ns per particle-step, rigid 1-2 us per
+# wall_time_s over count_collisions): soft 20-60 ns per particle-step, rigid 1-2 us per
 # collision.
 NS_PER_UNIT = {"soft": 60.0, "rigid": 2000.0}
 SAFETY = 3.0  # slower or shared cluster cores: a time limit must not kill a healthy run
