@@ -127,13 +127,13 @@ def free_flight(N=1000, reps=20000):
     p = case_params(N, 0.2, 2e6)
     st = soft.simulate(p, [], np.random.default_rng(0), return_state=True)["state"]
     x, v = st.x.copy(), st.v_half.copy()
-    lo, hi = np.empty(N, np.int64), np.empty(N, np.int64)
+    w = soft.Work.empty(N)
 
     @numba.njit
-    def scan(x, lo, hi, n):
+    def scan(x, flags, words, lo, hi, n):
         s = 0
         for _ in range(n):
-            s += soft._contacts(x, False, lo, hi)[0]
+            s += soft._contacts(x, False, flags, words, lo, hi)[0]
         return s
 
     @numba.njit
@@ -151,7 +151,7 @@ def free_flight(N=1000, reps=20000):
             x += h * v
 
     out = {}
-    for name, fn, args in (("contact scan", scan, (x, lo, hi)),
+    for name, fn, args in (("contact scan", scan, (x, w.flags, w.words, w.lo, w.hi)),
                            ("drift loop", drift, (x.copy(), v, 1e-300)),
                            ("x += h * v (numba)", plain, (x.copy(), v, 1e-300)),
                            ("x += h * v (NumPy)", numpy_from_python, (x.copy(), v, 1e-300))):

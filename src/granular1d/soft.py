@@ -92,7 +92,8 @@ recordings at sample steps), `_resync` (adaptive step), `_left_boundary`, `_righ
 Performance: pay only for contacts. A particle out of contact on both sides has the identity
 as its row of the tridiagonal system (g = 0, no force), so v(t + h/2) = v(t - h/2) and it
 drifts, x += h v: bit-identical to solving the whole line. Each step finds the chains of
-particles in contact (`_contacts`, one branch-free scan) and solves only those; the Thomas
+particles in contact (`_contacts`: a vectorised pass of contact flags, then a scan that skips
+8 pairs without contact per test) and solves only those; the Thomas
 sweep's rows start afresh at a chain's first particle (no division chain across chains).
 When most pairs are in contact (> DENSE) many short chains cost more than one sweep of the
 whole line, which then runs instead. The loop is compiled without numba's reference counting
@@ -306,13 +307,22 @@ class Recorders(NamedTuple):
 
 
 class Work(NamedTuple):
-    """Scratch arrays of the time loop (length N): Thomas coefficients, v(t - h/2) at sample
-    steps, the chains' first and last particles."""
+    """Scratch arrays of the time loop: Thomas coefficients, v(t - h/2) at sample steps, the
+    chains' first and last particles (length N), the pairs' contact flags (uint8, zero
+    padded to whole 8-byte words past pair N - 2) and their uint64 view."""
     cq: np.ndarray
     dp: np.ndarray
     v_old: np.ndarray
     lo: np.ndarray
     hi: np.ndarray
+    flags: np.ndarray
+    words: np.ndarray
+
+    @classmethod
+    def empty(cls, N):
+        flags = np.zeros(8 * (N // 8 + 1), dtype=np.uint8)
+        return cls(np.empty(N), np.empty(N), np.empty(N), np.empty(N, np.int64),
+                   np.empty(N, np.int64), flags, flags.view(np.uint64))
 
 
 # counters of the loop (Recorders.counts), by slot; the last three (and the sums) only over
@@ -453,28 +463,34 @@ def _thomas_row(v_i, v_prev, v_next, gl, gr, a, h, cq_prev, dp_prev):
 
 
 @numba.njit(cache=True, inline="always")
-def _contacts(x, wall_contact, lo, hi):
+def _contacts(x, wall_contact, flags, words, lo, hi):
     """The contact bookkeeping of a step: the chains of particles in contact at x(t), maximal
     runs lo[k]..hi[k] in which every neighbour pair is closer than rc (particle 0 starts a
     chain when it touches the wall particle); every particle outside them is in free flight.
-    Branch-free: a chain's ends are written at every pair and kept when the count moves on.
-    Returns (number of chains, pairs in contact)."""
+    flags[i] = pair (i, i+1) in contact, in one vectorised pass; `words` views flags 8 pairs
+    at a time, so stretches without contact are skipped 8 pairs per test. Within a word the
+    chain ends are found branch-free (written at every pair, kept when the count moves on).
+    flags beyond pair N - 2 stay 0 (padding). Returns (number of chains, pairs in contact)."""
     N = x.shape[0]
+    for i in range(N - 1):
+        flags[i] = 1 if x[i + 1] - x[i] < RC else 0
     starts = 1 if wall_contact else 0
     ends = 0
     pairs = 0
     lo[0] = 0
     inside = starts
-    for i in range(N - 1):
-        touch = 1 if x[i + 1] - x[i] < RC else 0
-        pairs += touch
-        lo[starts] = i
-        starts += touch & (1 - inside)
-        hi[ends] = i
-        ends += inside & (1 - touch)
-        inside = touch
-    hi[ends] = N - 1
-    return ends + inside, pairs
+    for k in range(words.shape[0]):
+        if words[k] == 0 and inside == 0:
+            continue
+        for i in range(8 * k, 8 * k + 8):
+            touch = np.int64(flags[i])
+            pairs += touch
+            lo[starts] = i
+            starts += touch & (1 - inside)
+            hi[ends] = i
+            ends += inside & (1 - touch)
+            inside = touch
+    return ends, pairs
 
 
 @numba.njit(cache=True, inline="always")
@@ -604,8 +620,8 @@ def _drift(x, v, h):
 
 
 @numba.njit(cache=True, inline="always")
-def _advance(x, v, cq, dp, v_old, lo, hi, f_w0, touching, h, m, rcrit, sample, step, dense,
-             dense_above):
+def _advance(x, v, cq, dp, v_old, lo, hi, flags, words, f_w0, touching, h, m, rcrit, sample,
+             step, dense, dense_above):
     """The particles' step: v(t + h/2), and x(t + h) unless at a sample (v(t - h/2) is then
     kept in v_old). Only the chains in contact are solved and the rest drifts; when more than
     `dense_above` of the pairs were in contact at the last probe (every PROBE_EVERY steps and
@@ -619,7 +635,7 @@ def _advance(x, v, cq, dp, v_old, lo, hi, f_w0, touching, h, m, rcrit, sample, s
     if sample:
         for i in range(x.shape[0]):
             v_old[i] = v[i]
-    n, pairs = _contacts(x, touching, lo, hi)
+    n, pairs = _contacts(x, touching, flags, words, lo, hi)
     if probe:
         dense = pairs > dense_above * (x.shape[0] - 1)
     status, index, value = _kick(x, v, cq, dp, lo, hi, n, f_w0, h, m, rcrit)
@@ -869,7 +885,7 @@ def _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt, sums)
 # the small functions on arrays cost nothing (with it: ~4 ns per array and call, 15 ns per
 # chain at rho = 0.83)
 @numba.njit(cache=True, _nrt=False)
-def _kernel(st, m, c, rec, rng, cq, dp, v_old, lo, hi):
+def _kernel(st, m, c, rec, rng, cq, dp, v_old, lo, hi, flags, words):
     """The time loop from state `st` (its x and v_half are advanced in place; the rest: `Work`).
     Returns (status, step, index, value, x_w, p_w, zeta, h, t_sample): the first failure
     (status OK: step = steps taken), the wall particle, the step h of the last step and the
@@ -914,8 +930,9 @@ def _kernel(st, m, c, rec, rng, cq, dp, v_old, lo, hi):
                 return (ERR_GAP, step, -1, r) + wall + (h, t_seg)
             f_w0, touching = _wall_particle_force(r, touching, in_eq and do_be, cnt)
         x0_old, xN_old, v0_old, vN_old = x[0], x[N - 1], v[0], v[N - 1]
-        status, index, value, dense = _advance(x, v, cq, dp, v_old, lo, hi, f_w0, touching, h,
-                                               m, rcrit, sample, step, dense, c.dense)
+        status, index, value, dense = _advance(x, v, cq, dp, v_old, lo, hi, flags, words, f_w0,
+                                               touching, h, m, rcrit, sample, step, dense,
+                                               c.dense)
         if status != OK:
             return (status, step, index, value) + wall + (h, t_seg)
         if sample:
@@ -1168,8 +1185,7 @@ def run(state, params, observables, rng):
     clock = clock._replace(h=st.h)
     t_start = time.perf_counter()
     status, step, index, value, x_w, p_w, zeta, h_last, t_sample = _kernel(
-        st, model, clock, rec, rng, *Work(np.empty(N), np.empty(N), np.empty(N),
-                                          np.empty(N, np.int64), np.empty(N, np.int64)))
+        st, model, clock, rec, rng, *Work.empty(N))
     wall_time = time.perf_counter() - t_start
     x, v = st.x, st.v_half
     if status != OK:
