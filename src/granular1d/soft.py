@@ -506,22 +506,18 @@ def _sweep_forward(x, v, cq, dp, lo, hi, f_left, h, m, gmin, imin):
     dp_prev = 0.0
     v_prev = v[lo - 1] if lo > 0 else 0.0
     v_i = v[lo]
-    for i in range(lo, hi + 1):  # (the last row inside the loop: 2.6x faster than after it)
-        F = 0.0
+    for i in range(lo, hi):  # the rows in contact with their right neighbour
+        v_next = v[i + 1]
+        r = x[i + 1] - x[i]
+        if r < gmin:
+            gmin = r
+            imin = i
+        F = _wca_force(r)
         gr = 0.0
-        if i < hi:  # in contact with the right neighbour
-            v_next = v[i + 1]
-            r = x[i + 1] - x[i]
-            if r < gmin:
-                gmin = r
-                imin = i
-            F = _wca_force(r)
-            if dissip:
-                gr = h2 * _g_of(RC - r, m.gamma, m.pmode, m.p)
-                if gr > 0.5 * DAMP_MAX:
-                    return ERR_DAMP, i, 2.0 * gr, gmin, imin
-        else:
-            v_next = v[i + 1] if i < x.shape[0] - 1 else 0.0
+        if dissip:
+            gr = h2 * _g_of(RC - r, m.gamma, m.pmode, m.p)
+            if gr > 0.5 * DAMP_MAX:
+                return ERR_DAMP, i, 2.0 * gr, gmin, imin
         cq_prev, dp_prev = _thomas_row(v_i, v_prev, v_next, gl, gr, f_left - F, h,
                                        cq_prev, dp_prev)
         cq[i] = cq_prev
@@ -530,6 +526,11 @@ def _sweep_forward(x, v, cq, dp, lo, hi, f_left, h, m, gmin, imin):
         gl = gr
         v_prev = v_i
         v_i = v_next
+    v_next = v[hi + 1] if hi < x.shape[0] - 1 else 0.0  # the last row: no right contact
+    cq_prev, dp_prev = _thomas_row(v_i, v_prev, v_next, gl, 0.0, f_left - 0.0, h, cq_prev,
+                                   dp_prev)
+    cq[hi] = cq_prev
+    dp[hi] = dp_prev
     return OK, -1, 0.0, gmin, imin
 
 
