@@ -136,8 +136,8 @@ OMEGA_H_MAX = 1.5  # stop when h * omega(closest gap) exceeds this
 DAMP_MAX = 3.0
 # Above this fraction of pairs in contact a step sweeps the whole line (`_sweep_all`) instead
 # of the chains in contact (`_contacts`, `_kick`): many short chains cost more than one long
-# sweep. The fraction is probed every PROBE_EVERY steps (and at samples). Crossover measured
-# with benchmarks/bench_soft.py (docs/validation.md).
+# sweep. The fraction is probed every PROBE_EVERY steps (and at samples). Crossover between
+# 41 % (chains faster) and 82 % (line faster): docs/validation.md, "Speed".
 DENSE = 0.6
 PROBE_EVERY = 64
 
