@@ -86,7 +86,8 @@ numba compiles and caches); `simulate` is the two in one call. The time loop `_k
 one small inlined function per job: `_advance` (the particles' step: `_contacts`, the
 contact bookkeeping; `_kick`, the implicit step of the chains in contact, made of
 `_sweep_forward` (forces + Thomas forward sweep) and the back substitution; `_drift`; or
-`_sweep_all` + `_back_drift` for the whole line), `_sample` + `_record` (sums and
+`_sweep_all` + `_back_drift` for the whole line, compiled apart rather than inlined: as
+fast, measured), `_sample` + `_record` (sums and
 recordings at sample steps), `_resync` (adaptive step), `_left_boundary`, `_right_wall`.
 
 Performance: pay only for contacts. A particle out of contact on both sides has the identity
