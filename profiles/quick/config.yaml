@@ -1,6 +1,9 @@
 # Quick profile: every artifact in a few minutes on 2 cores (CI, first try).
 # Shorter runs and fewer replicas only; the physics is the config's.
 cores: 2
+# greedy: Snakemake's default ILP scheduler solves a program at every round of ~100 short
+# jobs; greedy picks at once (3:09 against 3:24 for the whole profile, measured)
+scheduler: greedy
 config:
   - fidelity=quick
 printshellcmds: true
