@@ -1,19 +1,14 @@
 """Checkpointed segments: a segmented run equals one long run, and a run killed after a
 checkpoint resumes and ends bit-identical to one never killed."""
 import functools
-import os
-import signal
-import subprocess
-import sys
-import time
 
 import numpy as np
 import pytest
+from conftest import assert_same_run, kill_and_resume
 
 from granular1d import segments, soft
 from granular1d.errors import ConfigError
 from granular1d.runner import check_segments
-from granular1d.store import read_run
 
 OBS = ["temperature", "profiles", "boundary_energy", "dissipation"]
 
@@ -54,20 +49,27 @@ class Interrupt(Exception):
     pass
 
 
+def dying_after(n):
+    """soft.simulate that raises Interrupt on its (n + 1)-th call (the same engine to the
+    checkpoint fingerprint, which reads the wrapped function's module)."""
+    calls = []
+
+    @functools.wraps(soft.simulate)
+    def dying(*args, **kw):
+        if len(calls) == n:
+            raise Interrupt
+        calls.append(1)
+        return soft.simulate(*args, **kw)
+    return dying
+
+
 def test_resume_after_an_exception_and_stale_checkpoints(tmp_path):
     """In-process: a run stopped after 3 of 6 segments resumes bit-identically; a checkpoint
     of other parameters in the same directory is discarded, not continued."""
     p = params("stochastic", n_steps=12000)
     ref = segments.run(soft.simulate, p, OBS, np.random.default_rng(9), 6, tmp_path / "ref",
                        log=lambda *_: None)
-    calls = []
-
-    @functools.wraps(soft.simulate)  # the same engine (its source is in the fingerprint)
-    def dying(*args, **kw):
-        if len(calls) == 3:
-            raise Interrupt
-        calls.append(1)
-        return soft.simulate(*args, **kw)
+    dying = dying_after(3)
 
     ck = tmp_path / "ck"
     with pytest.raises(Interrupt):
@@ -97,42 +99,12 @@ run_case("soft", p, {obs!r}, 1998, "test", "kill", 0, sys.argv[1], segments=40)
 """
 
 
-def start_run(out):
-    return subprocess.Popen([sys.executable, "-c", RUN.format(obs=OBS), str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-
-
 def test_killed_run_resumes_bit_identical(tmp_path):
     """SIGKILL a subprocess run once its first checkpoint is on disk, rerun it, and compare
     every array with a run never killed."""
-    never = tmp_path / "never.h5"
-    ref = start_run(never)
-    killed = tmp_path / "killed.h5"
-    ck = segments.checkpoint_dir(killed)
-    proc = start_run(killed)
-    deadline = time.monotonic() + 300
-    while not (ck / "progress.pkl").exists():
-        assert proc.poll() is None, proc.stdout.read()
-        assert time.monotonic() < deadline
-        time.sleep(0.002)
-    os.kill(proc.pid, signal.SIGKILL)
-    proc.wait()
-    assert not killed.exists()  # no run file until the run is complete
-    assert ref.wait(timeout=600) == 0, ref.stdout.read()
-    resumed = subprocess.run([sys.executable, "-c", RUN.format(obs=OBS), str(killed)],
-                             capture_output=True, text=True, timeout=600)
-    assert resumed.returncode == 0, resumed.stdout + resumed.stderr
-    assert "segments: resuming after segment" in resumed.stdout
-    assert "segment 40/40 (100%)" in resumed.stdout and "ETA" in resumed.stdout
-    assert not ck.exists()  # checkpoints removed once the run file is written
-    s_ref, a_ref, _ = read_run(never)
-    s_res, a_res, _ = read_run(killed)
-    assert set(s_res) == set(s_ref)
-    for name, value in s_ref.items():
-        np.testing.assert_array_equal(s_res[name], value, err_msg=name)
-    for key, value in a_ref.items():
-        if key.startswith("count_"):
-            assert a_res[key] == value, key
+    never, killed, stdout = kill_and_resume(RUN.format(obs=OBS), tmp_path)
+    assert "segment 40/40 (100%)" in stdout and "ETA" in stdout
+    assert_same_run(never, killed)
 
 
 def test_segment_parameters_are_checked():
@@ -150,21 +122,12 @@ def test_segment_parameters_are_checked():
         check_segments("rigid", dict(rigid, sample_dt=0.01, sample_grid="log"), 2, ["temperature"])
     with pytest.raises(ConfigError, match="wall_speeds cannot continue"):
         check_segments("rigid", rigid, 2, ["wall_speeds"])
-    if "wall_energy" not in segments.TIME_SERIES:
-        with pytest.raises(ConfigError, match="wall_energy is not joined across segments"):
-            check_segments("rigid", rigid, 2, ["wall_energy"])
+    assert check_segments("rigid", rigid, 2, ["wall_energy"])  # joined across segments
 
 
 def test_snapshot_of_an_unfinished_run_is_its_first_segments(tmp_path):
     p = params("stochastic", n_steps=12000)
-    calls = []
-
-    @functools.wraps(soft.simulate)  # the same engine (its source is in the fingerprint)
-    def dying(*args, **kw):
-        if len(calls) == 2:
-            raise Interrupt
-        calls.append(1)
-        return soft.simulate(*args, **kw)
+    dying = dying_after(2)
 
     assert segments.snapshot(tmp_path / "ck") is None
     with pytest.raises(Interrupt):

@@ -1,16 +1,11 @@
 """Checkpointed segments of the rigid engine: a run in n segments equals one long run bit
 for bit, and a run killed after its first checkpoint and rerun equals one never killed."""
-import os
-import signal
-import subprocess
-import sys
-import time
 
 import numpy as np
 import pytest
+from conftest import assert_same_run, kill_and_resume
 
 from granular1d import rigid, segments
-from granular1d.store import read_run
 
 OBS = ["temperature", "com", "profiles", "final_state", "wall_energy"]
 
@@ -48,40 +43,11 @@ run_case("rigid", p, {obs!r}, 1998, "test", "kill", 0, sys.argv[1], segments=40)
 """
 
 
-def start_run(out):
-    return subprocess.Popen([sys.executable, "-c", RUN.format(obs=OBS), str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-
-
 def test_killed_rigid_run_resumes_bit_identical(tmp_path):
     """SIGKILL a subprocess run (40 segments of ~5e5 collisions) once its first checkpoint
     is on disk, rerun it, and compare every array with a run never killed."""
-    never = tmp_path / "never.h5"
-    ref = start_run(never)
-    killed = tmp_path / "killed.h5"
-    ck = segments.checkpoint_dir(killed)
-    proc = start_run(killed)
-    deadline = time.monotonic() + 300
-    while not (ck / "progress.pkl").exists():
-        assert proc.poll() is None, proc.stdout.read()
-        assert time.monotonic() < deadline
-        time.sleep(0.002)
-    os.kill(proc.pid, signal.SIGKILL)
-    proc.wait()
-    assert not killed.exists()  # no run file until the run is complete
-    assert ref.wait(timeout=600) == 0, ref.stdout.read()
-    resumed = subprocess.run([sys.executable, "-c", RUN.format(obs=OBS), str(killed)],
-                             capture_output=True, text=True, timeout=600)
-    assert resumed.returncode == 0, resumed.stdout + resumed.stderr
-    assert "segments: resuming after segment" in resumed.stdout
-    assert "segment 40/40 (100%)" in resumed.stdout
-    assert not ck.exists()
-    s_ref, a_ref, _ = read_run(never)
-    s_res, a_res, _ = read_run(killed)
-    assert set(s_res) == set(s_ref) and s_ref["T"].size == 4001
-    for name, value in s_ref.items():
-        np.testing.assert_array_equal(s_res[name], value, err_msg=name)
-    for key, value in a_ref.items():
-        if key.startswith("count_"):
-            assert a_res[key] == value, key
+    never, killed, stdout = kill_and_resume(RUN.format(obs=OBS), tmp_path)
+    assert "segment 40/40 (100%)" in stdout
+    (s_ref, a_ref), _ = assert_same_run(never, killed)
+    assert s_ref["T"].size == 4001
     assert a_ref["count_collisions"] > 10**6
