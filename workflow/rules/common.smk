@@ -179,6 +179,20 @@ def simulate_runtime(wildcards):
     return max(MIN_RUNTIME, math.ceil(seconds / 60))
 
 
+# Scheduling order: the estimated CPU seconds of a simulate job, so the longest start first
+# (longest-processing-time-first: no long job is left to start late and run alone). Per-unit
+# costs of the paper profile's run files (engine cpu_s over the work estimate, start-up
+# included): soft ~10 ns per particle-step at fixed h (the adaptive cooling runs' estimate is
+# an upper bound, so they rank first, as their cost does), rigid ~110 ns per collision.
+NS_PER_UNIT_TYPICAL = {"soft": 10.0, "rigid": 110.0}
+
+
+def simulate_priority(wildcards):
+    """Priority of one simulate job: its estimated CPU seconds (higher starts sooner)."""
+    engine, p = _checked_run(wildcards)
+    return cost.work_estimate(engine, p)[2] * NS_PER_UNIT_TYPICAL[engine] * 1e-9
+
+
 def simulate_mem_mb(wildcards):
     """Memory of one simulate job: the process plus 4x the engine's arrays (recorders,
     the HDF5 write's copies)."""

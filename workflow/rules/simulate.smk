@@ -40,6 +40,7 @@ rule simulate:
         fidelity=FIDELITY,
         code=lambda w: ENGINE_CODE[scene(w.scene)["engine"]],
     threads: 1
+    priority: simulate_priority
     resources:
         runtime=simulate_runtime,
         mem_mb=simulate_mem_mb,
