@@ -3,10 +3,12 @@
     python benchmarks/pipeline_cost.py results/quick              # measured
     python benchmarks/pipeline_cost.py results/quick --predict paper
 
-Measured: from the Snakemake benchmark TSVs of a finished results folder, the CPU seconds
-of every job, their sum, the five slowest jobs and the makespan of those CPU times on
-`--cores` cores (longest job first onto the least loaded core: what an idle machine
-could do, start-up included; Snakemake's "Elapsed time" is the real figure).
+Measured: from the Snakemake benchmark TSVs of a finished results folder, the wall seconds
+of every job (the TSV's `s`: exact, start-up included), their sum, the five slowest jobs and
+the makespan of those times on `--cores` cores (longest job first onto the least loaded
+core; Snakemake's "Elapsed time" is the real figure), and the engines' own CPU seconds
+(the run files' cpu_s). The TSV's `cpu_time` is not used: Snakemake samples it every
+0.5 s, then every 30 s, and misses the last interval (a 90 s job shows ~70 s).
 Predicted: each simulate job's CPU seconds per unit of work (granular1d.cost.work_estimate:
 particle-steps or collisions) measured in that folder's run files, per scene and case,
 times the other fidelity's work; aggregation jobs as measured. Adaptive soft runs and
@@ -30,12 +32,21 @@ from granular1d.runner import check_params  # noqa: E402
 
 
 def measured_jobs(results):
-    """{job name: CPU seconds} from benchmarks/**/*.tsv."""
+    """{job name: wall seconds} from benchmarks/**/*.tsv."""
     jobs = {}
     for tsv in sorted((results / "benchmarks").rglob("*.tsv")):
         row = next(csv.DictReader(tsv.open(), delimiter="\t"))
-        jobs[str(tsv.relative_to(results / "benchmarks").with_suffix(""))] = float(row["cpu_time"])
+        jobs[str(tsv.relative_to(results / "benchmarks").with_suffix(""))] = float(row["s"])
     return jobs
+
+
+def engine_cpu(results):
+    """Sum of the engines' CPU seconds over the run files (the simulations alone)."""
+    total = 0.0
+    for run in (results / "runs").rglob("seed*.h5"):
+        with h5py.File(run) as f:
+            total += float(f.attrs["cpu_s"])
+    return total
 
 
 def makespan(seconds, cores):
@@ -91,16 +102,18 @@ def main():
         jobs = predict(args.results, config, args.predict, jobs)
         what = f"PREDICTED for {args.predict} from {args.results} (rough: see docstring)"
     total = sum(jobs.values())
-    print(f"{what}: {len(jobs)} jobs, {total:.0f} CPU s, makespan on {args.cores} cores "
-          f"{makespan(jobs.values(), args.cores):.0f} s")
-    print("five slowest jobs (CPU s):")
+    print(f"{what}: {len(jobs)} jobs, {total:.0f} s of job time, makespan on {args.cores} "
+          f"cores {makespan(jobs.values(), args.cores):.0f} s")
+    if not args.predict:
+        print(f"engines' CPU (run files' cpu_s): {engine_cpu(args.results):.0f} s")
+    print("five slowest jobs (s):")
     for job, s in sorted(jobs.items(), key=lambda kv: -kv[1])[:5]:
         print(f"  {s:8.1f}  {job}")
     by_rule = {}
     for job, s in jobs.items():
         key = "/".join(job.split("/")[:2]) if job.startswith("simulate/") else job.split("/")[0]
         by_rule[key] = by_rule.get(key, 0.0) + s
-    print("by rule / scene (CPU s):")
+    print("by rule / scene (s):")
     for key, s in sorted(by_rule.items(), key=lambda kv: -kv[1])[:12]:
         print(f"  {s:8.1f}  {key}")
 
