@@ -24,6 +24,7 @@ scenes:
   table1_rigid:
     engine: rigid
     observables: [temperature, final_state]
+    one_job_per_case: true  # ~1 s runs: one start-up per case, not per replica
     params: {N: 100, L: 1.0, e: 0.0, T0: 1.0, T_wall: 1.0, init: random}
     cases:
       gaussian: {thermostat: gaussian}
@@ -40,6 +41,7 @@ scenes:
   table1_soft:
     engine: soft
     observables: [temperature, wall_v_hist, boundary_energy]
+    one_job_per_case: true
     params: {N: 100, rho: 0.83, gamma: 0.0, h: 0.002, T0: 1.0, T_wall: 1.0}
     cases:
       gaussian: {thermostat: gaussian}
@@ -118,6 +120,7 @@ scenes:
   cooling_rigid:
     engine: rigid
     observables: [temperature, final_state]
+    one_job_per_case: true
     params: {L: 1.0, e: 0.005, T0: 1.0, thermostat: reflecting, init: random,
              sample_grid: log, samples_per_decade: 200}
     cases:
@@ -204,6 +207,7 @@ scenes:
   timestep_soft:
     engine: soft
     observables: [temperature, energy]
+    one_job_per_case: true
     params: {N: 100, rho: 0.83, gamma: 0.0, T0: 1.0, T_wall: 1.0}
     cases:
       reflecting_h0.002: {thermostat: reflecting, h: 0.002}

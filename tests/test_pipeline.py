@@ -330,7 +330,8 @@ def test_docstring_and_comment_edits_rerun_nothing(results, workdir, tmp_path):
 @pytest.mark.pipeline
 def test_soft_physics_edit_reruns_soft_simulations_only(results, workdir, tmp_path):
     jobs = dry_run_after(workdir, tmp_path, {"soft": (None, "_EDITED = 1.0\n")})
-    simulated = {scene for rule, scene in jobs if rule == "simulate"}
+    simulated = ({scene for rule, scene in jobs if rule == "simulate"}  # a job per replica
+                 | {scene for rule, scene in jobs if rule.startswith("simulate_")})  # per case
     assert simulated == SOFT_SCENES, jobs
     assert ("compile_engine", "soft") in jobs and ("compile_engine", "rigid") not in jobs
     rules = {rule for rule, _ in jobs}
@@ -342,4 +343,5 @@ def test_soft_physics_edit_reruns_soft_simulations_only(results, workdir, tmp_pa
 def test_fit_edit_reruns_exactly_the_steps_that_fit(results, workdir, tmp_path):
     rules = {rule for rule, _ in dry_run_after(workdir, tmp_path, {"fit": (None, "_EDITED = 1\n")})}
     assert {"table2", "eq17", "local_slope", "fig3"} <= rules
-    assert not {"simulate", "compile_engine", "table1", "fig1", "fig2"} & rules, rules
+    assert not {"compile_engine", "table1", "fig1", "fig2"} & rules, rules
+    assert not [rule for rule in rules if rule.startswith("simulate")], rules

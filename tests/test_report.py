@@ -131,6 +131,21 @@ def test_benchmarks_sum_into_the_cost_of_their_artifact(tmp_path):
     assert math.isnan(report.cost_seconds(res, "table1"))
 
 
+def test_a_job_of_every_replica_shares_its_time_among_them(tmp_path):
+    bench = tmp_path / "benchmarks"
+    (bench / "simulate" / "table1_rigid" / "constant").mkdir(parents=True)
+    header = "s\th:m:s\tmax_rss\tcpu_time\n"
+    (bench / "simulate" / "table1_rigid" / "constant" / "seeds0-3.tsv").write_text(
+        header + "20.0\t0:00:20\t10\t18.0\n")
+    (tmp_path / "tables").mkdir()
+    (tmp_path / "tables" / "table1.provenance.json").write_text(
+        '{"runs": [{"scene": "table1_rigid", "case": "constant", "replica": 2}]}')
+    res = report.load_results(tmp_path)
+    assert sorted(res.benchmarks.seed) == [0, 1, 2, 3]
+    assert res.benchmarks.s.sum() == pytest.approx(20.0)
+    assert report.cost_seconds(res, "table1") == pytest.approx(5.0)  # one of four replicas
+
+
 def test_fig4_claims_follow_the_table_verdicts(tmp_path):
     (tmp_path / "tables").mkdir()
     base = {"frac_right": 0.1, "frac_right_err": 0.01, "com_mean": 0.0, "com_err": 0.01,

@@ -128,7 +128,9 @@ class Results:
 
 def benchmark_table(folder):
     """Every Snakemake benchmark TSV under `folder`/benchmarks as one DataFrame: rule,
-    scene, case, seed (simulate jobs), s (wall seconds), cpu_time."""
+    scene, case, seed (simulate jobs), s (wall seconds), cpu_time. A job that ran a case's
+    replicas a..b (simulate/{scene}/{case}/seeds{a}-{b}.tsv, one_job_per_case) counts as
+    one row per replica, each with an equal share of the job's time."""
     rows = []
     root = Path(folder) / "benchmarks"
     for path in sorted(root.rglob("*.tsv")) if root.is_dir() else []:
@@ -138,13 +140,19 @@ def benchmark_table(folder):
             continue
         rel = path.relative_to(root).with_suffix("").parts
         row = {"rule": rel[0], "scene": None, "case": None, "seed": None, "file": str(path)}
+        seeds = [None]
         if rel[0] == "simulate" and len(rel) == 4:
-            row.update(scene=rel[1], case=rel[2], seed=int(re.sub(r"\D", "", rel[3]) or -1))
+            row.update(scene=rel[1], case=rel[2])
+            span = re.fullmatch(r"seeds(\d+)-(\d+)", rel[3])
+            seeds = (range(int(span[1]), int(span[2]) + 1) if span
+                     else [int(re.sub(r"\D", "", rel[3]) or -1)])
         elif len(rel) > 1:
             row["rule"] = "/".join(rel)
-        row["s"] = float(bench["s"].sum()) if "s" in bench else math.nan
-        row["cpu_time"] = float(bench["cpu_time"].sum()) if "cpu_time" in bench else math.nan
-        rows.append(row)
+        for seed in seeds:
+            row = dict(row, seed=seed)
+            for col in ("s", "cpu_time"):
+                row[col] = float(bench[col].sum()) / len(seeds) if col in bench else math.nan
+            rows.append(row)
     cols = ["rule", "scene", "case", "seed", "file", "s", "cpu_time"]
     return pd.DataFrame(rows, columns=cols)
 

@@ -151,6 +151,21 @@ def report_inputs(wildcards):
     return [path for n in REPORT_SOURCES for path in getattr(rules, n).output]
 
 
+# Scenes with one_job_per_case run a case's replicas in one job (rule simulate_{scene});
+# every other scene runs one job per replica (rule simulate).
+PER_CASE = [name for name, block in config["scenes"].items() if block.get("one_job_per_case")]
+for _name in PER_CASE:
+    for _case in config["scenes"][_name]["cases"]:
+        if run_segments(_name, _case) > 1:
+            raise WorkflowError(f"config: scenes.{_name}: one_job_per_case needs runs in one "
+                                f"segment; case {_case} has {run_segments(_name, _case)}")
+
+
+def one_name(names):
+    """A wildcard pattern matching exactly one of `names` (none when empty)."""
+    return "|".join(map(re.escape, names)) or "(?!)"
+
+
 # Cluster resources. Every rule declares threads and resources (runtime in minutes, mem_mb)
 # so the same rules run on 2 cores or through profiles/slurm. A simulate job's are derived
 # from its run's work and memory (granular1d.cost); aggregation and plotting rules take
@@ -171,11 +186,18 @@ def _checked_run(wildcards):
     return block["engine"], check_params(block["engine"], params, block.get("observables", []))
 
 
+def _replicas_per_job(wildcards):
+    """Replicas one job runs: all of the case's with one_job_per_case, else one."""
+    s = scene(wildcards.scene)
+    return s["replicas"] if s.get("one_job_per_case") else 1
+
+
 def simulate_runtime(wildcards):
     """Time limit of one simulate job in minutes: SAFETY x the estimated loop time."""
     engine, p = _checked_run(wildcards)
     _, _, units = cost.work_estimate(engine, p)
-    seconds = JOB_OVERHEAD_S + SAFETY * units * NS_PER_UNIT[engine] * 1e-9
+    seconds = JOB_OVERHEAD_S + SAFETY * units * NS_PER_UNIT[engine] * 1e-9 * _replicas_per_job(
+        wildcards)
     return max(MIN_RUNTIME, math.ceil(seconds / 60))
 
 
@@ -190,7 +212,8 @@ NS_PER_UNIT_TYPICAL = {"soft": 10.0, "rigid": 110.0}
 def simulate_priority(wildcards):
     """Priority of one simulate job: its estimated CPU seconds (higher starts sooner)."""
     engine, p = _checked_run(wildcards)
-    return cost.work_estimate(engine, p)[2] * NS_PER_UNIT_TYPICAL[engine] * 1e-9
+    units = cost.work_estimate(engine, p)[2] * _replicas_per_job(wildcards)
+    return units * NS_PER_UNIT_TYPICAL[engine] * 1e-9
 
 
 def simulate_mem_mb(wildcards):

@@ -21,6 +21,18 @@ rule compile_engine:
         "../scripts/compile_engine.py"
 
 
+SIMULATE_PARAMS = dict(
+    engine=lambda w: scene(w.scene)["engine"],
+    run=lambda w: run_params(w.scene, w.case),
+    observables=lambda w: scene(w.scene).get("observables", []),
+    # > 1: checkpointed segments beside the output; a rerun after a kill resumes
+    segments=lambda w: run_segments(w.scene, w.case),
+    base_seed=config["seed"],
+    fidelity=FIDELITY,
+    code=lambda w: ENGINE_CODE[scene(w.scene)["engine"]],
+)
+
+
 rule simulate:
     input:
         lambda w: out(f"logs/compile_{scene(w.scene)['engine']}.sha256"),
@@ -30,15 +42,10 @@ rule simulate:
         out("logs/simulate/{scene}/{case}/seed{seed}.log"),
     benchmark:
         out("benchmarks/simulate/{scene}/{case}/seed{seed}.tsv")
+    wildcard_constraints:
+        scene=one_name([n for n in config["scenes"] if n not in PER_CASE]),
     params:
-        engine=lambda w: scene(w.scene)["engine"],
-        run=lambda w: run_params(w.scene, w.case),
-        observables=lambda w: scene(w.scene).get("observables", []),
-        # > 1: checkpointed segments beside the output; a rerun after a kill resumes
-        segments=lambda w: run_segments(w.scene, w.case),
-        base_seed=config["seed"],
-        fidelity=FIDELITY,
-        code=lambda w: ENGINE_CODE[scene(w.scene)["engine"]],
+        **SIMULATE_PARAMS,
     threads: 1
     priority: simulate_priority
     resources:
@@ -46,3 +53,33 @@ rule simulate:
         mem_mb=simulate_mem_mb,
     script:
         "../scripts/simulate.py"
+
+
+for _name in PER_CASE:
+    _seeds = list(range(scene(_name)["replicas"]))
+
+    rule:
+        # Every replica of one case in one process: one start-up instead of one each. A
+        # killed job reruns whole (Snakemake removes the outputs of an incomplete job).
+        name:
+            f"simulate_{_name}"
+        input:
+            out(f"logs/compile_{scene(_name)['engine']}.sha256"),
+        output:
+            [out(f"runs/{{scene}}/{{case}}/seed{s}.h5") for s in _seeds],
+        log:
+            [out(f"logs/simulate/{{scene}}/{{case}}/seed{s}.log") for s in _seeds],
+        benchmark:
+            out(f"benchmarks/simulate/{{scene}}/{{case}}/seeds{_seeds[0]}-{_seeds[-1]}.tsv")
+        wildcard_constraints:
+            scene=one_name([_name]),
+        params:
+            **SIMULATE_PARAMS,
+            seeds=_seeds,
+        threads: 1
+        priority: simulate_priority
+        resources:
+            runtime=simulate_runtime,
+            mem_mb=simulate_mem_mb,
+        script:
+            "../scripts/simulate.py"

@@ -98,6 +98,13 @@ $defs:
           enum: [temperature, com, energy, particle_ke, speed_hist, wall_v_hist,
                  boundary_energy, profiles, dissipation, final_state, wall_energy, wall_speeds]
         default: [temperature]
+      one_job_per_case:
+        type: boolean
+        default: false
+        description: >
+          run all replicas of a case in one job (rule simulate_{scene}) instead of one job
+          per replica; for runs of about a second, where a job's start-up (interpreter,
+          imports, numba's first call: ~1.4 s) would cost more than the run
       params: {$ref: "#/$defs/run_params"}
       cases:
         type: object

@@ -1,25 +1,36 @@
-"""Run one replica of one case of a scene and write its HDF5 file (rule simulate).
+"""Run replicas of one case of a scene and write one HDF5 file each (rules simulate and
+simulate_{scene}: one replica, or every replica of the case with one_job_per_case).
 
-The log gets the parameters and start time at once, a summary at the end (flushed, so
-`tail -f` follows a running job)."""
+Each replica's log gets the parameters and start time at once, a summary at the end
+(flushed, so `tail -f` follows a running job)."""
 import sys
+import traceback
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
-
-from granular1d import progress  # noqa: E402
-from granular1d.runner import check_params, run_case  # noqa: E402
+from granular1d import progress
+from granular1d.runner import check_params, run_case
 
 sm = snakemake  # noqa: F821
 engine, observables = sm.params.engine, list(sm.params.observables)
-started = progress.start(engine, check_params(engine, dict(sm.params.run), observables),
-                         observables, scene=sm.wildcards.scene, case=sm.wildcards.case,
-                         replica=sm.wildcards.seed, fidelity=sm.params.fidelity,
-                         base_seed=sm.params.base_seed)
-result = run_case(
-    engine, dict(sm.params.run), observables, sm.params.base_seed,
-    sm.wildcards.scene, sm.wildcards.case, int(sm.wildcards.seed), sm.output[0],
-    extra_attrs={"fidelity": sm.params.fidelity}, segments=int(sm.params.segments),
-    log=lambda line: print(line, flush=True),
-)
-progress.summary(result, started)
-print(f"wrote {sm.output[0]}")
+seeds = sm.params.seeds if hasattr(sm.params, "seeds") else [int(sm.wildcards.seed)]
+for seed, output, log in zip(seeds, sm.output, sm.log, strict=True):
+    with open(log, "w", buffering=1) as stream:
+        sys.stderr = sys.stdout = stream
+        try:
+            started = progress.start(engine, check_params(engine, dict(sm.params.run),
+                                                          observables),
+                                     observables, scene=sm.wildcards.scene,
+                                     case=sm.wildcards.case, replica=seed,
+                                     fidelity=sm.params.fidelity, base_seed=sm.params.base_seed)
+            result = run_case(
+                engine, dict(sm.params.run), observables, sm.params.base_seed,
+                sm.wildcards.scene, sm.wildcards.case, seed, output,
+                extra_attrs={"fidelity": sm.params.fidelity}, segments=int(sm.params.segments),
+                log=lambda line: print(line, flush=True),
+            )
+            progress.summary(result, started)
+            print(f"wrote {output}")
+        except BaseException:
+            traceback.print_exc()  # into this replica's log, then to the job's stderr
+            raise
+        finally:
+            sys.stderr, sys.stdout = sys.__stderr__, sys.__stdout__
