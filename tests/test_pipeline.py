@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import h5py
 import numpy as np
 import pandas as pd
 import pytest
@@ -150,6 +151,25 @@ def test_simulate_logs_parameters_start_and_summary(results):
                     r"case=gaussian replica=0 fidelity=quick", log)
     assert '"n_steps": 100000' in log and "work: 1e+05 steps" in log
     assert re.search(r"done in [0-9.e+-]+ s, [0-9.e+-]+ steps/s in the engine loop", log)
+
+
+@pytest.mark.pipeline
+def test_one_job_per_case_runs_every_replica_with_its_own_seed_and_log(results):
+    """table1_soft (one_job_per_case): one job and benchmark file per case, one log and run
+    file per replica, each replica on its own random stream (replica_seed)."""
+    n = CONFIG["scenes"]["table1_soft"]["lengths"]["quick"]["replicas"]
+    case = results / "benchmarks/simulate/table1_soft/gaussian"
+    assert [p.name for p in case.iterdir()] == [f"seeds0-{n - 1}.tsv"]
+    keys, finals = set(), set()
+    for seed in range(n):
+        log = (results / f"logs/simulate/table1_soft/gaussian/seed{seed}.log").read_text()
+        assert f"replica={seed} " in log and log.count(" start soft run ") == 1
+        with h5py.File(results / f"runs/table1_soft/gaussian/seed{seed}.h5") as f:
+            assert f.attrs["replica"] == seed
+            assert json.loads(f.attrs["spawn_key"])[1] == seed
+            keys.add(f.attrs["spawn_key"])
+            finals.add(float(f["series/T"][-1]))
+    assert len(keys) == len(finals) == n
 
 
 FIG5_COLUMNS = ["panel", "thermostat", "gamma", "T_mean", "T_err", "steady", "t_steady",
