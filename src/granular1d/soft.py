@@ -152,6 +152,11 @@ _FLAG_OF = {"temperature": F_T, "com": F_COM, "energy": F_EN, "particle_ke": F_P
 F_SAMPLED = F_T | F_COM | F_EN | F_PKE | F_VH | F_WH | F_PROF | F_DIS  # need sample steps
 X_TETHER = -RC  # the wall particle's tether (wall_particle_nh)
 
+# The compiled loops index with unsigned integers (`np.uint64(i)`, `i + U1`): numba puts a
+# negative-index fix-up on every access with a signed index (3 instructions and a register
+# each; rho = 0.83: 11.0 -> 8.9 ns per particle for the chains' solve, docs/validation.md).
+U1 = np.uint64(1)
+
 # status codes of the kernel
 OK, ERR_GAP, ERR_BOX, ERR_NAN, ERR_BUDGET, ERR_DAMP = 0, 1, 2, 3, 4, 5
 
@@ -475,23 +480,23 @@ def _contacts(x, wall_contact, flags, words, lo, hi):
     N = x.shape[0]
     for i in range(N - 1):
         flags[i] = 1 if x[i + 1] - x[i] < RC else 0
-    starts = 1 if wall_contact else 0
-    ends = 0
-    pairs = 0
+    starts = np.uint64(1 if wall_contact else 0)
+    ends = np.uint64(0)
+    pairs = np.uint64(0)
     lo[0] = 0
     inside = starts
     for k in range(words.shape[0]):
         if words[k] == 0 and inside == 0:
             continue
         for i in range(8 * k, 8 * k + 8):
-            touch = np.int64(flags[i])
+            touch = np.uint64(flags[i])
             pairs += touch
             lo[starts] = i
-            starts += touch & (1 - inside)
+            starts += touch & (U1 - inside)
             hi[ends] = i
-            ends += inside & (1 - touch)
+            ends += inside & (U1 - touch)
             inside = touch
-    return ends, pairs
+    return np.int64(ends), np.int64(pairs)
 
 
 @numba.njit(cache=True, inline="always")
@@ -499,26 +504,26 @@ def _sweep_forward(x, v, cq, dp, lo, hi, f_left, h, m, gmin, imin):
     """Pass 1 over one chain lo..hi (f_left: the force on particle lo from its left): the
     pair forces at x(t), the couplings (h/2) gamma D^p and the Thomas forward sweep, fused.
     Returns (status, index, value, gmin, imin): ERR_DAMP at the first pair with
-    h gamma D^p > DAMP_MAX; gmin, imin the closest pair so far."""
+    h gamma D^p > DAMP_MAX; gmin, imin the closest pair so far. lo, hi: np.uint64 (`U1`)."""
     h2 = 0.5 * h
     dissip = m.gamma > 0.0
     gl = 0.0
     cq_prev = 0.0
     dp_prev = 0.0
-    v_prev = v[lo - 1] if lo > 0 else 0.0
+    v_prev = v[lo - U1] if lo > np.uint64(0) else 0.0
     v_i = v[lo]
     for i in range(lo, hi):  # the rows in contact with their right neighbour
-        v_next = v[i + 1]
-        r = x[i + 1] - x[i]
+        v_next = v[i + U1]
+        r = x[i + U1] - x[i]
         if r < gmin:
             gmin = r
-            imin = i
+            imin = np.int64(i)
         F = _wca_force(r)
         gr = 0.0
         if dissip:
             gr = h2 * _g_of(RC - r, m.gamma, m.pmode, m.p)
             if gr > 0.5 * DAMP_MAX:
-                return ERR_DAMP, i, 2.0 * gr, gmin, imin
+                return ERR_DAMP, np.int64(i), 2.0 * gr, gmin, imin
         cq_prev, dp_prev = _thomas_row(v_i, v_prev, v_next, gl, gr, f_left - F, h,
                                        cq_prev, dp_prev)
         cq[i] = cq_prev
@@ -527,7 +532,7 @@ def _sweep_forward(x, v, cq, dp, lo, hi, f_left, h, m, gmin, imin):
         gl = gr
         v_prev = v_i
         v_i = v_next
-    v_next = v[hi + 1] if hi < x.shape[0] - 1 else 0.0  # the last row: no right contact
+    v_next = v[hi + U1] if hi + U1 < np.uint64(x.shape[0]) else 0.0  # the last row: no contact
     cq_prev, dp_prev = _thomas_row(v_i, v_prev, v_next, gl, 0.0, f_left - 0.0, h, cq_prev,
                                    dp_prev)
     cq[hi] = cq_prev
@@ -545,15 +550,18 @@ def _kick(x, v, cq, dp, lo, hi, n, f_w0, h, m, rcrit):
     imin = -1
     for k in range(n):
         status, index, value, gmin, imin = _sweep_forward(
-            x, v, cq, dp, lo[k], hi[k], f_w0 if lo[k] == 0 else 0.0, h, m, gmin, imin)
+            x, v, cq, dp, np.uint64(lo[k]), np.uint64(hi[k]), f_w0 if lo[k] == 0 else 0.0, h,
+            m, gmin, imin)
         if status != OK:
             return status, index, value
     if not gmin > rcrit:
         return ERR_GAP, imin, gmin
-    N = x.shape[0]
+    N = np.uint64(x.shape[0])
     for k in range(n - 1, -1, -1):
-        vn = v[hi[k] + 1] if hi[k] < N - 1 else 0.0
-        for i in range(hi[k], lo[k] - 1, -1):
+        b = np.uint64(hi[k])
+        vn = v[b + U1] if b + U1 < N else 0.0
+        for j in range(hi[k] - lo[k] + 1):  # i = hi[k], ..., lo[k]
+            i = b - np.uint64(j)
             vn = dp[i] + cq[i] * vn
             v[i] = vn
     return OK, -1, 0.0
