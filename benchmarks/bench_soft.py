@@ -118,7 +118,8 @@ def contact_table(old=None, N=1000, densities=(0.2, 0.4, 0.6, 0.83), repeats=3):
 
 def free_flight(N=1000, reps=20000):
     """ns per particle of the free-flight parts of a step at rho = 0.2 (numba loops over the
-    same arrays, `reps` times): the contact scan (`soft._contacts`), the drift
+    same arrays, `reps` times): the contact scan (`soft._contacts`) with its pass of contact
+    flags and without (the flags left by the drift), the drift with the next step's flags
     (`soft._drift`), a plain `x += h * v` inside numba, and the same from Python (NumPy)."""
     import time
 
@@ -130,16 +131,16 @@ def free_flight(N=1000, reps=20000):
     w = soft.Work.empty(N)
 
     @numba.njit
-    def scan(x, flags, words, lo, hi, n):
+    def scan(x, flags, words, lo, hi, fresh, n):
         s = 0
         for _ in range(n):
-            s += soft._contacts(x, False, flags, words, lo, hi)[0]
+            s += soft._contacts(x, False, flags, words, lo, hi, fresh)[0]
         return s
 
     @numba.njit
-    def drift(x, v, h, n):
+    def drift(x, v, h, flags, n):
         for _ in range(n):
-            soft._drift(x, v, h)
+            soft._drift(x, v, h, flags)
 
     @numba.njit
     def plain(x, v, h, n):
@@ -151,8 +152,10 @@ def free_flight(N=1000, reps=20000):
             x += h * v
 
     out = {}
-    for name, fn, args in (("contact scan", scan, (x, w.flags, w.words, w.lo, w.hi)),
-                           ("drift loop", drift, (x.copy(), v, 1e-300)),
+    for name, fn, args in (("contact flags + scan", scan, (x, w.flags, w.words, w.lo, w.hi,
+                                                           False)),
+                           ("contact scan", scan, (x, w.flags, w.words, w.lo, w.hi, True)),
+                           ("drift + flags", drift, (x.copy(), v, 1e-300, w.flags)),
                            ("x += h * v (numba)", plain, (x.copy(), v, 1e-300)),
                            ("x += h * v (NumPy)", numpy_from_python, (x.copy(), v, 1e-300))):
         fn(*args, 1)

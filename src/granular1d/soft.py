@@ -469,17 +469,23 @@ def _thomas_row(v_i, v_prev, v_next, gl, gr, a, h, cq_prev, dp_prev):
 
 
 @numba.njit(cache=True, inline="always")
-def _contacts(x, wall_contact, flags, words, lo, hi):
+def _contacts(x, wall_contact, flags, words, lo, hi, fresh):
     """The contact bookkeeping of a step: the chains of particles in contact at x(t), maximal
     runs lo[k]..hi[k] in which every neighbour pair is closer than rc (particle 0 starts a
     chain when it touches the wall particle); every particle outside them is in free flight.
-    flags[i] = pair (i, i+1) in contact, in one vectorised pass; `words` views flags 8 pairs
-    at a time, so stretches without contact are skipped 8 pairs per test. Within a word the
-    chain ends are found branch-free (written at every pair, kept when the count moves on).
-    flags beyond pair N - 2 stay 0 (padding). Returns (number of chains, pairs in contact)."""
+    flags[i] = pair (i, i+1) in contact, in one vectorised pass, or, when `fresh` (the last
+    step's `_drift` set them), only for the two end pairs, whose outer particles the walls
+    may have moved since. `words` views flags 8 pairs at a time, so stretches without
+    contact are skipped 8 pairs per test. Within a word the chain ends are found branch-free
+    (written at every pair, kept when the count moves on). flags beyond pair N - 2 stay 0
+    (padding). Returns (number of chains, pairs in contact)."""
     N = x.shape[0]
-    for i in range(N - 1):
-        flags[i] = 1 if x[i + 1] - x[i] < RC else 0
+    if fresh:
+        flags[0] = 1 if x[1] - x[0] < RC else 0
+        flags[N - 2] = 1 if x[N - 1] - x[N - 2] < RC else 0
+    else:
+        for i in range(N - 1):
+            flags[i] = 1 if x[i + 1] - x[i] < RC else 0
     starts = np.uint64(1 if wall_contact else 0)
     ends = np.uint64(0)
     pairs = np.uint64(0)
@@ -623,35 +629,42 @@ def _back_drift(x, v, cq, dp, h):
 
 
 @numba.njit(cache=True, inline="always")
-def _drift(x, v, h):
-    """x(t + h) = x(t) + h v(t + h/2)."""
-    for i in range(x.shape[0]):
-        x[i] += h * v[i]
+def _drift(x, v, h, flags):
+    """x(t + h) = x(t) + h v(t + h/2), and the next step's contact flags of `_contacts` in the
+    same pass over x."""
+    N = x.shape[0]
+    for i in range(N - 1):  # x(t + h) of i + 1 computed twice: no dependence, vectorised
+        xi = x[i] + h * v[i]
+        flags[i] = 1 if (x[i + 1] + h * v[i + 1]) - xi < RC else 0
+        x[i] = xi
+    x[N - 1] += h * v[N - 1]
 
 
 @numba.njit(cache=True, inline="always")
 def _advance(x, v, cq, dp, v_old, lo, hi, flags, words, f_w0, touching, h, m, rcrit, sample,
-             step, dense, dense_above):
+             step, dense, dense_above, fresh):
     """The particles' step: v(t + h/2), and x(t + h) unless at a sample (v(t - h/2) is then
     kept in v_old). Only the chains in contact are solved and the rest drifts; when more than
     `dense_above` of the pairs were in contact at the last probe (every PROBE_EVERY steps and
-    at samples), the whole line is swept at once. Returns (status, index, value, dense)."""
+    at samples), the whole line is swept at once. fresh: the contact flags were set by the
+    last step's drift. Returns (status, index, value, dense, fresh)."""
     probe = sample or step % PROBE_EVERY == 0
     if dense and not probe:
         status, index, value = _sweep_all(x, v, cq, dp, f_w0, h, m, rcrit)
         if status == OK:
             _back_drift(x, v, cq, dp, h)
-        return status, index, value, dense
+        return status, index, value, dense, False
     if sample:
         for i in range(x.shape[0]):
             v_old[i] = v[i]
-    n, pairs = _contacts(x, touching, flags, words, lo, hi)
+    n, pairs = _contacts(x, touching, flags, words, lo, hi, fresh)
     if probe:
         dense = pairs > dense_above * (x.shape[0] - 1)
     status, index, value = _kick(x, v, cq, dp, lo, hi, n, f_w0, h, m, rcrit)
     if status == OK and not sample:
-        _drift(x, v, h)
-    return status, index, value, dense
+        _drift(x, v, h, flags)
+        return status, index, value, dense, True
+    return status, index, value, dense, False
 
 
 @numba.njit(cache=True, inline="always")
@@ -918,6 +931,7 @@ def _kernel(st, m, c, rec, rng, cq, dp, v_old, lo, hi, flags, words):
     # a continuation does not count again a contact begun before it
     touching = nh and (x[0] - h * v[0]) - (st.x_w - h * st.p_w) < RC
     dense = False  # most pairs in contact at the last probe (`_advance`)
+    fresh = False  # the contact flags set by the last drift (`_advance`)
     k = 0  # samples taken
     seg_left = 0  # adaptive: steps left in the sample interval, taken in it, its start
     jseg = 0
@@ -940,9 +954,9 @@ def _kernel(st, m, c, rec, rng, cq, dp, v_old, lo, hi, flags, words):
                 return (ERR_GAP, step, -1, r) + wall + (h, t_seg)
             f_w0, touching = _wall_particle_force(r, touching, in_eq and do_be, cnt)
         x0_old, xN_old, v0_old, vN_old = x[0], x[N - 1], v[0], v[N - 1]
-        status, index, value, dense = _advance(x, v, cq, dp, v_old, lo, hi, flags, words, f_w0,
-                                               touching, h, m, rcrit, sample, step, dense,
-                                               c.dense)
+        status, index, value, dense, fresh = _advance(
+            x, v, cq, dp, v_old, lo, hi, flags, words, f_w0, touching, h, m, rcrit, sample, step,
+            dense, c.dense, fresh)
         if status != OK:
             return (status, step, index, value) + wall + (h, t_seg)
         if sample:
