@@ -89,7 +89,7 @@ def _contact_fraction(engine, params, seed):
             float(np.mean(np.diff(out["series"]["x_final"]) < soft.RC)))
 
 
-def contact_table(old=None, N=1000, densities=(0.2, 0.4, 0.6, 0.83), repeats=3):
+def contact_table(old=None, N=1000, densities=(0.2, 0.4, 0.6, 0.83, 0.95, 1.0), repeats=3):
     """Per-step cost against the fraction of pairs in contact: N = 1000, gamma = 0.001,
     stochastic wall, each density run by the old engine (if given) and the new one in its
     three modes: chains only (soft.DENSE = inf), whole line only (DENSE = -1) and the

@@ -62,7 +62,7 @@ def cases(budget):
     for kind in ("reflecting", "gaussian", "stochastic", "constant", "frequency",
                  "wall_particle_nh"):
         yield f"all observables/{kind}", dict(base, thermostat=kind, period_steps=7), ALL, 1
-    yield "dense rho 0.95 (auto switch)", dict(base, rho=0.95, thermostat="stochastic"), ALL, 1
+    yield "dense rho 1 (auto switch)", dict(base, rho=1.0, thermostat="stochastic"), ALL, 1
     yield "plain reflection", dict(base, thermostat="stochastic", wall_reflection="plain"), ALL, 1
     for p in (1.0, 1.5, 0.7):
         yield f"dis_exponent {p}", dict(base, thermostat="gaussian", dis_exponent=p), ALL, 1

@@ -93,11 +93,12 @@ recordings at sample steps), `_resync` (adaptive step), `_left_boundary`, `_righ
 Performance: pay only for contacts. A particle out of contact on both sides has the identity
 as its row of the tridiagonal system (g = 0, no force), so v(t + h/2) = v(t - h/2) and it
 drifts, x += h v: bit-identical to solving the whole line. Each step finds the chains of
-particles in contact (`_contacts`: a vectorised pass of contact flags, then a scan that skips
-8 pairs without contact per test) and solves only those; the Thomas
+particles in contact (`_contacts`: contact flags, set by the last step's drift or in a
+vectorised pass, then a scan that skips 8 pairs without contact per test) and solves only
+those; the Thomas
 sweep's rows start afresh at a chain's first particle (no division chain across chains).
-When most pairs are in contact (> DENSE) many short chains cost more than one sweep of the
-whole line, which then runs instead. The loop is compiled without numba's reference counting
+When nearly all pairs are in contact (> DENSE) one sweep of the whole line (no chain ends
+to find) runs instead. The loop is compiled without numba's reference counting
 (it allocates nothing): with it, every call of a small function on arrays costs ~4 ns per
 array. Figures: benchmarks/bench.py, docs/validation.md. numba's on-disk cache holds the
 compiled loop; call `warmup()` once before starting parallel jobs so they load it instead of
@@ -136,10 +137,10 @@ OMEGA_H_MAX = 1.5  # stop when h * omega(closest gap) exceeds this
 # pair's relative velocity by (1 - x) / (1 + x) < -1/2, a reversal instead of a decay
 DAMP_MAX = 3.0
 # Above this fraction of pairs in contact a step sweeps the whole line (`_sweep_all`) instead
-# of the chains in contact (`_contacts`, `_kick`): many short chains cost more than one long
-# sweep. The fraction is probed every PROBE_EVERY steps (and at samples). Crossover between
-# 41 % (chains faster) and 82 % (line faster): docs/validation.md, "Speed".
-DENSE = 0.6
+# of the chains in contact (`_contacts`, `_kick`). The fraction is probed every PROBE_EVERY
+# steps (and at samples). Crossover between 90 % (chains 3 % faster) and 98 % (line 2 %
+# faster): docs/validation.md, "Speed".
+DENSE = 0.94
 PROBE_EVERY = 64
 
 OBSERVABLES = SOFT_OBSERVABLES
