@@ -131,10 +131,10 @@ def free_flight(N=1000, reps=20000):
     w = soft.Work.empty(N)
 
     @numba.njit
-    def scan(x, flags, words, lo, hi, fresh, n):
+    def scan(x, flags, words, edges, fresh, n):
         s = 0
         for _ in range(n):
-            s += soft._contacts(x, False, flags, words, lo, hi, fresh)[0]
+            s += soft._contacts(x, False, flags, words, edges, fresh)[0]
         return s
 
     @numba.njit
@@ -152,9 +152,8 @@ def free_flight(N=1000, reps=20000):
             x += h * v
 
     out = {}
-    for name, fn, args in (("contact flags + scan", scan, (x, w.flags, w.words, w.lo, w.hi,
-                                                           False)),
-                           ("contact scan", scan, (x, w.flags, w.words, w.lo, w.hi, True)),
+    for name, fn, args in (("contact flags + scan", scan, (x, w.flags, w.words, w.edges, False)),
+                           ("contact scan", scan, (x, w.flags, w.words, w.edges, True)),
                            ("drift + flags", drift, (x.copy(), v, 1e-300, w.flags)),
                            ("x += h * v (numba)", plain, (x.copy(), v, 1e-300)),
                            ("x += h * v (NumPy)", numpy_from_python, (x.copy(), v, 1e-300))):

@@ -92,6 +92,37 @@ def test_compiled_step_equals_dense_spec_system():
     np.testing.assert_allclose(out["state"].x, x_ref, rtol=1e-14, atol=1e-13)
 
 
+def _runs(touch, wall):
+    """Maximal runs of particles joined by pairs in contact (NumPy reference of
+    soft._contacts): (first, last) particle of each; a wall contact joins particle 0."""
+    runs, start = [], 0 if wall else None
+    for i, t in enumerate(list(touch) + [False]):
+        if t and start is None:
+            start = i
+        if not t and start is not None:
+            runs.append((start, i))
+            start = None
+    return runs
+
+
+@pytest.mark.parametrize("pattern", ["random", "alternating", "all", "none", "last pair"])
+@pytest.mark.parametrize("wall", [False, True])
+def test_contact_chains_are_the_maximal_runs(pattern, wall):
+    """The contact bookkeeping finds every chain, also with as many chains as possible
+    (alternating pairs) and chains at both ends; with and without the flags the drift left."""
+    N = 37
+    rng = np.random.default_rng(3)
+    touch = {"random": rng.random(N - 1) < 0.4, "alternating": np.arange(N - 1) % 2 == 0,
+             "all": np.ones(N - 1, bool), "none": np.zeros(N - 1, bool),
+             "last pair": np.arange(N - 1) == N - 2}[pattern]
+    x = np.concatenate([[0.5], 0.5 + np.cumsum(np.where(touch, 1.05, 1.3))])
+    w = soft.Work.empty(N)
+    for fresh in (False, True):  # fresh: flags already set (only the end pairs redone)
+        n, pairs = soft._contacts(x, wall, w.flags, w.words, w.edges, fresh)
+        assert pairs == touch.sum()
+        assert [tuple(w.edges[2 * k:2 * k + 2]) for k in range(n)] == _runs(touch, wall)
+
+
 def test_dissipative_step_conserves_momentum_never_heats():
     rng = np.random.default_rng(2)
     for _ in range(200):

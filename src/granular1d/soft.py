@@ -315,21 +315,21 @@ class Recorders(NamedTuple):
 
 class Work(NamedTuple):
     """Scratch arrays of the time loop: Thomas coefficients, v(t - h/2) at sample steps, the
-    chains' first and last particles (length N), the pairs' contact flags (uint8, zero
-    padded to whole 8-byte words past pair N - 2) and their uint64 view."""
+    chains' first and last particles (chain k: edges[2k]..edges[2k + 1]; at most N / 2 + 1
+    chains), the pairs' contact flags (uint8, zero padded to whole 8-byte words past pair
+    N - 2) and their uint64 view."""
     cq: np.ndarray
     dp: np.ndarray
     v_old: np.ndarray
-    lo: np.ndarray
-    hi: np.ndarray
+    edges: np.ndarray
     flags: np.ndarray
     words: np.ndarray
 
     @classmethod
     def empty(cls, N):
         flags = np.zeros(8 * (N // 8 + 1), dtype=np.uint8)
-        return cls(np.empty(N), np.empty(N), np.empty(N), np.empty(N, np.int64),
-                   np.empty(N, np.int64), flags, flags.view(np.uint64))
+        return cls(np.empty(N), np.empty(N), np.empty(N), np.empty(2 * N + 2, np.int64),
+                   flags, flags.view(np.uint64))
 
 
 # counters of the loop (Recorders.counts), by slot; the last three (and the sums) only over
@@ -470,16 +470,17 @@ def _thomas_row(v_i, v_prev, v_next, gl, gr, a, h, cq_prev, dp_prev):
 
 
 @numba.njit(cache=True, inline="always")
-def _contacts(x, wall_contact, flags, words, lo, hi, fresh):
+def _contacts(x, wall_contact, flags, words, edges, fresh):
     """The contact bookkeeping of a step: the chains of particles in contact at x(t), maximal
-    runs lo[k]..hi[k] in which every neighbour pair is closer than rc (particle 0 starts a
-    chain when it touches the wall particle); every particle outside them is in free flight.
-    flags[i] = pair (i, i+1) in contact, in one vectorised pass, or, when `fresh` (the last
-    step's `_drift` set them), only for the two end pairs, whose outer particles the walls
-    may have moved since. `words` views flags 8 pairs at a time, so stretches without
-    contact are skipped 8 pairs per test. Within a word the chain ends are found branch-free
-    (written at every pair, kept when the count moves on). flags beyond pair N - 2 stay 0
-    (padding). Returns (number of chains, pairs in contact)."""
+    runs edges[2k]..edges[2k + 1] in which every neighbour pair is closer than rc (particle
+    0 starts a chain when it touches the wall particle); every particle outside them is in
+    free flight. flags[i] = pair (i, i+1) in contact, in one vectorised pass, or, when
+    `fresh` (the last step's `_drift` set them), only for the two end pairs, whose outer
+    particles the walls may have moved since. `words` views flags 8 pairs at a time, so
+    stretches without contact are skipped 8 pairs per test. Within a word the chain ends
+    are found branch-free: a chain's first and last particle are the pairs where the flag
+    changes, written at every pair and kept when the count of changes moves on. flags
+    beyond pair N - 2 stay 0 (padding). Returns (number of chains, pairs in contact)."""
     N = x.shape[0]
     if fresh:
         flags[0] = 1 if x[1] - x[0] < RC else 0
@@ -487,23 +488,20 @@ def _contacts(x, wall_contact, flags, words, lo, hi, fresh):
     else:
         for i in range(N - 1):
             flags[i] = 1 if x[i + 1] - x[i] < RC else 0
-    starts = np.uint64(1 if wall_contact else 0)
-    ends = np.uint64(0)
+    inside = np.uint64(1 if wall_contact else 0)
+    n_edges = inside
     pairs = np.uint64(0)
-    lo[0] = 0
-    inside = starts
+    edges[0] = 0
     for k in range(words.shape[0]):
         if words[k] == 0 and inside == 0:
             continue
         for i in range(8 * k, 8 * k + 8):
             touch = np.uint64(flags[i])
             pairs += touch
-            lo[starts] = i
-            starts += touch & (U1 - inside)
-            hi[ends] = i
-            ends += inside & (U1 - touch)
+            edges[n_edges] = i
+            n_edges += touch ^ inside
             inside = touch
-    return np.int64(ends), np.int64(pairs)
+    return np.int64(n_edges >> U1), np.int64(pairs)
 
 
 @numba.njit(cache=True, inline="always")
@@ -548,7 +546,7 @@ def _sweep_forward(x, v, cq, dp, lo, hi, f_left, h, m, gmin, imin):
 
 
 @numba.njit(cache=True, inline="always")
-def _kick(x, v, cq, dp, lo, hi, n, f_w0, h, m, rcrit):
+def _kick(x, v, cq, dp, edges, n, f_w0, h, m, rcrit):
     """v(t + h/2) of every chain (forward sweeps, then back substitutions from the right);
     the particles in free flight keep their velocity (their row of the system is the
     identity). Returns (status, index, value): ERR_DAMP, or ERR_GAP at the closest pair if it
@@ -556,18 +554,20 @@ def _kick(x, v, cq, dp, lo, hi, n, f_w0, h, m, rcrit):
     gmin = np.inf
     imin = -1
     for k in range(n):
+        lo, hi = edges[2 * k], edges[2 * k + 1]
         status, index, value, gmin, imin = _sweep_forward(
-            x, v, cq, dp, np.uint64(lo[k]), np.uint64(hi[k]), f_w0 if lo[k] == 0 else 0.0, h,
-            m, gmin, imin)
+            x, v, cq, dp, np.uint64(lo), np.uint64(hi), f_w0 if lo == 0 else 0.0, h, m, gmin,
+            imin)
         if status != OK:
             return status, index, value
     if not gmin > rcrit:
         return ERR_GAP, imin, gmin
     N = np.uint64(x.shape[0])
     for k in range(n - 1, -1, -1):
-        b = np.uint64(hi[k])
+        lo, hi = edges[2 * k], edges[2 * k + 1]
+        b = np.uint64(hi)
         vn = v[b + U1] if b + U1 < N else 0.0
-        for j in range(hi[k] - lo[k] + 1):  # i = hi[k], ..., lo[k]
+        for j in range(hi - lo + 1):  # i = hi, ..., lo
             i = b - np.uint64(j)
             vn = dp[i] + cq[i] * vn
             v[i] = vn
@@ -642,7 +642,7 @@ def _drift(x, v, h, flags):
 
 
 @numba.njit(cache=True, inline="always")
-def _advance(x, v, cq, dp, v_old, lo, hi, flags, words, f_w0, touching, h, m, rcrit, sample,
+def _advance(x, v, cq, dp, v_old, edges, flags, words, f_w0, touching, h, m, rcrit, sample,
              step, dense, dense_above, fresh):
     """The particles' step: v(t + h/2), and x(t + h) unless at a sample (v(t - h/2) is then
     kept in v_old). Only the chains in contact are solved and the rest drifts; when more than
@@ -658,10 +658,10 @@ def _advance(x, v, cq, dp, v_old, lo, hi, flags, words, f_w0, touching, h, m, rc
     if sample:
         for i in range(x.shape[0]):
             v_old[i] = v[i]
-    n, pairs = _contacts(x, touching, flags, words, lo, hi, fresh)
+    n, pairs = _contacts(x, touching, flags, words, edges, fresh)
     if probe:
         dense = pairs > dense_above * (x.shape[0] - 1)
-    status, index, value = _kick(x, v, cq, dp, lo, hi, n, f_w0, h, m, rcrit)
+    status, index, value = _kick(x, v, cq, dp, edges, n, f_w0, h, m, rcrit)
     if status == OK and not sample:
         _drift(x, v, h, flags)
         return status, index, value, dense, True
@@ -909,7 +909,7 @@ def _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt, sums)
 # the small functions on arrays cost nothing (with it: ~4 ns per array and call, 15 ns per
 # chain at rho = 0.83)
 @numba.njit(cache=True, _nrt=False)
-def _kernel(st, m, c, rec, rng, cq, dp, v_old, lo, hi, flags, words):
+def _kernel(st, m, c, rec, rng, cq, dp, v_old, edges, flags, words):
     """The time loop from state `st` (its x and v_half are advanced in place; the rest: `Work`).
     Returns (status, step, index, value, x_w, p_w, zeta, h, t_sample): the first failure
     (status OK: step = steps taken), the wall particle, the step h of the last step and the
@@ -956,7 +956,7 @@ def _kernel(st, m, c, rec, rng, cq, dp, v_old, lo, hi, flags, words):
             f_w0, touching = _wall_particle_force(r, touching, in_eq and do_be, cnt)
         x0_old, xN_old, v0_old, vN_old = x[0], x[N - 1], v[0], v[N - 1]
         status, index, value, dense, fresh = _advance(
-            x, v, cq, dp, v_old, lo, hi, flags, words, f_w0, touching, h, m, rcrit, sample, step,
+            x, v, cq, dp, v_old, edges, flags, words, f_w0, touching, h, m, rcrit, sample, step,
             dense, c.dense, fresh)
         if status != OK:
             return (status, step, index, value) + wall + (h, t_seg)
