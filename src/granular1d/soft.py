@@ -155,7 +155,7 @@ X_TETHER = -RC  # the wall particle's tether (wall_particle_nh)
 
 # The compiled loops index with unsigned integers (`np.uint64(i)`, `i + U1`): numba puts a
 # negative-index fix-up on every access with a signed index (3 instructions and a register
-# each; rho = 0.83: 11.0 -> 8.9 ns per particle for the chains' solve, docs/validation.md).
+# each; rho = 0.83: 11.0 -> 8.4 ns per particle for the scan and solve, docs/validation.md).
 U1 = np.uint64(1)
 
 # status codes of the kernel
