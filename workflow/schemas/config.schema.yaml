@@ -104,7 +104,7 @@ $defs:
         description: >
           run all replicas of a case in one job (rule simulate_{scene}) instead of one job
           per replica; for runs of about a second, where a job's start-up (interpreter,
-          imports, numba's first call: ~1.4 s) would cost more than the run
+          imports, numba's first call: ~1.3 s) would cost more than the run
       params: {$ref: "#/$defs/run_params"}
       cases:
         type: object
