@@ -5,8 +5,9 @@
 Prints one line per figure, or with --json one JSON list of
 {"engine", "N", "case", "ns_per_unit", "unit"} objects for other scripts to compare.
 `--against REF` also times the engines as of git REF (benchmarks/gitref.py) in the
-same run, case by case, and prints old, new and old / new. Run it on an otherwise idle
-machine; every figure is on one core.
+same run, case by case, and prints old, new and old / new (the soft engine: in two fresh
+processes with the load order swapped, each order's ratio in brackets; see
+benchmarks/bench_soft.py). Run it on an otherwise idle machine; every figure is on one core.
 """
 
 import argparse
@@ -19,14 +20,16 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import bench_rigid  # noqa: E402
 
 
-def contact_report(bench_soft, old):
+def contact_report(bench_soft, table):
     print("soft N=1000 gamma=0.001 stochastic: ns per particle-step against the fraction of "
           "pairs in contact")
     print(f"{'rho':>5s} {'contact':>8s} {'old':>7s} {'chains':>7s} {'line':>7s} {'auto':>7s}"
           f" {'old/auto':>9s}")
-    for r in bench_soft.contact_table(old):
+    for r in table:
+        orders = (f"  (new first {r['old_auto_new_first']:.3f}, old first "
+                  f"{r['old_auto_old_first']:.3f})" if "old_auto_new_first" in r else "")
         print(f"{r['rho']:5.2f} {r['contact']:8.3f} {r['old']:7.2f} {r['chains']:7.2f} "
-              f"{r['line']:7.2f} {r['auto']:7.2f} {r['old'] / r['auto']:9.3f}")
+              f"{r['line']:7.2f} {r['auto']:7.2f} {r['old'] / r['auto']:9.3f}{orders}")
     print("soft free flight, N=1000, rho=0.2: ns per particle")
     for name, ns in bench_soft.free_flight().items():
         print(f"  {name:24s} {ns:6.2f}")
@@ -49,10 +52,8 @@ def main():
     if args.engine in ("soft", "all"):
         import bench_soft
 
-        old = None
-        if args.against:
-            old = gitref.engine_at(args.against, "soft")
-        rows += bench_soft.rows(old)
+        soft_rows, table = bench_soft.rows(args.against, args.contacts and not args.json)
+        rows += soft_rows
     if args.json:
         print(json.dumps(rows))
         return
@@ -62,10 +63,14 @@ def main():
         rate = f"  ({1e3 / per:.1f} M {r['unit']}s/s)" if r["unit"] == "collision" else ""
         if "ns_old" in r:
             text = (f"{r['ns_old']:6.2f} -> {per:6.2f} ns/{r['unit']}  "
-                    f"(old/new {r['ratio']:.3f})")
+                    f"(old/new {r['ratio']:.3f}")
+            if "ratio_new_first" in r:
+                text += (f"; new first {r['ratio_new_first']:.3f}, "
+                         f"old first {r['ratio_old_first']:.3f}")
+            text += ")"
         print(f"{r['engine']:6s} N={r['N']:<6d} {r['case']:24s} {text}{rate}")
     if args.contacts and args.engine in ("soft", "all"):
-        contact_report(bench_soft, old)
+        contact_report(bench_soft, table)
 
 
 if __name__ == "__main__":
