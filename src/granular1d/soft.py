@@ -1186,6 +1186,111 @@ def _records(q, flags, N):
     return model, clock, rec
 
 
+def _series(rec, q, flags, cnt, t0):
+    """The recorded series of a finished loop (run's result["series"], final state aside)."""
+    N, nb = q["N"], q["hist_bins"]
+    ns, ns_eq = cnt["n_samples"], cnt["n_samples_eq"]
+    series = {}
+    if flags & (F_T | F_COM | F_EN | F_DIS):
+        series["t"] = rec.t[:ns] + t0
+        if q["h_mode"] == "adaptive":
+            series["h"] = rec.h
+    if flags & F_T:
+        series["T"] = rec.T
+    if flags & F_COM:
+        series["com"] = rec.com
+    if flags & F_DIS:
+        series["dissipation"] = rec.dissipation
+    if flags & F_EN:
+        for key in ("kinetic", "potential", "total", "particle_energy"):
+            series[key] = getattr(rec, key)
+    if flags & F_PKE:
+        series["particle_ke"] = rec.particle_ke / max(ns_eq, 1)
+    edges = np.linspace(-q["hist_vmax"], q["hist_vmax"], nb + 1)
+    if flags & F_VH:
+        series["speed_hist"] = rec.speed_hist
+        series["speed_hist_edges"] = edges
+    if flags & F_WH:
+        series["wall_v_hist"] = rec.wall_v_hist
+        series["wall_v_hist_edges"] = edges
+    if flags & F_PROF:
+        prof_n = rec.profile_n
+        series["profile_x"] = (np.arange(nb) + 0.5) / nb
+        series["profile_counts"] = prof_n
+        series["profile_density"] = prof_n * nb / (N * max(ns_eq, 1))
+        series["profile_T"] = np.divide(rec.profile_v2, prof_n, out=np.zeros(nb),
+                                        where=prof_n > 0)
+    return series
+
+
+def _counts(q, flags, cnt, acc, steps):
+    """The counts of a finished loop (run's result["counts"])."""
+    counts = {"n_steps": steps, "n_samples": cnt["n_samples"],
+              "n_samples_eq": cnt["n_samples_eq"]}
+    for key in ("wall_hits_left", "wall_hits_right", "thermostat_events",
+                "wall_particle_contact_steps"):
+        counts[key] = cnt[key]
+    if flags & F_VH:
+        counts["speed_hist_overflow"] = cnt["speed_hist_overflow"]
+    if flags & F_WH:
+        counts["wall_v_hist_overflow"] = cnt["wall_v_hist_overflow"]
+    if flags & F_BE:
+        # the same steps as the boundary energy (after eq_steps), unlike the counts above
+        counts["boundary_steps"] = int(acc["boundary_steps"])
+        for key in ("boundary_wall_hits", "boundary_contact_steps", "boundary_contacts"):
+            counts[key] = cnt[key]
+    return counts
+
+
+def _attrs(q, flags, model, acc, steps, wall_time, h_first, h_last, zeta, h_used):
+    """The attributes of a finished loop (run's result["attrs"]): h_first, h_last the loop's
+    first and last step, h_used the adaptive steps recorded at the samples."""
+    h = q["h"]
+    adaptive = q["h_mode"] == "adaptive"
+    nh = model.kind == walls.WALL_PARTICLE_NH
+    attrs = {
+        "engine": "soft",
+        "L": model.L,
+        "x_left": 0.0,
+        "x_right": model.L,
+        "x_tether": X_TETHER if nh else 0.0,
+        "h": h,
+        "gamma": q["gamma"],
+        "dis_exponent": q["dis_exponent"],
+        "thermostat": q["thermostat"],
+        "T_wall": q["T_wall"],
+        "wall_reflection": q["wall_reflection"],
+        "r_crit": float(r_crit(h_first)),
+        "wall_time_s": wall_time,
+        "ns_per_particle_step": wall_time * 1e9 / (steps * q["N"]),
+        "sim_time": q["t_end"] if adaptive else steps * h,  # as rigid's
+    }
+    if adaptive:
+        attrs.update({
+            "h_mode": "adaptive",
+            "h_max": q["h_max"],
+            "h_final": float(h_last),
+            "h_min_used": float(h_used.min()),
+            "h_max_used": float(h_used.max()),
+            "t_end": q["t_end"],
+        })
+    if nh:
+        attrs["zeta_final"] = float(zeta)
+    if flags & F_BE:
+        net, absolute, t_be = (acc[k] for k in ("boundary_energy_total",
+                                                "boundary_energy_abs_total", "boundary_time"))
+        n_be = max(acc["boundary_steps"], 1.0)
+        attrs["boundary_energy_per_step"] = float(net / n_be)
+        attrs["boundary_energy_abs_per_step"] = float(absolute / n_be)
+        attrs["boundary_energy_total"] = float(net)
+        attrs["boundary_energy_abs_total"] = float(absolute)
+        attrs["boundary_time"] = float(t_be)
+        if adaptive:
+            attrs["boundary_energy_per_time"] = float(net / max(t_be, 1e-300))
+            attrs["boundary_energy_abs_per_time"] = float(absolute / max(t_be, 1e-300))
+    return attrs
+
+
 def run(state, params, observables, rng):
     """Continue `state` for the run `params` records (module docstring; observables from
     `OBSERVABLES`; rng: numpy Generator, consumed by the compiled loop). Returns (State,
@@ -1221,92 +1326,9 @@ def run(state, params, observables, rng):
     steps = int(step)
     cnt = dict(zip(COUNTERS, rec.counts.tolist()))
     acc = dict(zip(SUMS, rec.sums.tolist()))
-    ns, ns_eq = cnt["n_samples"], cnt["n_samples_eq"]
-    nb = q["hist_bins"]
-    series = {}
-    if flags & (F_T | F_COM | F_EN | F_DIS):
-        series["t"] = rec.t[:ns] + st.t
-        if adaptive:
-            series["h"] = rec.h
-    if flags & F_T:
-        series["T"] = rec.T
-    if flags & F_COM:
-        series["com"] = rec.com
-    if flags & F_DIS:
-        series["dissipation"] = rec.dissipation
-    if flags & F_EN:
-        for key in ("kinetic", "potential", "total", "particle_energy"):
-            series[key] = getattr(rec, key)
-    if flags & F_PKE:
-        series["particle_ke"] = rec.particle_ke / max(ns_eq, 1)
-    edges = np.linspace(-q["hist_vmax"], q["hist_vmax"], nb + 1)
-    if flags & F_VH:
-        series["speed_hist"] = rec.speed_hist
-        series["speed_hist_edges"] = edges
-    if flags & F_WH:
-        series["wall_v_hist"] = rec.wall_v_hist
-        series["wall_v_hist_edges"] = edges
-    if flags & F_PROF:
-        prof_n = rec.profile_n
-        series["profile_x"] = (np.arange(nb) + 0.5) / nb
-        series["profile_counts"] = prof_n
-        series["profile_density"] = prof_n * nb / (N * max(ns_eq, 1))
-        series["profile_T"] = np.divide(rec.profile_v2, prof_n, out=np.zeros(nb),
-                                        where=prof_n > 0)
-    counts = {"n_steps": steps, "n_samples": ns, "n_samples_eq": ns_eq}
-    for key in ("wall_hits_left", "wall_hits_right", "thermostat_events",
-                "wall_particle_contact_steps"):
-        counts[key] = cnt[key]
-    if flags & F_VH:
-        counts["speed_hist_overflow"] = cnt["speed_hist_overflow"]
-    if flags & F_WH:
-        counts["wall_v_hist_overflow"] = cnt["wall_v_hist_overflow"]
-    if flags & F_BE:
-        # the same steps as the boundary energy (after eq_steps), unlike the counts above
-        counts["boundary_steps"] = int(acc["boundary_steps"])
-        for key in ("boundary_wall_hits", "boundary_contact_steps", "boundary_contacts"):
-            counts[key] = cnt[key]
-    nh = model.kind == walls.WALL_PARTICLE_NH
-    attrs = {
-        "engine": "soft",
-        "L": model.L,
-        "x_left": 0.0,
-        "x_right": model.L,
-        "x_tether": X_TETHER if nh else 0.0,
-        "h": h,
-        "gamma": q["gamma"],
-        "dis_exponent": q["dis_exponent"],
-        "thermostat": q["thermostat"],
-        "T_wall": q["T_wall"],
-        "wall_reflection": q["wall_reflection"],
-        "r_crit": float(r_crit(clock.h)),
-        "wall_time_s": wall_time,
-        "ns_per_particle_step": wall_time * 1e9 / (steps * N),
-        "sim_time": q["t_end"] if adaptive else steps * h,  # as rigid's
-    }
-    if adaptive:
-        attrs.update({
-            "h_mode": "adaptive",
-            "h_max": q["h_max"],
-            "h_final": float(h_last),
-            "h_min_used": float(rec.h.min()),
-            "h_max_used": float(rec.h.max()),
-            "t_end": q["t_end"],
-        })
-    if nh:
-        attrs["zeta_final"] = float(zeta)
-    if flags & F_BE:
-        net, absolute, t_be = (acc[k] for k in ("boundary_energy_total",
-                                                "boundary_energy_abs_total", "boundary_time"))
-        n_be = max(acc["boundary_steps"], 1.0)
-        attrs["boundary_energy_per_step"] = float(net / n_be)
-        attrs["boundary_energy_abs_per_step"] = float(absolute / n_be)
-        attrs["boundary_energy_total"] = float(net)
-        attrs["boundary_energy_abs_total"] = float(absolute)
-        attrs["boundary_time"] = float(t_be)
-        if adaptive:
-            attrs["boundary_energy_per_time"] = float(net / max(t_be, 1e-300))
-            attrs["boundary_energy_abs_per_time"] = float(absolute / max(t_be, 1e-300))
+    series = _series(rec, q, flags, cnt, st.t)
+    counts = _counts(q, flags, cnt, acc, steps)
+    attrs = _attrs(q, flags, model, acc, steps, wall_time, clock.h, h_last, zeta, rec.h)
     for key, val in attrs.items():
         if isinstance(val, float) and not math.isfinite(val):
             raise InstabilityError(f"{key} is not finite; try h <= {suggest_h(h)}")
