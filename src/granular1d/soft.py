@@ -642,13 +642,13 @@ def _drift(x, v, h, flags):
 
 
 @numba.njit(cache=True, inline="always")
-def _advance(x, v, cq, dp, v_old, edges, flags, words, f_w0, touching, h, m, rcrit, sample,
-             step, dense, dense_above, fresh):
+def _advance(x, v, w, f_w0, touching, h, m, rcrit, sample, step, dense, dense_above, fresh):
     """The particles' step: v(t + h/2), and x(t + h) unless at a sample (v(t - h/2) is then
     kept in v_old). Only the chains in contact are solved and the rest drifts; when more than
     `dense_above` of the pairs were in contact at the last probe (every PROBE_EVERY steps and
     at samples), the whole line is swept at once. fresh: the contact flags were set by the
-    last step's drift. Returns (status, index, value, dense, fresh)."""
+    last step's drift; w: the `Work` arrays. Returns (status, index, value, dense, fresh)."""
+    cq, dp, v_old, edges, flags, words = w
     probe = sample or step % PROBE_EVERY == 0
     if dense and not probe:
         status, index, value = _sweep_all(x, v, cq, dp, f_w0, h, m, rcrit)
@@ -909,15 +909,16 @@ def _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt, sums)
 # the small functions on arrays cost nothing (with it: ~4 ns per array and call, 15 ns per
 # chain at rho = 0.83)
 @numba.njit(cache=True, _nrt=False)
-def _kernel(st, m, c, rec, rng, cq, dp, v_old, edges, flags, words):
-    """The time loop from state `st` (its x and v_half are advanced in place; the rest: `Work`).
-    Returns (status, step, index, value, x_w, p_w, zeta, h, t_sample): the first failure
-    (status OK: step = steps taken), the wall particle, the step h of the last step and the
-    time of the last sample (adaptive)."""
+def _kernel(st, m, c, rec, rng, w):
+    """The time loop from state `st` (its x and v_half are advanced in place; w: the `Work`
+    scratch arrays). Returns (status, step, index, value, x_w, p_w, zeta, h, t_sample): the
+    first failure (status OK: step = steps taken), the wall particle, the step h of the last
+    step and the time of the last sample (adaptive)."""
     x = st.x
     v = st.v_half
     N = x.shape[0]
     nh = m.kind == walls.WALL_PARTICLE_NH
+    v_old = w.v_old
     do_sample = (rec.flags & F_SAMPLED) != 0
     do_be = (rec.flags & F_BE) != 0
     # the arrays every step touches, out of rec (passing rec on costs a reference count per
@@ -956,8 +957,7 @@ def _kernel(st, m, c, rec, rng, cq, dp, v_old, edges, flags, words):
             f_w0, touching = _wall_particle_force(r, touching, in_eq and do_be, cnt)
         x0_old, xN_old, v0_old, vN_old = x[0], x[N - 1], v[0], v[N - 1]
         status, index, value, dense, fresh = _advance(
-            x, v, cq, dp, v_old, edges, flags, words, f_w0, touching, h, m, rcrit, sample, step,
-            dense, c.dense, fresh)
+            x, v, w, f_w0, touching, h, m, rcrit, sample, step, dense, c.dense, fresh)
         if status != OK:
             return (status, step, index, value) + wall + (h, t_seg)
         if sample:
@@ -1315,7 +1315,7 @@ def run(state, params, observables, rng):
     clock = clock._replace(h=st.h)
     t_start = time.perf_counter()
     status, step, index, value, x_w, p_w, zeta, h_last, t_sample = _kernel(
-        st, model, clock, rec, rng, *Work.empty(N))
+        st, model, clock, rec, rng, Work.empty(N))
     wall_time = time.perf_counter() - t_start
     x, v = st.x, st.v_half
     if status != OK:
