@@ -89,8 +89,11 @@ def main():
     config = scenes.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
     failed = n = 0
     for label, params, observables, seed in cases(config, args.replicas):
-        a = outcome(old.simulate, params, observables, seed)
+        # the working engine first: numba's cache of the loop compiled first in a process
+        # can name the other package's State type (same fields), and the old package is
+        # importable only here
         b = outcome(rigid.simulate, params, observables, seed)
+        a = outcome(old.simulate, params, observables, seed)
         bad = differences(a, b)
         n += 1
         failed += bool(bad)

@@ -116,6 +116,10 @@ class Recorder(NamedTuple):
 
 
 # ---------------------------------------------------------------- event times and tree
+# The compiled loop indexes with unsigned integers (`np.uint64(k)`, `k + U1`): numba puts a
+# negative-index fix-up on every access with a signed index (docs/validation.md, "Speed").
+U1 = np.uint64(1)
+
 
 @numba.njit(cache=True, inline="always")
 def collide(ui, uj, e):
@@ -127,8 +131,9 @@ def collide(ui, uj, e):
 
 @numba.njit(cache=True, inline="always")
 def _pair_time(x, v, tl, i, t):
-    """Time at which particles i and i+1, both valid at their local times, meet."""
-    j = i + 1
+    """Time at which particles i and i+1 (i: np.uint64), both valid at their local times,
+    meet."""
+    j = i + U1
     du = v[i] - v[j]
     if du <= 0.0:
         return np.inf
@@ -140,40 +145,50 @@ def _pair_time(x, v, tl, i, t):
 
 @numba.njit(cache=True, inline="always")
 def _slot_time(x, v, tl, k, t, L):
-    """Event time of slot k: 0 left wall, 1..N-1 pair (k-1, k), N right wall."""
-    N = x.shape[0]
+    """Event time of slot k (np.uint64): 0 left wall, 1..N-1 pair (k-1, k), N right wall."""
+    N = np.uint64(x.shape[0])
     if k == 0:
         if v[0] < 0.0:
             return tl[0] + (-0.5 * L - x[0]) / v[0]
         return np.inf
     if k == N:
-        if v[N - 1] > 0.0:
-            return tl[N - 1] + (0.5 * L - x[N - 1]) / v[N - 1]
+        m = N - U1
+        if v[m] > 0.0:
+            return tl[m] + (0.5 * L - x[m]) / v[m]
         return np.inf
-    return _pair_time(x, v, tl, k - 1, t)
+    return _pair_time(x, v, tl, k - U1, t)
+
+
+@numba.njit(cache=True, inline="always")
+def _select(tt, ti, n):
+    """Node n takes the earlier of its children, the left one on a tie. (A branch-free
+    select, loading both children's slots first, measured 1.7x slower per collision: the
+    outcome is mostly predictable.)"""
+    left = n + n
+    right = left + U1
+    if tt[left] <= tt[right]:
+        tt[n] = tt[left]
+        ti[n] = ti[left]
+    else:
+        tt[n] = tt[right]
+        ti[n] = ti[right]
 
 
 @numba.njit(cache=True, inline="always")
 def _tree_update(s, lo, hi, t, L):
-    """Recompute slots lo..hi at time t and their ancestors in the tournament tree."""
+    """Recompute slots lo..hi (np.uint64) at time t and their ancestors in the tournament
+    tree."""
     tt, ti = s.tree_t, s.tree_k
-    P = tt.shape[0] >> 1
-    for k in range(lo, hi + 1):
+    P = np.uint64(tt.shape[0] >> 1)
+    for k in range(lo, hi + U1):
         tt[P + k] = _slot_time(s.x, s.v, s.tl, k, t, L)
-    a = (P + lo) >> 1
-    b = (P + hi) >> 1
-    while a >= 1:
-        for n in range(a, b + 1):
-            left = 2 * n
-            right = left + 1
-            if tt[left] <= tt[right]:
-                tt[n] = tt[left]
-                ti[n] = ti[left]
-            else:
-                tt[n] = tt[right]
-                ti[n] = ti[right]
-        a >>= 1
-        b >>= 1
+    a = (P + lo) >> U1
+    b = (P + hi) >> U1
+    while a >= U1:
+        for n in range(a, b + U1):
+            _select(tt, ti, n)
+        a >>= U1
+        b >>= U1
 
 
 @numba.njit(cache=True)
@@ -182,7 +197,7 @@ def _tree_build(tt, ti, x, v, tl, L):
     P = tt.shape[0] >> 1
     for k in range(P):
         ti[P + k] = k
-        tt[P + k] = _slot_time(x, v, tl, k, 0.0, L) if k <= N else np.inf
+        tt[P + k] = _slot_time(x, v, tl, np.uint64(k), 0.0, L) if k <= N else np.inf
     for n in range(P - 1, 0, -1):
         left = 2 * n
         if tt[left] <= tt[left + 1]:
@@ -216,10 +231,10 @@ def _left_wall(s, p, rec, counts, rng, t):
 @numba.njit(cache=True, inline="always")
 def _right_wall(s, p, counts, t):
     """The last particle reflects off the right wall at t."""
-    N = s.x.shape[0]
-    s.x[N - 1] = 0.5 * p.L
-    s.tl[N - 1] = t
-    s.v[N - 1] = -s.v[N - 1]
+    m = np.uint64(s.x.shape[0]) - U1
+    s.x[m] = 0.5 * p.L
+    s.tl[m] = t
+    s.v[m] = -s.v[m]
     counts[WALL_RIGHT] += 1
 
 
@@ -228,7 +243,7 @@ def _friction(s, p, i, t):
     """e of the collision of i and i+1 at t: 0 under the TC rule, else p.e."""
     if not p.use_tc:
         return p.e
-    j = i + 1
+    j = i + U1
     ee = p.e
     if t - s.t_last[i] < p.tc or t - s.t_last[j] < p.tc:
         ee = 0.0
@@ -240,8 +255,8 @@ def _friction(s, p, i, t):
 @numba.njit(cache=True, inline="always")
 def _pair(s, p, counts, i, t):
     """Particles i and i+1 collide at t; returns the energy dissipated, or -1.0 when the
-    approach is too slow (collapse, not with the TC model)."""
-    j = i + 1
+    approach is too slow (collapse, not with the TC model); i: np.uint64."""
+    j = i + U1
     xc = s.x[i] + s.v[i] * (t - s.tl[i])
     s.x[i] = xc
     s.x[j] = xc
@@ -325,11 +340,11 @@ def _sample(s, p, rec, counts, j, ts, wall_energy):
 @numba.njit(cache=True)
 def _loop(s, p, rec, counts, rng):
     """Events in time order up to p.t_end; returns (status, time reached, State)."""
-    N = s.x.shape[0]
+    N = np.uint64(s.x.shape[0])
     t, t_freq = s.t, s.t_freq
     n_events, next_check, t_check = s.n_events, s.next_check, s.t_check
     dissipated, wall_energy = s.dissipated, s.wall_energy
-    window = 1000 * N
+    window = 1000 * s.x.shape[0]
     n_samples = rec.times.shape[0]
     j = 0
     t_sample = rec.times[0] if n_samples > 0 else np.inf
@@ -339,19 +354,19 @@ def _loop(s, p, rec, counts, rng):
         t_timed = t_sample if t_sample < t_freq else t_freq
         if t_ev < t_timed and t_ev <= p.t_end:
             t = t_ev
-            k = s.tree_k[1]
+            k = np.uint64(s.tree_k[1])
             n_events += 1
             if k == 0:
                 wall_energy += _left_wall(s, p, rec, counts, rng, t)
             elif k == N:
                 _right_wall(s, p, counts, t)
             else:
-                lost = _pair(s, p, counts, k - 1, t)
+                lost = _pair(s, p, counts, k - U1, t)
                 if lost < 0.0:
                     status = COLLAPSE_SLOW_APPROACH
                     break
                 dissipated += lost
-            _tree_update(s, max(k - 1, 0), min(k + 1, N), t, p.L)  # the event's slots
+            _tree_update(s, k - U1 if k > 0 else k, k + U1 if k < N else k, t, p.L)  # its slots
             if n_events >= next_check and not p.use_tc:
                 if _rate_too_high(s.v, p.L, window, t - t_check):
                     status = COLLAPSE_RATE
@@ -362,7 +377,7 @@ def _loop(s, p, rec, counts, rng):
             if t_freq < t_sample:
                 t = t_freq
                 wall_energy += _frequency_draw(s, p, counts, rng, t)
-                _tree_update(s, 0, 1, t, p.L)
+                _tree_update(s, np.uint64(0), U1, t, p.L)
                 t_freq += p.period
             else:
                 _sample(s, p, rec, counts, j, t_sample, wall_energy)
