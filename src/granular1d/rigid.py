@@ -161,9 +161,7 @@ def _slot_time(x, v, tl, k, t, L):
 
 @numba.njit(cache=True, inline="always")
 def _select(tt, ti, n):
-    """Node n takes the earlier of its children, the left one on a tie. (A branch-free
-    select, loading both children's slots first, measured 1.7x slower per collision: the
-    outcome is mostly predictable.)"""
+    """Node n takes the earlier of its children, the left one on a tie."""
     left = n + n
     right = left + U1
     if tt[left] <= tt[right]:
@@ -175,20 +173,41 @@ def _select(tt, ti, n):
 
 
 @numba.njit(cache=True, inline="always")
+def _climb(tt, ti, n):
+    """Recompute the ancestors of node n, carrying its (time, slot) up in registers.
+
+    Each level then waits only for one min with the sibling, not for the store of the
+    level below (the next event's slot comes out of this chain). Slot times are never NaN
+    or -0.0, so min() is the tie-preserving select of _select (compiled branch-free)."""
+    tn, kn = tt[n], ti[n]
+    while n > U1:
+        ts = tt[n ^ U1]
+        ks = ti[n ^ U1]
+        stay = (tn < ts) | ((tn == ts) & (n & U1 == 0))  # a tie: the left child wins
+        kn = kn if stay else ks
+        tn = min(tn, ts)
+        n >>= U1
+        tt[n] = tn
+        ti[n] = kn
+
+
+@numba.njit(cache=True, inline="always")
 def _tree_update(s, lo, hi, t, L):
-    """Recompute slots lo..hi (np.uint64) at time t and their ancestors in the tournament
-    tree."""
+    """Recompute slots lo..hi (np.uint64, hi - lo <= 2) at time t and their ancestors in
+    the tournament tree: two nodes a level (b = a + 1) until the paths meet, then one."""
     tt, ti = s.tree_t, s.tree_k
     P = np.uint64(tt.shape[0] >> 1)
     for k in range(lo, hi + U1):
         tt[P + k] = _slot_time(s.x, s.v, s.tl, k, t, L)
     a = (P + lo) >> U1
     b = (P + hi) >> U1
-    while a >= U1:
-        for n in range(a, b + U1):
-            _select(tt, ti, n)
+    while a != b:
+        _select(tt, ti, a)
+        _select(tt, ti, b)
         a >>= U1
         b >>= U1
+    _select(tt, ti, a)
+    _climb(tt, ti, a)
 
 
 @numba.njit(cache=True)
