@@ -336,3 +336,24 @@ def test_the_last_grid_time_is_sampled_when_it_passes_t_end_by_round_off():
     r = run(np.random.default_rng(0), N=10, t_end=0.3, sample_dt=0.1, thermostat="reflecting")
     assert r["series"]["t"][-1] > 0.3
     np.testing.assert_allclose(r["series"]["T"], 1.0, rtol=1e-12)
+
+
+@pytest.mark.parametrize("init, t_end", [("random", 20.0), ("lattice_one_moving", 0.05)])
+def test_the_event_tree_holds_each_subtree_s_first_event_left_on_a_tie(init, t_end):
+    """After a run every node of the tournament tree holds the earlier of its children and
+    the left one on a tie (tied inf slots: the padding, and with one particle moving at
+    the start most pairs), so the loop takes the earliest event, of equal times the lowest
+    slot; no pending event lies before the last one done."""
+    p = {"N": 100, "e": 0.005, "t_end": t_end, "sample_dt": t_end, "init": init,
+         "thermostat": "stochastic"}
+    r = rigid.simulate(p, [], np.random.default_rng(3), return_state=True)
+    s = r["state"]
+    tt, tk, P = s.tree_t, s.tree_k, s.tree_t.size // 2
+    np.testing.assert_array_equal(tk[P:], np.arange(P))
+    n = np.arange(1, P)
+    first = tt[2 * n] <= tt[2 * n + 1]
+    np.testing.assert_array_equal(tt[n], np.where(first, tt[2 * n], tt[2 * n + 1]))
+    np.testing.assert_array_equal(tk[n], np.where(first, tk[2 * n], tk[2 * n + 1]))
+    assert r["counts"]["collisions"] > 20
+    assert np.sum(tt[P:P + 101] == np.inf) > (40 if init != "random" else 0)
+    assert np.all(tt[P:P + 101] >= np.max(s.tl))

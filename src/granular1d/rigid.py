@@ -160,54 +160,56 @@ def _slot_time(x, v, tl, k, t, L):
 
 
 @numba.njit(cache=True, inline="always")
-def _select(tt, ti, n):
-    """Node n takes the earlier of its children, the left one on a tie."""
+def _leaves(tt, P, n):
+    """(time, slot) of node n above two leaves (slots 2n - P, 2n + 1 - P): the earlier,
+    the left one on a tie."""
     left = n + n
-    right = left + U1
-    if tt[left] <= tt[right]:
-        tt[n] = tt[left]
-        ti[n] = ti[left]
-    else:
-        tt[n] = tt[right]
-        ti[n] = ti[right]
+    t_left, t_right = tt[left], tt[left + U1]
+    first = t_left <= t_right
+    return (t_left if first else t_right), np.int64(left - P if first else left + U1 - P)
 
 
 @numba.njit(cache=True, inline="always")
-def _climb(tt, ti, n):
-    """Recompute the ancestors of node n, carrying its (time, slot) up in registers.
-
-    Each level then waits only for one min with the sibling, not for the store of the
-    level below (the next event's slot comes out of this chain). Slot times are never NaN
-    or -0.0, so min() is the tie-preserving select of _select (compiled branch-free)."""
-    tn, kn = tt[n], ti[n]
-    while n > U1:
-        ts = tt[n ^ U1]
-        ks = ti[n ^ U1]
-        stay = (tn < ts) | ((tn == ts) & (n & U1 == 0))  # a tie: the left child wins
-        kn = kn if stay else ks
-        tn = min(tn, ts)
-        n >>= U1
-        tt[n] = tn
-        ti[n] = kn
+def _up(tt, ti, n, tn, kn):
+    """(time, slot) of the parent of node n, which holds (tn, kn), with n's sibling.
+    Slot times are never NaN or -0.0, so min() is the tie-preserving select."""
+    ts = tt[n ^ U1]
+    ks = ti[n ^ U1]
+    stay = (tn < ts) | ((tn == ts) & (n & U1 == 0))  # a tie: the left child wins
+    return min(tn, ts), (kn if stay else ks)
 
 
 @numba.njit(cache=True, inline="always")
 def _tree_update(s, lo, hi, t, L):
     """Recompute slots lo..hi (np.uint64, hi - lo <= 2) at time t and their ancestors in
-    the tournament tree: two nodes a level (b = a + 1) until the paths meet, then one."""
+    the tournament tree. The new nodes go up in registers, two a level (a, b = a + 1)
+    until their paths meet, then one: the next event's slot comes out of this chain, and
+    each level waits for one min with a sibling, not for the store and reload of the
+    level below (docs/validation.md, "Speed")."""
     tt, ti = s.tree_t, s.tree_k
     P = np.uint64(tt.shape[0] >> 1)
     for k in range(lo, hi + U1):
         tt[P + k] = _slot_time(s.x, s.v, s.tl, k, t, L)
     a = (P + lo) >> U1
     b = (P + hi) >> U1
-    while a != b:
-        _select(tt, ti, a)
-        _select(tt, ti, b)
+    ta, ka = _leaves(tt, P, a)
+    tb, kb = _leaves(tt, P, b)
+    while a != b and a & U1:  # a + 1 = b in the next subtree: both climb
+        tt[a], ti[a], tt[b], ti[b] = ta, ka, tb, kb
+        ta, ka = _up(tt, ti, a, ta, ka)
+        tb, kb = _up(tt, ti, b, tb, kb)
         a >>= U1
         b >>= U1
-    _select(tt, ti, a)
-    _climb(tt, ti, a)
+    if a != b:  # siblings: their parent
+        tt[a], ti[a], tt[b], ti[b] = ta, ka, tb, kb
+        first = ta <= tb
+        ta, ka = (ta if first else tb), (ka if first else kb)
+        a >>= U1
+    tt[a], ti[a] = ta, ka
+    while a > U1:
+        ta, ka = _up(tt, ti, a, ta, ka)
+        a >>= U1
+        tt[a], ti[a] = ta, ka
 
 
 @numba.njit(cache=True)
