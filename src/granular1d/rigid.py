@@ -132,15 +132,18 @@ def collide(ui, uj, e):
 @numba.njit(cache=True, inline="always")
 def _pair_time(x, v, tl, i, t):
     """Time at which particles i and i+1 (i: np.uint64), both valid at their local times,
-    meet."""
+    meet; inf if they do not approach.
+
+    Without a branch: whether a neighbour approaches is a coin toss for the branch
+    predictor, so the division is always done, of gap / du or of 1 / +0 = inf (the loop
+    compiles with error_model="numpy": no zero-division check)."""
     j = i + U1
     du = v[i] - v[j]
-    if du <= 0.0:
-        return np.inf
     gap = (x[j] + v[j] * (t - tl[j])) - (x[i] + v[i] * (t - tl[i]))
     if gap < 0.0:  # round-off after a collision
         gap = 0.0
-    return t + gap / du
+    approach = du > 0.0
+    return t + (gap if approach else 1.0) / (du if approach else 0.0)
 
 
 @numba.njit(cache=True, inline="always")
@@ -212,7 +215,7 @@ def _tree_update(s, lo, hi, t, L):
         tt[a], ti[a] = ta, ka
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _tree_build(tt, ti, x, v, tl, L):
     N = x.shape[0]
     P = tt.shape[0] >> 1
@@ -358,7 +361,7 @@ def _sample(s, p, rec, counts, j, ts, wall_energy):
 
 # ---------------------------------------------------------------- the time loop
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _loop(s, p, rec, counts, rng):
     """Events in time order up to p.t_end; returns (status, time reached, State)."""
     N = np.uint64(s.x.shape[0])
