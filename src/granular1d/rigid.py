@@ -185,10 +185,11 @@ def _up(tt, ti, n, tn, kn):
 @numba.njit(cache=True, inline="always")
 def _tree_update(s, lo, hi, t, L):
     """Recompute slots lo..hi (np.uint64, hi - lo <= 2) at time t and their ancestors in
-    the tournament tree. The new nodes go up in registers, two a level (a, b = a + 1)
-    until their paths meet, then one: the next event's slot comes out of this chain, and
-    each level waits for one min with a sibling, not for the store and reload of the
-    level below (docs/validation.md, "Speed")."""
+    the tournament tree; returns the root's (time, slot), the next tree event. The new
+    nodes go up in registers, two a level (a, b = a + 1) until their paths meet, then
+    one: the next event's slot comes out of this chain, and each level waits for one min
+    with a sibling, not for the store and reload of the level below (docs/validation.md,
+    "Speed")."""
     tt, ti = s.tree_t, s.tree_k
     P = np.uint64(tt.shape[0] >> 1)
     for k in range(lo, hi + U1):
@@ -213,6 +214,7 @@ def _tree_update(s, lo, hi, t, L):
         ta, ka = _up(tt, ti, a, ta, ka)
         a >>= U1
         tt[a], ti[a] = ta, ka
+    return ta, ka
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -373,12 +375,12 @@ def _loop(s, p, rec, counts, rng):
     j = 0
     t_sample = rec.times[0] if n_samples > 0 else np.inf
     status = OK
+    t_ev, k_ev = s.tree_t[1], s.tree_k[1]  # the next tree event (kept from its update)
     while True:
-        t_ev = s.tree_t[1]
         t_timed = t_sample if t_sample < t_freq else t_freq
         if t_ev < t_timed and t_ev <= p.t_end:
             t = t_ev
-            k = np.uint64(s.tree_k[1])
+            k = np.uint64(k_ev)
             n_events += 1
             if k == 0:
                 wall_energy += _left_wall(s, p, rec, counts, rng, t)
@@ -390,7 +392,7 @@ def _loop(s, p, rec, counts, rng):
                     status = COLLAPSE_SLOW_APPROACH
                     break
                 dissipated += lost
-            _tree_update(s, k - U1 if k > 0 else k, k + U1 if k < N else k, t, p.L)  # its slots
+            t_ev, k_ev = _tree_update(s, k - U1 if k > 0 else k, k + U1 if k < N else k, t, p.L)
             if n_events >= next_check and not p.use_tc:
                 if _rate_too_high(s.v, p.L, window, t - t_check):
                     status = COLLAPSE_RATE
@@ -401,7 +403,7 @@ def _loop(s, p, rec, counts, rng):
             if t_freq < t_sample:
                 t = t_freq
                 wall_energy += _frequency_draw(s, p, counts, rng, t)
-                _tree_update(s, np.uint64(0), U1, t, p.L)
+                t_ev, k_ev = _tree_update(s, np.uint64(0), U1, t, p.L)
                 t_freq += p.period
             else:
                 _sample(s, p, rec, counts, j, t_sample, wall_energy)
