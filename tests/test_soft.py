@@ -398,3 +398,106 @@ def test_segments_resume_bit_identically():
     assert [getattr(b["state"], k) for k in wall] == [getattr(one["state"], k) for k in wall]
     np.testing.assert_array_equal(np.r_[a["series"]["T"], b["series"]["T"]], one["series"]["T"])
     np.testing.assert_allclose(b["series"]["t"], one["series"]["t"][200:])
+
+
+# --------------------------------------------------------------------------- lazy free flight
+def _run_in_mode(params, obs, lazy, sleep, n_seg=1, seed=0):
+    """Results of n_seg consecutive runs (continued states) with the lazy steps chosen below
+    the contact fraction `lazy` (inf: at every reset; -1: never) and sleeping on or off."""
+    shipped = soft.LAZY, soft.SLEEP
+    soft.LAZY, soft.SLEEP = lazy, sleep
+    try:
+        rng, state, out = np.random.default_rng(seed), None, []
+        for _ in range(n_seg):
+            r = soft.simulate(params, obs, rng, state=state, return_state=True)
+            state = r["state"]
+            out.append(r)
+        return out
+    finally:
+        soft.LAZY, soft.SLEEP = shipped
+
+
+def _assert_same(a, b):
+    for ra, rb in zip(a, b, strict=True):
+        for part in ("series", "counts", "attrs"):
+            assert set(ra[part]) == set(rb[part])
+            for key, va in ra[part].items():
+                if key not in ("wall_time_s", "ns_per_particle_step"):
+                    vb = rb[part][key]
+                    same = np.array_equal(va, vb) if isinstance(va, np.ndarray) else va == vb
+                    assert same, f"{part}.{key}"
+        for key in soft.State._fields:
+            assert np.array_equal(getattr(ra["state"], key), getattr(rb["state"], key)), key
+
+
+ALL_OBS = list(soft.OBSERVABLES)
+LAZY_BASE = {"N": 100, "rho": 0.2, "gamma": 0.05, "T0": 1.0, "T_wall": 1.5, "n_steps": 6000,
+             "sample_every": 100, "eq_steps": 2000}
+ADAPTIVE = {"N": 100, "rho": 0.2, "gamma": 0.05, "T0": 3.0, "T_wall": 1.5,
+            "h_mode": "adaptive", "t_end": 16.0, "sample_dt": 2.0, "t_eq": 4.0}
+
+
+@pytest.mark.parametrize(("label", "params", "n_seg"), [
+    ("stochastic", dict(LAZY_BASE, thermostat="stochastic"), 1),
+    ("reflecting N=1000", dict(LAZY_BASE, N=1000, n_steps=1500, eq_steps=500,
+                               thermostat="reflecting"), 1),
+    ("wall particle x3", dict(LAZY_BASE, thermostat="wall_particle_nh", n_steps=2000,
+                              eq_steps=0), 3),
+    ("frequency", dict(LAZY_BASE, thermostat="frequency", period_steps=7), 1),
+    ("gaussian, D^1", dict(LAZY_BASE, thermostat="gaussian", dis_exponent=1.0), 1),
+    ("constant, D^1.5", dict(LAZY_BASE, thermostat="constant", dis_exponent=1.5), 1),
+    ("gamma 0, plain", dict(LAZY_BASE, thermostat="stochastic", gamma=0.0,
+                            wall_reflection="plain"), 1),
+    ("rho 0.83", dict(LAZY_BASE, rho=0.83, thermostat="stochastic"), 1),
+    ("rho 1", dict(LAZY_BASE, rho=1.0, thermostat="stochastic", n_steps=2000,
+                   eq_steps=1000), 1),
+    ("adaptive", dict(ADAPTIVE, thermostat="stochastic"), 1),
+    ("adaptive x2, reflecting", dict(ADAPTIVE, thermostat="reflecting", t_end=8.0), 2),
+])
+def test_lazy_steps_give_the_same_arrays_as_every_particle_awake(label, params, n_seg):
+    """Sleeping particles (not moved between their contacts) change nothing: every series,
+    count, attribute and the final state equal those of the same lazy steps with every
+    particle moved at every step (module docstring, "Lazy free flight")."""
+    lazy = _run_in_mode(params, ALL_OBS, np.inf, True, n_seg)
+    _assert_same(lazy, _run_in_mode(params, ALL_OBS, np.inf, False, n_seg))
+
+
+def test_lazy_steps_differ_from_the_plain_drift_by_round_off_only():
+    """Free flights of n steps computed as x + n (h v) instead of n additions: after a short
+    run (before chaos amplifies it) positions and velocities agree to round-off; without
+    lazy steps the arithmetic is the plain drift's."""
+    params = dict(LAZY_BASE, thermostat="stochastic", n_steps=300, eq_steps=0)
+    plain = _run_in_mode(params, ["final_state"], -1.0, True)[0]["series"]
+    lazy = _run_in_mode(params, ["final_state"], np.inf, True)[0]["series"]
+    L = params["N"] / params["rho"]
+    assert 0 < np.abs(lazy["x_final"] - plain["x_final"]).max() < 1e-12 * L
+    assert np.abs(lazy["v_final"] - plain["v_final"]).max() < 1e-12
+
+
+def test_free_particles_fall_asleep_and_wake_for_their_contacts():
+    """The lazy step itself (`soft._lazy_step`, no walls): on a dilute line most particles
+    sleep after a few steps, and 400 steps give the same x and v as with all awake."""
+    N, h = 64, 0.002
+    rng = np.random.default_rng(4)
+    x0 = np.cumsum(np.r_[10.0, 1.2 + 4.0 * rng.random(N - 1)])
+    v0 = rng.standard_normal(N)
+    q = soft.resolve_params(base(N=N, rho=N / (x0[-1] + 10.0), gamma=0.05))
+    model = soft._records(q, 0, N)[0]
+    out = []
+    for sleep in (True, False):
+        x, v, w = x0.copy(), v0.copy(), soft.Work.empty(N)
+        soft._sync(x, v, h, w, 0.0, False)
+        awake = []
+        for step in range(400):
+            status = soft._lazy_step(x, v, w, 0.0, False, h, model, soft.r_crit(h), step,
+                                     step > 0, sleep)[0]
+            assert status == soft.OK
+            awake.append(int(w.awake[:N].sum()))
+        soft._wake_all(x, v, h, w, 400.0)
+        out.append((x, v, awake))
+    (xs, vs, awake), (xa, va, _) = out
+    np.testing.assert_array_equal(xs, xa)
+    np.testing.assert_array_equal(vs, va)
+    assert max(awake[10:]) < N / 4 and np.all(np.diff(x0) > soft.RC)
+    assert np.sum(np.diff(xa) < soft.RC) < 8  # few contacts at the end ...
+    assert np.any(v0 != va)  # ... but some happened
