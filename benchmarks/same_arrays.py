@@ -10,8 +10,8 @@ the final state with np.array_equal / ==. Prints one line per case and exits 1 o
 difference. `--mode`:
   chains, line: the working copy without lazy steps (soft.LAZY = -1), every step on the
       chains in contact or on the whole line (soft.DENSE), against the engine at `--against`;
-  lazy: lazy steps at every reference reset (soft.LAZY = inf) against the same with every
-      particle awake (soft.SLEEP = False);
+  lazy: lazy steps at every reference reset (soft.LAZY = inf, also below soft.LAZY_MIN_N)
+      against the same with every particle awake (soft.SLEEP = False);
   auto: the shipped switches against the same with every particle awake.
 For lazy and auto each line also gives the round-off difference from the engine at
 `--against` (free flights of n steps as x + n (h v) instead of n additions): the largest
@@ -142,6 +142,8 @@ def main():
     soft.DENSE = {"auto": soft.DENSE, "chains": math.inf, "line": -1.0,
                   "lazy": soft.DENSE}[a.mode]
     soft.LAZY = {"auto": soft.LAZY, "lazy": math.inf}.get(a.mode, -1.0)
+    if a.mode == "lazy":
+        soft.LAZY_MIN_N = 0
     old = gitref.engine_at(a.against, "soft")
     failed = 0
     for label, params, obs, n_seg in cases(a.budget):

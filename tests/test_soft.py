@@ -404,8 +404,8 @@ def test_segments_resume_bit_identically():
 def _run_in_mode(params, obs, lazy, sleep, n_seg=1, seed=0):
     """Results of n_seg consecutive runs (continued states) with the lazy steps chosen below
     the contact fraction `lazy` (inf: at every reset; -1: never) and sleeping on or off."""
-    shipped = soft.LAZY, soft.SLEEP
-    soft.LAZY, soft.SLEEP = lazy, sleep
+    shipped = soft.LAZY, soft.SLEEP, soft.LAZY_MIN_N
+    soft.LAZY, soft.SLEEP, soft.LAZY_MIN_N = lazy, sleep, 0
     try:
         rng, state, out = np.random.default_rng(seed), None, []
         for _ in range(n_seg):
@@ -414,7 +414,7 @@ def _run_in_mode(params, obs, lazy, sleep, n_seg=1, seed=0):
             out.append(r)
         return out
     finally:
-        soft.LAZY, soft.SLEEP = shipped
+        soft.LAZY, soft.SLEEP, soft.LAZY_MIN_N = shipped
 
 
 def _assert_same(a, b):

@@ -100,7 +100,8 @@ sweep's rows start afresh at a chain's first particle (no division chain across 
 When nearly all pairs are in contact (> DENSE) one sweep of the whole line (no chain ends
 to find) runs instead.
 
-Lazy free flight (few contacts: below LAZY of the pairs at a reference reset). Every
+Lazy free flight (N >= LAZY_MIN_N, few contacts: below LAZY of the pairs at a reference
+reset). Every
 particle has a reference (xr, kr): its position at step kr. Reset (xr = x, kr = the step)
 for every particle at the reference resets (fixed h: every sample_every steps; adaptive: at
 every sample) and, at every step, for the particles of a chain in contact and the two end
@@ -178,6 +179,7 @@ PROBE_EVERY = 64
 # docs/validation.md, "Speed"). SLEEP = False keeps every particle awake (the lazy steps'
 # arithmetic on every particle: the tests' reference).
 LAZY = 0.02
+LAZY_MIN_N = 500  # ... and only from this N on (the lazy step's fixed cost per step)
 SLEEP = True
 SLEEP_HORIZON = 16.0  # a free particle sleeps only if no neighbour is due within this
 WAKE_MARGIN = 2.0  # steps a sleeping pair is woken before its predicted contact
@@ -1524,7 +1526,7 @@ def _records(q, flags, N):
          else -(-q["n_steps"] // q["sample_every"]))
     clock = Clock(q["n_steps"], q["sample_every"], q["eq_steps"], q["h"], adaptive,
                   n if adaptive else 0, q["h_max"], q["h"], q["T0"], q["sample_dt"], q["t_end"],
-                  q["t_eq"], DENSE, LAZY, SLEEP,
+                  q["t_eq"], DENSE, LAZY if N >= LAZY_MIN_N else -1.0, SLEEP,
                   (1 << 62) if adaptive else q["sample_every"])
     nb = q["hist_bins"]
 
