@@ -486,14 +486,14 @@ def test_free_particles_fall_asleep_and_wake_for_their_contacts():
     out = []
     for sleep in (True, False):
         x, v, w = x0.copy(), v0.copy(), soft.Work.empty(N)
-        soft._sync(x, v, h, w, 0.0, False)
+        soft._reset(x, w, 0.0)
         awake = []
         for step in range(400):
             status = soft._lazy_step(x, v, w, 0.0, False, h, model, soft.r_crit(h), step,
                                      step > 0, sleep)[0]
             assert status == soft.OK
             awake.append(int(w.awake[:N].sum()))
-        soft._wake_all(x, v, h, w, 400.0)
+        soft._materialise(x, v, h, w, 400.0)
         out.append((x, v, awake))
     (xs, vs, awake), (xa, va, _) = out
     np.testing.assert_array_equal(xs, xa)

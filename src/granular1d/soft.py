@@ -102,13 +102,15 @@ to find) runs instead.
 
 Lazy free flight (N >= LAZY_MIN_N, few contacts: below LAZY of the pairs at a reference
 reset). Every
-particle has a reference (xr, kr): its position at step kr. Reset (xr = x, kr = the step)
-for every particle at the reference resets (fixed h: every sample_every steps; adaptive: at
-every sample) and, at every step, for the particles of a chain in contact and the two end
-particles (the walls move them); otherwise x at step k is `_pos` = xr + (k - kr) (h v).
-For a reference reset the step before this is x + h v, bit for bit: the lazy steps differ
-from the chains' step only for free flights of n >= 2 steps within a reset interval
-(n (h v) once instead of n additions: round-off, measured in docs/validation.md).
+particle has a reference (xr, kr): its position at step kr. The reset steps (fixed h:
+every sample_every-th step; adaptive: every sample) are run by `_advance` on every
+particle and choose the kind of the steps up to the next one; before lazy steps every
+reference is reset (xr = x, kr = the step) after it, and at every lazy step those of the
+particles of a chain in contact and of the two end particles (the walls move them);
+otherwise x at step k is `_pos` = xr + (k - kr) (h v). For a reference reset the step
+before this is x + h v, bit for bit: the lazy steps differ from the chains' step only for
+free flights of n >= 2 steps within a reset interval (n (h v) once instead of n
+additions: round-off, measured in docs/validation.md).
 Only the "awake" particles are moved at a lazy step (`_lazy_step`): the end particles,
 those in contact and those near one. A free particle falls asleep (`_try_sleep`) when no
 neighbour is due to meet it within SLEEP_HORIZON steps. A pair with an awake particle is
@@ -124,8 +126,8 @@ bounded by recomputing the tree every REBUILD_EVERY resets), so every pair in co
 step has both particles awake and materialised, and every chain, force and contact flag is
 the same; observables are read at reference resets, where every particle is
 materialised. The resets make a continued run (`run(state=...)`, lengths multiples of
-sample_every) bit-identical to one long one: the choice of lazy steps is made at the
-resets, and at a reset the lazy and the chains' arithmetic coincide.
+sample_every) bit-identical to one long one: a continuation starts with a reset step, and
+the kind of step and the references after a reset step depend only on the state.
 The loop is compiled without numba's reference counting
 (it allocates nothing): with it, every call of a small function on arrays costs ~4 ns per
 array. Figures: benchmarks/bench.py, docs/validation.md. numba's on-disk cache holds the
@@ -895,20 +897,30 @@ def _try_sleep(v, h, w, i, kf):
 
 
 @numba.njit(cache=True, _nrt=False)
-def _sync(x, v, h, w, kf, lazy):
-    """Every reference reset to (x, kf), a step run by `_advance` (today's arithmetic) follows.
-    lazy: the sleeping particles are materialised first, the contact flags redone from x
-    and the sleeping particles of pairs in contact woken (`_advance` changes their v)."""
-    N = x.shape[0]
-    for i in range(N):
-        if lazy and w.awake[i] == 0:
+def _materialise(x, v, h, w, kf):
+    """x = `_pos` at step kf of every sleeping particle."""
+    for i in range(x.shape[0]):
+        if w.awake[i] == 0:
             x[i] = _pos(w.xr, w.kr, v, h, i, kf)
+
+
+@numba.njit(cache=True, _nrt=False)
+def _reset(x, w, kf):
+    """Every reference reset to (x, kf)."""
+    for i in range(x.shape[0]):
         w.xr[i] = x[i]
         w.kr[i] = kf
-    if lazy:
-        for i in range(N - 1):
-            w.flags[i] = 1 if x[i + 1] - x[i] < RC else 0
-        _wake_touched(x, v, h, w, kf, 0, w.words.shape[0] - 1)
+
+
+@numba.njit(cache=True, _nrt=False)
+def _leave_lazy(x, v, h, w, kf):
+    """Before a reset step (run by `_advance`, on every particle) from lazy steps: the
+    sleeping particles materialised at step kf, the contact flags redone from x, and the
+    sleeping particles of pairs in contact woken (`_advance` changes their v)."""
+    _materialise(x, v, h, w, kf)
+    for i in range(x.shape[0] - 1):
+        w.flags[i] = 1 if x[i + 1] - x[i] < RC else 0
+    _wake_touched(x, v, h, w, kf, 0, w.words.shape[0] - 1)
 
 
 @numba.njit(cache=True, _nrt=False)
@@ -925,12 +937,10 @@ def _rebuild(v, h, w, kf):
 
 
 @numba.njit(cache=True, _nrt=False)
-def _wake_all(x, v, h, w, kf):
-    """Leave the lazy step: every particle awake and materialised at step kf."""
-    for i in range(x.shape[0]):
-        if w.awake[i] == 0:
-            x[i] = _pos(w.xr, w.kr, v, h, i, kf)
-            w.awake[i] = 1
+def _wake_all(w):
+    """Every particle awake (all materialised: after a reset step), the tree empty."""
+    for i in range(w.xr.shape[0]):
+        w.awake[i] = 1
     for n in range(w.tree.shape[0]):
         w.tree[n] = np.inf
     for k in range(w.awake_words.shape[0]):
@@ -1282,7 +1292,7 @@ def _kernel(st, m, c, rec, rng, w):
             sample = seg_left == 0
             if sample and k >= c.n_samples:
                 if kind == LAZY_STEP:
-                    _wake_all(x, v, h, w, float(step))  # the final state materialised
+                    _materialise(x, v, h, w, float(step))  # the final state
                 return (OK, step, -1, 0.0) + wall + (h, t_seg)
             t_now = k * c.sample_dt if sample else t_seg + jseg * h
             in_eq = t_now >= c.t_eq
@@ -1299,10 +1309,9 @@ def _kernel(st, m, c, rec, rng, w):
         x0_old, xN_old, v0_old, vN_old = x[0], x[N - 1], v[0], v[N - 1]
         sync = lazy_on and (sample or step % c.sync_every == 0)
         was_lazy = kind == LAZY_STEP
-        if sync:  # every reference reset: a lazy run's arithmetic restarts here
-            _sync(x, v, h, w, float(step), was_lazy)
-            fresh = fresh or was_lazy
-            n_sync += 1
+        if sync and was_lazy:  # a reset step: every particle moved by `_advance`
+            _leave_lazy(x, v, h, w, float(step))
+            fresh = True
         if was_lazy and not sync:
             status, index, value = _lazy_step(x, v, w, f_w0, touching, h, m, rcrit, step,
                                               fresh, c.sleep)
@@ -1332,11 +1341,13 @@ def _kernel(st, m, c, rec, rng, w):
                 rec.h[k - 1] = h
                 jseg = 0
                 t_seg = t_now
-        if was_lazy and sync:  # leaving, or new velocities and h for all (adaptive): all
-            if kind != LAZY_STEP or c.adaptive:  # awake; else the tree anew now and then
-                _wake_all(x, v, h, w, float(step + 1))
-            elif n_sync % REBUILD_EVERY == 0:
-                _rebuild(v, h, w, float(step + 1))
+        if sync and kind == LAZY_STEP:  # lazy steps follow: every reference at this x
+            _reset(x, w, float(step + 1))
+            n_sync += 1
+            if was_lazy and not c.adaptive and n_sync % REBUILD_EVERY == 0:
+                _rebuild(v, h, w, float(step + 1))  # the re-rounding at the resets bounded
+        if sync and was_lazy and (kind != LAZY_STEP or c.adaptive):
+            _wake_all(w)  # leaving, or new velocities and h for all (adaptive)
         wall = _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt,
                               sums if do_be and in_eq else no_sums)
         if x[N - 1] > m.L:
@@ -1354,7 +1365,7 @@ def _kernel(st, m, c, rec, rng, w):
     if c.adaptive and (seg_left > 0 or k < c.n_samples):
         return (ERR_BUDGET, c.n_steps, -1, t_seg + jseg * h) + wall + (h, t_seg)
     if kind == LAZY_STEP:
-        _wake_all(x, v, h, w, float(c.n_steps))  # the final state materialised
+        _materialise(x, v, h, w, float(c.n_steps))  # the final state
     return (OK, c.n_steps, -1, 0.0) + wall + (h, t_seg)
 
 
