@@ -101,7 +101,7 @@ When nearly all pairs are in contact (> DENSE) one sweep of the whole line (no c
 to find) runs instead.
 
 Lazy free flight (N >= LAZY_MIN_N, few contacts: below LAZY of the pairs at a reference
-reset). Every
+reset, the next reset at least LAZY_MIN_STEPS away). Every
 particle has a reference (xr, kr): its position at step kr. The reset steps (fixed h:
 every sample_every-th step; adaptive: every sample) are run by `_advance` on every
 particle and choose the kind of the steps up to the next one; before lazy steps every
@@ -182,6 +182,7 @@ PROBE_EVERY = 64
 # arithmetic on every particle: the tests' reference).
 LAZY = 0.02
 LAZY_MIN_N = 500  # ... and only from this N on (the lazy step's fixed cost per step)
+LAZY_MIN_STEPS = 100  # ... and up to a reset at least this many steps away (its cost)
 SLEEP = True
 SLEEP_HORIZON = 16.0  # a free particle sleeps only if no neighbour is due within this
 WAKE_MARGIN = 2.0  # steps a sleeping pair is woken before its predicted contact
@@ -1341,13 +1342,18 @@ def _kernel(st, m, c, rec, rng, w):
                 rec.h[k - 1] = h
                 jseg = 0
                 t_seg = t_now
+        if sync and kind == LAZY_STEP and (seg_left if c.adaptive else c.sync_every) < \
+                LAZY_MIN_STEPS:
+            kind = CHAINS  # the next reset too close
         if sync and kind == LAZY_STEP:  # lazy steps follow: every reference at this x
             _reset(x, w, float(step + 1))
             n_sync += 1
-            if was_lazy and not c.adaptive and n_sync % REBUILD_EVERY == 0:
-                _rebuild(v, h, w, float(step + 1))  # the re-rounding at the resets bounded
-        if sync and was_lazy and (kind != LAZY_STEP or c.adaptive):
-            _wake_all(w)  # leaving, or new velocities and h for all (adaptive)
+            if was_lazy and (c.adaptive or n_sync % REBUILD_EVERY == 0):
+                # a new h (the free particles keep their v: v(t) = v(t + h/2)), or the
+                # re-rounding at the resets bounded
+                _rebuild(v, h, w, float(step + 1))
+        if sync and was_lazy and kind != LAZY_STEP:
+            _wake_all(w)
         wall = _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt,
                               sums if do_be and in_eq else no_sums)
         if x[N - 1] > m.L:
