@@ -121,12 +121,14 @@ the pairs, `_tree_set`, `_wake_due`). Why the arrays are those of every particle
 (SLEEP = False; tests/test_soft.py, benchmarks/same_arrays.py): a sleeping particle is in
 no chain, so its v and its reference are those it would have awake; no pair of sleeping
 particles can come into contact before its wake step (the predicted gap has a margin of
-WAKE_GAP = 1e-6, the round-off of the positions is < 1e-10; re-rounding at the resets is
-bounded by recomputing the tree every REBUILD_EVERY resets), so every pair in contact at a
-step has both particles awake and materialised, and every chain, force and contact flag is
-the same; observables are read at reference resets, where every particle is
-materialised. The resets make a continued run (`run(state=...)`, lengths multiples of
-sample_every) bit-identical to one long one: a continuation starts with a reset step, and
+WAKE_GAP = 1e-6, the round-off of the positions is < 1e-10; the tree is recomputed at
+every REBUILD_EVERY-th reset, which re-rounds the references, and at every adaptive one,
+which changes h but not the v of a free particle, v(t) = v(t + h/2)), so every pair in
+contact at a step has both particles awake and materialised, and every chain, force and
+contact flag is the same. A reset step materialises the sleeping particles first (and wakes
+those of pairs in contact, `_leave_lazy`); observables are read only there. The resets
+make a continued run (`run(state=...)`, lengths multiples of sample_every) bit-identical
+to one long one: a continuation starts with a reset step, and
 the kind of step and the references after a reset step depend only on the state.
 The loop is compiled without numba's reference counting
 (it allocates nothing): with it, every call of a small function on arrays costs ~4 ns per
