@@ -501,3 +501,21 @@ def test_free_particles_fall_asleep_and_wake_for_their_contacts():
     assert max(awake[10:]) < N / 4 and np.all(np.diff(x0) > soft.RC)
     assert np.sum(np.diff(xa) < soft.RC) < 8  # few contacts at the end ...
     assert np.any(v0 != va)  # ... but some happened
+
+
+@pytest.mark.parametrize("thermostat", ["stochastic", "wall_particle_nh"])
+def test_segments_with_lazy_steps_resume_bit_identically(thermostat):
+    """N = 600 (lazy steps as shipped): 1500 + 2500 steps equal 4000 in one run, which took
+    lazy steps (it differs from the run without them)."""
+    params = {"N": 600, "rho": 0.2, "gamma": 0.05, "T0": 1.0, "thermostat": thermostat,
+              "n_steps": 4000, "sample_every": 100}
+    one = soft.simulate(params, ["temperature"], np.random.default_rng(5), return_state=True)
+    rng = np.random.default_rng(5)
+    a = soft.simulate(dict(params, n_steps=1500), ["temperature"], rng, return_state=True)
+    b = soft.simulate(dict(params, n_steps=2500), ["temperature"], rng, state=a["state"],
+                      return_state=True)
+    for key in soft.State._fields:
+        assert np.array_equal(getattr(b["state"], key), getattr(one["state"], key)), key
+    np.testing.assert_array_equal(np.r_[a["series"]["T"], b["series"]["T"]], one["series"]["T"])
+    plain = _run_in_mode(params, ["temperature"], -1.0, True, seed=5)[0]
+    assert not np.array_equal(plain["state"].x, one["state"].x)
