@@ -23,14 +23,13 @@ import bench_rigid  # noqa: E402
 def contact_report(bench_soft, table):
     print("soft N=1000 gamma=0.001 stochastic: ns per particle-step against the fraction of "
           "pairs in contact")
-    print(f"{'rho':>5s} {'contact':>8s} {'old':>7s} {'chains':>7s} {'line':>7s} {'lazy':>7s}"
-          f" {'auto':>7s} {'old/auto':>9s}")
+    print(f"{'rho':>5s} {'contact':>8s} {'old':>7s} {'chains':>7s} {'line':>7s} {'auto':>7s}"
+          f" {'old/auto':>9s}")
     for r in table:
         orders = (f"  (new first {r['old_auto_new_first']:.3f}, old first "
                   f"{r['old_auto_old_first']:.3f})" if "old_auto_new_first" in r else "")
         print(f"{r['rho']:5.2f} {r['contact']:8.3f} {r['old']:7.2f} {r['chains']:7.2f} "
-              f"{r['line']:7.2f} {r['lazy']:7.2f} {r['auto']:7.2f} "
-              f"{r['old'] / r['auto']:9.3f}{orders}")
+              f"{r['line']:7.2f} {r['auto']:7.2f} {r['old'] / r['auto']:9.3f}{orders}")
     print("soft free flight, N=1000, rho=0.2: ns per particle")
     for name, ns in bench_soft.free_flight().items():
         print(f"  {name:24s} {ns:6.2f}")

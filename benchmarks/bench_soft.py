@@ -136,7 +136,7 @@ def _both_orders(ref, contacts):
     if contacts:
         table = []
         for a, b in zip(*(run["contacts"] for run in runs)):
-            row = {key: _gmean(a[key], b[key]) for key in ("old",) + MODES}
+            row = {key: _gmean(a[key], b[key]) for key in ("old", "chains", "line", "auto")}
             table.append({"rho": a["rho"], "contact": (a["contact"] + b["contact"]) / 2, **row,
                           "old_auto_new_first": a["old"] / a["auto"],
                           "old_auto_old_first": b["old"] / b["auto"]})
@@ -154,41 +154,36 @@ def _contact_fraction(engine, params, seed):
             float(np.mean(np.diff(out["series"]["x_final"]) < soft.RC)))
 
 
-MODES = ("chains", "line", "lazy", "auto")
-
-
-def contact_table(old=None, N=1000, densities=(0.05, 0.1, 0.2, 0.4, 0.6, 0.83, 0.95, 1.0),
-                  repeats=3, old_first=False):
+def contact_table(old=None, N=1000, densities=(0.2, 0.4, 0.6, 0.83, 0.95, 1.0), repeats=3,
+                  old_first=False):
     """Per-step cost against the fraction of pairs in contact: N = 1000, gamma = 0.001,
     stochastic wall, each density run by the old engine (if given; first in each repeat if
-    `old_first`) and the new one in its four modes: chains only (soft.DENSE = inf, no lazy
-    steps: soft.LAZY = -1), whole line only (DENSE = -1, LAZY = -1), lazy steps whenever
-    possible (DENSE = inf, LAZY = inf) and the automatic switches (as shipped). Rows of
-    {"rho", "contact", "old", "chains", "line", "lazy", "auto"} (ns per particle-step, best
-    of `repeats`, taken alternately)."""
-    shipped = soft.DENSE, soft.LAZY
-    modes = [("chains", (np.inf, -1.0)), ("line", (-1.0, -1.0)), ("lazy", (np.inf, np.inf)),
-             ("auto", shipped)]
+    `old_first`) and the new one in its three modes: chains only (soft.DENSE = inf), whole
+    line only (DENSE = -1) and the automatic switch (DENSE as shipped). Rows of {"rho",
+    "contact", "old", "chains", "line", "auto"} (ns per particle-step, best of `repeats`,
+    taken alternately)."""
+    shipped = soft.DENSE
+    modes = [("chains", np.inf), ("line", -1.0), ("auto", shipped)]
     if old is not None:
         modes.insert(0 if old_first else len(modes), ("old", None))
     rows = []
     try:
         for rho in densities:
             p = case_params(N, rho, 2e7)
-            best = {mode: np.inf for mode, _ in modes}
+            best = {"old": np.inf, "chains": np.inf, "line": np.inf, "auto": np.inf}
             fractions = []
             for k in range(repeats):
-                for mode, switches in modes:
+                for mode, dense in modes:
                     if mode == "old":
                         ns = _contact_fraction(old, p, k)[0]
                     else:
-                        soft.DENSE, soft.LAZY = switches
+                        soft.DENSE = dense
                         ns, frac = _contact_fraction(soft, p, k)
                         fractions.append(frac)
                     best[mode] = min(best[mode], ns)
             rows.append({"rho": rho, "contact": float(np.mean(fractions)), **best})
     finally:
-        soft.DENSE, soft.LAZY = shipped
+        soft.DENSE = shipped
     return rows
 
 

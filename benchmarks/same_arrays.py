@@ -1,22 +1,15 @@
-"""Bit-identity of the soft engine's modes (a check script, not a test).
+"""Bit-identity of the soft engine against its code at a git ref (a check script, not a test).
 
     python benchmarks/same_arrays.py [--against 334e0ae] [--budget 2e7] [--mode auto]
 
 Runs every soft scene case of config/config.yaml (replica 0 of the quick lengths, cut to
 about `--budget` particle-steps) and a few extra cases (all observables, plain wall
 reflection, other dissipation exponents, a wall-particle run continued over 4 segments)
-from the same seed and compares every series array, count, attribute (timings aside) and
-the final state with np.array_equal / ==. Prints one line per case and exits 1 on any
-difference. `--mode`:
-  chains, line: the working copy without lazy steps (soft.LAZY = -1), every step on the
-      chains in contact or on the whole line (soft.DENSE), against the engine at `--against`;
-  lazy: lazy steps at every reference reset (soft.LAZY = inf, also below soft.LAZY_MIN_N)
-      against the same with every particle awake (soft.SLEEP = False);
-  auto: the shipped switches against the same with every particle awake.
-For lazy and auto each line also gives the round-off difference from the engine at
-`--against` (free flights of n steps as x + n (h v) instead of n additions): the largest
-|dx| / L and |dv| of the final state and the largest relative difference of T (grown by
-the chaos of the dynamics over long runs; `--budget 1e5` for short ones).
+with the engine at `--against` and the working copy's, from the same seed, and compares
+every series array, count, attribute (timings aside) and the final state with
+np.array_equal / ==. Prints one line per case and exits 1 on any difference. `--mode`
+forces the working copy's step to the chains in contact (`chains`) or the whole line
+(`line`) at every step instead of its switch between the two (soft.DENSE).
 """
 
 import argparse
@@ -108,59 +101,41 @@ def differences(a, b):
     return bad
 
 
-def run_segments(engine, conv, params, obs, n_seg):
-    """Results of n_seg consecutive segments from seed 0."""
+def run_pair(old, params, obs, n_seg):
+    """(old results, new results) of n_seg consecutive segments from seed 0."""
     p = dict(params)
     if n_seg > 1 and "t_end" in p:
         p["t_end"] /= n_seg
     elif n_seg > 1:
         p["n_steps"] //= n_seg
-    rng, state, res = np.random.default_rng(0), None, []
-    for _ in range(n_seg):
-        r = engine.simulate(p, obs, rng, state=state, return_state=True)
-        state = r["state"]
-        r["state"] = conv(state)
-        res.append(r)
-    return res
-
-
-def round_off(a, b, L):
-    """Largest |dx| / L, |dv| of the final states and relative difference of T."""
-    dx = np.abs(a["state"]["x"] - b["state"]["x"]).max() / L
-    dv = np.abs(a["state"]["v_half"] - b["state"]["v_half"]).max()
-    Ta, Tb = a["series"].get("T"), b["series"].get("T")
-    dT = float(np.max(np.abs(Ta - Tb) / Tb)) if Ta is not None else math.nan
-    return f"|dx|/L {dx:.1e} |dv| {dv:.1e} |dT|/T {dT:.1e}"
+    out = []
+    for engine, conv in ((old, _old_state), (soft, _new_state)):
+        rng, state, res = np.random.default_rng(0), None, []
+        for _ in range(n_seg):
+            r = engine.simulate(p, obs, rng, state=state, return_state=True)
+            state = r["state"]
+            r["state"] = conv(state)
+            res.append(r)
+        out.append(res)
+    return out
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--against", default="334e0ae", help="git ref of the old engine")
     ap.add_argument("--budget", type=float, default=2e7, help="particle-steps per case")
-    ap.add_argument("--mode", choices=("auto", "chains", "line", "lazy"), default="auto")
+    ap.add_argument("--mode", choices=("auto", "chains", "line"), default="auto")
     a = ap.parse_args()
-    soft.DENSE = {"auto": soft.DENSE, "chains": math.inf, "line": -1.0,
-                  "lazy": soft.DENSE}[a.mode]
-    soft.LAZY = {"auto": soft.LAZY, "lazy": math.inf}.get(a.mode, -1.0)
-    if a.mode == "lazy":
-        soft.LAZY_MIN_N = 0
+    soft.DENSE = {"auto": soft.DENSE, "chains": math.inf, "line": -1.0}[a.mode]
     old = gitref.engine_at(a.against, "soft")
     failed = 0
     for label, params, obs, n_seg in cases(a.budget):
-        olds = run_segments(old, _old_state, params, obs, n_seg)
-        news = run_segments(soft, _new_state, params, obs, n_seg)
-        ref, extra = olds, ""
-        if a.mode in ("auto", "lazy"):
-            soft.SLEEP = False
-            ref = run_segments(soft, _new_state, params, obs, n_seg)
-            soft.SLEEP = True
-            extra = "; against the old: " + round_off(news[-1], olds[-1],
-                                                     params["N"] / params["rho"])
-        bad = sorted({d for ro, rn in zip(ref, news) for d in differences(ro, rn)})
+        olds, news = run_pair(old, params, obs, n_seg)
+        bad = sorted({d for ro, rn in zip(olds, news) for d in differences(ro, rn)})
         n_arrays = sum(len(r["series"]) for r in news)
         steps = sum(r["counts"]["n_steps"] for r in news)
         print(f"{label:40s} {steps:8d} steps, {n_arrays:3d} arrays: "
-              f"{'identical' if not bad else 'DIFFER: ' + ', '.join(bad)}{extra}", flush=True)
+              f"{'identical' if not bad else 'DIFFER: ' + ', '.join(bad)}", flush=True)
         failed += bool(bad)
     print(f"{failed} case(s) differ" if failed else "all identical")
     sys.exit(1 if failed else 0)

@@ -98,39 +98,7 @@ vectorised pass, then a scan that skips 8 pairs without contact per test) and so
 those; the Thomas
 sweep's rows start afresh at a chain's first particle (no division chain across chains).
 When nearly all pairs are in contact (> DENSE) one sweep of the whole line (no chain ends
-to find) runs instead.
-
-Lazy free flight (N >= LAZY_MIN_N, few contacts: below LAZY of the pairs at a reference
-reset, the next reset at least LAZY_MIN_STEPS away). Every
-particle has a reference (xr, kr): its position at step kr. The reset steps (fixed h:
-every sample_every-th step; adaptive: every sample) are run by `_advance` on every
-particle and choose the kind of the steps up to the next one; before lazy steps every
-reference is reset (xr = x, kr = the step) after it, and at every lazy step those of the
-particles of a chain in contact and of the two end particles (the walls move them);
-otherwise x at step k is `_pos` = xr + (k - kr) (h v). For a reference reset the step
-before this is x + h v, bit for bit: the lazy steps differ from the chains' step only for
-free flights of n >= 2 steps within a reset interval (n (h v) once instead of n
-additions: round-off, measured in docs/validation.md).
-Only the "awake" particles are moved at a lazy step (`_lazy_step`): the end particles,
-those in contact and those near one. A free particle falls asleep (`_try_sleep`) when no
-neighbour is due to meet it within SLEEP_HORIZON steps. A pair with an awake particle is
-tested directly at every drift (the sleeping one's position from `_pos`; a contact wakes
-it); a pair of two sleeping particles has constant velocities, so its first step within
-rc + WAKE_GAP is predicted and both wake WAKE_MARGIN steps before (a tournament tree over
-the pairs, `_tree_set`, `_wake_due`). Why the arrays are those of every particle awake
-(SLEEP = False; tests/test_soft.py, benchmarks/same_arrays.py): a sleeping particle is in
-no chain, so its v and its reference are those it would have awake; no pair of sleeping
-particles can come into contact before its wake step (the predicted gap has a margin of
-WAKE_GAP = 1e-6, the round-off of the positions is < 1e-10; the tree is recomputed at
-every REBUILD_EVERY-th reset, which re-rounds the references, and at every adaptive one,
-which changes h but not the v of a free particle, v(t) = v(t + h/2)), so every pair in
-contact at a step has both particles awake and materialised, and every chain, force and
-contact flag is the same. A reset step materialises the sleeping particles first (and wakes
-those of pairs in contact, `_leave_lazy`); observables are read only there. The resets
-make a continued run (`run(state=...)`, lengths multiples of sample_every) bit-identical
-to one long one: a continuation starts with a reset step, and
-the kind of step and the references after a reset step depend only on the state.
-The loop is compiled without numba's reference counting
+to find) runs instead. The loop is compiled without numba's reference counting
 (it allocates nothing): with it, every call of a small function on arrays costs ~4 ns per
 array. Figures: benchmarks/bench.py, docs/validation.md. numba's on-disk cache holds the
 compiled loop; call `warmup()` once before starting parallel jobs so they load it instead of
@@ -158,10 +126,6 @@ from typing import NamedTuple
 
 import numba
 import numpy as np
-from llvmlite import ir
-from numba import types
-from numba.core import cgutils
-from numba.extending import intrinsic
 
 from . import walls
 from .errors import ConfigError, InstabilityError
@@ -178,19 +142,6 @@ DAMP_MAX = 3.0
 # faster): docs/validation.md, "Speed".
 DENSE = 0.94
 PROBE_EVERY = 64
-# Below this fraction of pairs in contact (probed at the reference resets) the steps move
-# only the awake particles ("lazy free flight", module docstring; measured crossover:
-# docs/validation.md, "Speed"). SLEEP = False keeps every particle awake (the lazy steps'
-# arithmetic on every particle: the tests' reference).
-LAZY = 0.02
-LAZY_MIN_N = 500  # ... and only from this N on (the lazy step's fixed cost per step)
-LAZY_MIN_STEPS = 100  # ... and up to a reset at least this many steps away (its cost)
-SLEEP = True
-SLEEP_HORIZON = 16.0  # a free particle sleeps only if no neighbour is due within this
-WAKE_MARGIN = 2.0  # steps a sleeping pair is woken before its predicted contact
-WAKE_GAP = 1e-6  # ... predicted for the gap rc + WAKE_GAP (round-off of positions: ~1e-11)
-REBUILD_EVERY = 16  # fixed h: the wake tree is recomputed at every 16th reference reset
-CHAINS, LINE, LAZY_STEP = 0, 1, 2  # the kinds of step, chosen at the probes
 
 OBSERVABLES = SOFT_OBSERVABLES
 
@@ -336,9 +287,6 @@ class Clock(NamedTuple):
     t_end: float
     t_eq: float
     dense: float  # fraction of pairs in contact above which a step sweeps the whole line
-    lazy: float  # ... below which the steps move only the awake particles
-    sleep: bool  # False: every particle stays awake in the lazy steps (tests)
-    sync_every: int  # steps between the resets of every reference (fixed h: sample_every)
 
 
 class Recorders(NamedTuple):
@@ -369,37 +317,19 @@ class Work(NamedTuple):
     """Scratch arrays of the time loop: Thomas coefficients, v(t - h/2) at sample steps, the
     chains' first and last particles (chain k: edges[2k]..edges[2k + 1]; at most N / 2 + 1
     chains), the pairs' contact flags (uint8, zero padded to whole 8-byte words past pair
-    N - 2) and their uint64 view; the free-flight references (xr, kr: position at step kr,
-    `_pos`), the awake flags of the particles (uint8, zero padded; words: the uint64 view of
-    all but the last padding word; summary: bit k set when word k holds an awake particle)
-    and the tournament tree of the sleeping pairs' wake steps (`_tree_set`; leaves
-    tree[P + i], P = len(tree) / 2, pair i = (i, i + 1))."""
+    N - 2) and their uint64 view."""
     cq: np.ndarray
     dp: np.ndarray
     v_old: np.ndarray
     edges: np.ndarray
     flags: np.ndarray
     words: np.ndarray
-    xr: np.ndarray
-    kr: np.ndarray
-    awake: np.ndarray
-    awake_words: np.ndarray
-    summary: np.ndarray
-    tree: np.ndarray
 
     @classmethod
     def empty(cls, N):
         flags = np.zeros(8 * (N // 8 + 1), dtype=np.uint8)
-        awake = np.zeros(8 * (N // 8 + 2), dtype=np.uint8)
-        awake[:N] = 1
-        P = 1 << max(N - 2, 1).bit_length()
-        words = awake[:8 * (N // 8 + 1)].view(np.uint64)
-        summary = np.zeros(len(words) // 64 + 1, dtype=np.uint64)
-        for k in np.nonzero(words)[0]:
-            summary[k // 64] |= np.uint64(1) << np.uint64(k % 64)
         return cls(np.empty(N), np.empty(N), np.empty(N), np.empty(2 * N + 2, np.int64),
-                   flags, flags.view(np.uint64), np.empty(N), np.zeros(N), awake, words,
-                   summary, np.full(2 * P, np.inf))
+                   flags, flags.view(np.uint64))
 
 
 # counters of the loop (Recorders.counts), by slot; the last three (and the sums) only over
@@ -711,311 +641,31 @@ def _drift(x, v, h, flags):
     x[N - 1] += h * v[N - 1]
 
 
-# ----------------------------------------------------- lazy free flight: wake and sleep
 @numba.njit(cache=True, inline="always")
-def _pos(xr, kr, v, h, i, kf):
-    """Position at step kf of particle i in free flight since its reference (xr[i] at step
-    kr[i]): the one expression of every drift. For a reference reset at the step before,
-    kf - kr = 1 and it is x + h v, bit for bit."""
-    return xr[i] + (kf - kr[i]) * (h * v[i])
-
-
-@intrinsic
-def _cttz(typingctx, x):
-    """Trailing zero bits of a uint64 (LLVM's cttz): the first set byte of a word is
-    cttz >> 3."""
-    def codegen(context, builder, signature, args):
-        i64 = ir.IntType(64)
-        fn = cgutils.get_or_insert_function(
-            builder.module, ir.FunctionType(i64, [i64, ir.IntType(1)]), "llvm.cttz.i64")
-        return builder.call(fn, [args[0], ir.Constant(ir.IntType(1), 0)])
-    return types.uint64(types.uint64), codegen
-
-
-@numba.njit(cache=True, inline="always")
-def _tree_set(tree, i, value):
-    """Set the wake step of pair i in the tournament tree (each node the minimum of its two
-    children, tree[1] the earliest): O(log N), stopping where a node does not change."""
-    n = (tree.shape[0] >> 1) + i
-    tree[n] = value
-    while n > 1:
-        n >>= 1
-        m = min(tree[2 * n], tree[2 * n + 1])
-        if tree[n] == m:
-            return
-        tree[n] = m
-
-
-@numba.njit(cache=True, inline="always")
-def _wake_step(xr, kr, v, h, i, kf):
-    """The step at which pair (i, i + 1), both in free flight from step kf on, is woken:
-    WAKE_MARGIN steps before its gap (linear in the step) may first come within
-    rc + WAKE_GAP (kf when it is within now, inf when it never closes)."""
-    gap = _pos(xr, kr, v, h, i + 1, kf) - _pos(xr, kr, v, h, i, kf) - (RC + WAKE_GAP)
-    closing = h * v[i] - h * v[i + 1]
-    if gap <= 0.0:
-        return kf
-    if not closing > 0.0:
-        return np.inf
-    return kf + math.floor(gap / closing) - WAKE_MARGIN
-
-
-@numba.njit(cache=True, inline="always")
-def _wake(x, v, h, w, i, kf):
-    """Wake particle i at step kf: materialise x = `_pos`, and its pairs leave the tree
-    (a pair with an awake particle is tested directly by every step)."""
-    w.awake[i] = 1
-    k = np.uint64(i) >> np.uint64(3)
-    w.summary[k >> np.uint64(6)] |= U1 << (k & np.uint64(63))
-    x[i] = _pos(w.xr, w.kr, v, h, i, kf)
-    if i > 0:
-        _tree_set(w.tree, i - 1, np.inf)
-    if i < x.shape[0] - 1:
-        _tree_set(w.tree, i, np.inf)
-
-
-@numba.njit(cache=True, inline="always")
-def _wake_due(x, v, h, w, kf):
-    """Wake both particles of every sleeping pair whose wake step has come."""
-    tree = w.tree
-    P = tree.shape[0] >> 1
-    while tree[1] <= kf:
-        n = 1
-        while n < P:  # down to the earliest leaf
-            n = 2 * n if tree[2 * n] <= tree[2 * n + 1] else 2 * n + 1
-        _wake(x, v, h, w, n - P, kf)
-        _wake(x, v, h, w, n - P + 1, kf)
-
-
-@numba.njit(cache=True, inline="always")
-def _lazy_drift(x, v, h, w, kf, sleep):
-    """The lazy step's drift: x = `_pos` at step kf of the awake particles only (the words
-    holding one from the summary bits, the particles from the words' bytes, `_cttz`), each
-    with the contact flags of its two pairs (a sleeping neighbour's position from `_pos`);
-    a sleeping neighbour in contact is woken (`_wake_now`), so every pair in contact has
-    both particles awake. The flags of pairs of two sleeping particles stay 0. A free
-    particle (not an end particle) is offered to `_try_sleep` when `sleep`."""
-    N = np.uint64(x.shape[0])
-    xr, kr, flags, aw, aww = w.xr, w.kr, w.flags, w.awake, w.awake_words
-    for s in range(w.summary.shape[0]):
-        sb = w.summary[s]
-        while sb != 0:
-            k = np.uint64(64 * s) + _cttz(sb)  # the next word with an awake particle
-            sb &= sb - U1
-            bits = aww[k]
-            while bits != 0:
-                j = _cttz(bits) >> np.uint64(3)  # the first awake byte
-                bits &= ~(np.uint64(0xFF) << (j << np.uint64(3)))
-                i = (k << np.uint64(3)) + j
-                xi = _pos(xr, kr, v, h, i, kf)
-                x[i] = xi
-                free = True
-                if i > np.uint64(0):
-                    touch = xi - _pos(xr, kr, v, h, i - U1, kf) < RC
-                    flags[i - U1] = touch
-                    if touch and aw[i - U1] == 0:
-                        _wake_now(x, v, h, w, i - U1, kf)
-                    free = not touch
-                if i + U1 < N:
-                    touch = _pos(xr, kr, v, h, i + U1, kf) - xi < RC
-                    flags[i] = touch
-                    if touch and aw[i + U1] == 0:
-                        _wake_now(x, v, h, w, i + U1, kf)
-                    free = free and not touch
-                if free and sleep and i > np.uint64(0) and i + U1 < N:
-                    _try_sleep(v, h, w, i, kf)
-
-
-@numba.njit(cache=True, _nrt=False)
-def _wake_now(x, v, h, w, i, kf):
-    """`_wake`, compiled apart (rare: kept out of the drift's loop)."""
-    _wake(x, v, h, w, i, kf)
-
-
-@numba.njit(cache=True, inline="always")
-def _lazy_contacts(x, wall_contact, w):
-    """`_contacts` of a lazy step (flags fresh, every pair in contact with both particles
-    awake): the end pairs' flags redone, then only the words of 8 pairs touching an awake
-    particle are read (word k when word k or k + 1 of the awake flags holds one, from the
-    summary bits). A chain running on into the next word has its next particle awake, so
-    the next word is read. Returns (number of chains, pairs in contact)."""
-    N = x.shape[0]
-    flags, words, edges, summ = w.flags, w.words, w.edges, w.summary
-    flags[0] = 1 if x[1] - x[0] < RC else 0
-    flags[N - 2] = 1 if x[N - 1] - x[N - 2] < RC else 0
-    inside = np.uint64(1 if wall_contact else 0)
-    n_edges = inside
-    pairs = np.uint64(0)
-    edges[0] = 0
-    n_s = summ.shape[0]
-    for s in range(n_s):
-        nxt = summ[s + 1] if s + 1 < n_s else np.uint64(0)
-        sb = summ[s] | (summ[s] >> U1) | (nxt << np.uint64(63))
-        while sb != 0:
-            k = np.uint64(64 * s) + _cttz(sb)
-            sb &= sb - U1
-            if words[k] == 0 and inside == 0:
-                continue
-            for i in range(k << np.uint64(3), (k << np.uint64(3)) + np.uint64(8)):
-                touch = np.uint64(flags[i])
-                pairs += touch
-                edges[n_edges] = i
-                n_edges += touch ^ inside
-                inside = touch
-    return np.int64(n_edges >> U1), np.int64(pairs)
-
-
-@numba.njit(cache=True, _nrt=False)
-def _wake_touched(x, v, h, w, kf, k_lo, k_hi):
-    """Wake the sleeping particles of the pairs in contact (flags) at step kf, in the words
-    of 8 pairs k_lo..k_hi."""
-    aw, flags = w.awake, w.flags
-    for k in range(k_lo, k_hi + 1):
-        if w.words[k] == 0:
-            continue
-        for i in range(8 * k, 8 * k + 8):
-            if flags[i] != 0 and (aw[i] & aw[i + 1]) == 0:
-                for j in (i, i + 1):
-                    if aw[j] == 0:
-                        _wake(x, v, h, w, j, kf)
-
-
-@numba.njit(cache=True, inline="always")
-def _try_sleep(v, h, w, i, kf):
-    """Put particle i (free at step kf, not an end particle) to sleep unless a neighbour is
-    due to meet it within SLEEP_HORIZON steps (`_wake_step`, also for an awake neighbour:
-    a heuristic, so that a pair about to collide stays awake); its pairs with sleeping
-    neighbours enter the tree."""
-    left = _wake_step(w.xr, w.kr, v, h, i - 1, kf)
-    right = _wake_step(w.xr, w.kr, v, h, i, kf)
-    if min(left, right) > kf + SLEEP_HORIZON:
-        w.awake[i] = 0
-        k = np.uint64(i) >> np.uint64(3)
-        if w.awake_words[k] == 0:
-            w.summary[k >> np.uint64(6)] &= ~(U1 << (k & np.uint64(63)))
-        if w.awake[i - 1] == 0:
-            _tree_set(w.tree, i - 1, left)
-        if w.awake[i + 1] == 0:
-            _tree_set(w.tree, i, right)
-
-
-@numba.njit(cache=True, _nrt=False)
-def _materialise(x, v, h, w, kf):
-    """x = `_pos` at step kf of every sleeping particle."""
-    for i in range(x.shape[0]):
-        if w.awake[i] == 0:
-            x[i] = _pos(w.xr, w.kr, v, h, i, kf)
-
-
-@numba.njit(cache=True, _nrt=False)
-def _reset(x, w, kf):
-    """Every reference reset to (x, kf)."""
-    for i in range(x.shape[0]):
-        w.xr[i] = x[i]
-        w.kr[i] = kf
-
-
-@numba.njit(cache=True, _nrt=False)
-def _leave_lazy(x, v, h, w, kf):
-    """Before a reset step (run by `_advance`, on every particle) from lazy steps: the
-    sleeping particles materialised at step kf, the contact flags redone from x, and the
-    sleeping particles of pairs in contact woken (`_advance` changes their v)."""
-    _materialise(x, v, h, w, kf)
-    for i in range(x.shape[0] - 1):
-        w.flags[i] = 1 if x[i + 1] - x[i] < RC else 0
-    _wake_touched(x, v, h, w, kf, 0, w.words.shape[0] - 1)
-
-
-@numba.njit(cache=True, _nrt=False)
-def _rebuild(v, h, w, kf):
-    """The tree anew at step kf (after references or velocities changed for all)."""
-    tree = w.tree
-    P = tree.shape[0] >> 1
-    aw = w.awake
-    for i in range(v.shape[0] - 1):
-        tree[P + i] = (_wake_step(w.xr, w.kr, v, h, i, kf) if aw[i] == 0 and aw[i + 1] == 0
-                       else np.inf)
-    for n in range(P - 1, 0, -1):
-        tree[n] = min(tree[2 * n], tree[2 * n + 1])
-
-
-@numba.njit(cache=True, _nrt=False)
-def _wake_all(w):
-    """Every particle awake (all materialised: after a reset step), the tree empty."""
-    for i in range(w.xr.shape[0]):
-        w.awake[i] = 1
-    for n in range(w.tree.shape[0]):
-        w.tree[n] = np.inf
-    for k in range(w.awake_words.shape[0]):
-        if w.awake_words[k] != 0:
-            w.summary[k >> 6] |= U1 << np.uint64(k & 63)
-
-
-@numba.njit(cache=True, _nrt=False)
-def _lazy_step(x, v, w, f_w0, touching, h, m, rcrit, step, fresh, sleep):
-    """A step between two reference resets at few contacts: `_advance`'s chains step on the
-    awake particles only. The particles due to meet wake, the chains found among the awake
-    ones are solved and their references reset to (x(t), step), the awake particles drift
-    (`_lazy_drift`). Returns (status, index, value)."""
-    xr, kr, aw = w.xr, w.kr, w.awake
-    N = x.shape[0]
-    kf = float(step)
-    xr[0] = x[0]  # the walls moved the end particles after the last drift
-    kr[0] = kf
-    xr[N - 1] = x[N - 1]
-    kr[N - 1] = kf
-    _wake_due(x, v, h, w, kf)
-    if not fresh:  # after a sample step (every particle drifted): all flags anew
-        for i in range(N - 1):
-            w.flags[i] = 1 if x[i + 1] - x[i] < RC else 0
-        _wake_touched(x, v, h, w, kf, 0, w.words.shape[0] - 1)
-    for i in (1, N - 2):  # the end pairs' flags are redone (the walls moved 0 and N - 1)
-        if aw[i] == 0:
-            x[i] = _pos(xr, kr, v, h, i, kf)
-            if (x[1] - x[0] < RC) if i == 1 else (x[N - 1] - x[N - 2] < RC):
-                _wake(x, v, h, w, i, kf)
-    n, pairs = _lazy_contacts(x, touching, w)
-    status, index, value = _kick(x, v, w.cq, w.dp, w.edges, n, f_w0, h, m, rcrit)
-    if status != OK:
-        return status, index, value
-    for k in range(n):  # the chains' references
-        for i in range(w.edges[2 * k], w.edges[2 * k + 1] + 1):
-            xr[i] = x[i]
-            kr[i] = kf
-    _lazy_drift(x, v, h, w, kf + 1.0, sleep)
-    return status, index, value
-
-
-@numba.njit(cache=True, inline="always")
-def _advance(x, v, w, f_w0, touching, h, m, rcrit, sample, step, kind, c, fresh, sync):
+def _advance(x, v, w, f_w0, touching, h, m, rcrit, sample, step, dense, dense_above, fresh):
     """The particles' step: v(t + h/2), and x(t + h) unless at a sample (v(t - h/2) is then
     kept in v_old). Only the chains in contact are solved and the rest drifts; when more than
-    c.dense of the pairs were in contact at the last probe (every PROBE_EVERY steps and
-    at samples), the whole line is swept at once (kind LINE, else CHAINS); at a reference
-    reset (`sync`) with fewer than c.lazy in contact, the next steps are lazy (LAZY_STEP,
-    `_lazy_step`). fresh: the contact flags were set by the last step's drift; w: the `Work`
-    arrays. Returns (status, index, value, kind, fresh)."""
-    cq, dp, v_old, edges, flags, words = w.cq, w.dp, w.v_old, w.edges, w.flags, w.words
-    probe = sample or sync or step % PROBE_EVERY == 0
-    dense = kind == LINE
+    `dense_above` of the pairs were in contact at the last probe (every PROBE_EVERY steps and
+    at samples), the whole line is swept at once. fresh: the contact flags were set by the
+    last step's drift; w: the `Work` arrays. Returns (status, index, value, dense, fresh)."""
+    cq, dp, v_old, edges, flags, words = w
+    probe = sample or step % PROBE_EVERY == 0
     if dense and not probe:
         status, index, value = _sweep_all(x, v, cq, dp, f_w0, h, m, rcrit)
         if status == OK:
             _back_drift(x, v, cq, dp, h)
-        return status, index, value, kind, False
+        return status, index, value, dense, False
     if sample:
         for i in range(x.shape[0]):
             v_old[i] = v[i]
     n, pairs = _contacts(x, touching, flags, words, edges, fresh)
     if probe:
-        n_pairs = x.shape[0] - 1
-        kind = (LINE if pairs > c.dense * n_pairs else
-                LAZY_STEP if sync and pairs < c.lazy * n_pairs else CHAINS)
+        dense = pairs > dense_above * (x.shape[0] - 1)
     status, index, value = _kick(x, v, cq, dp, edges, n, f_w0, h, m, rcrit)
     if status == OK and not sample:
         _drift(x, v, h, flags)
-        return status, index, value, kind, True
-    return status, index, value, kind, False
+        return status, index, value, dense, True
+    return status, index, value, dense, False
 
 
 @numba.njit(cache=True, inline="always")
@@ -1282,10 +932,8 @@ def _kernel(st, m, c, rec, rng, w):
     # contact with the wall particle at the previous step (x(t - h) = x(t) - h v(t - h/2)), so
     # a continuation does not count again a contact begun before it
     touching = nh and (x[0] - h * v[0]) - (st.x_w - h * st.p_w) < RC
-    kind = CHAINS  # the kind of step chosen at the last probe (`_advance`)
+    dense = False  # most pairs in contact at the last probe (`_advance`)
     fresh = False  # the contact flags set by the last drift (`_advance`)
-    lazy_on = c.lazy > 0.0
-    n_sync = 0
     k = 0  # samples taken
     seg_left = 0  # adaptive: steps left in the sample interval, taken in it, its start
     jseg = 0
@@ -1294,8 +942,6 @@ def _kernel(st, m, c, rec, rng, w):
         if c.adaptive:  # a sample (and a new step) at every sample_dt
             sample = seg_left == 0
             if sample and k >= c.n_samples:
-                if kind == LAZY_STEP:
-                    _materialise(x, v, h, w, float(step))  # the final state
                 return (OK, step, -1, 0.0) + wall + (h, t_seg)
             t_now = k * c.sample_dt if sample else t_seg + jseg * h
             in_eq = t_now >= c.t_eq
@@ -1310,18 +956,8 @@ def _kernel(st, m, c, rec, rng, w):
                 return (ERR_GAP, step, -1, r) + wall + (h, t_seg)
             f_w0, touching = _wall_particle_force(r, touching, in_eq and do_be, cnt)
         x0_old, xN_old, v0_old, vN_old = x[0], x[N - 1], v[0], v[N - 1]
-        sync = lazy_on and (sample or step % c.sync_every == 0)
-        was_lazy = kind == LAZY_STEP
-        if sync and was_lazy:  # a reset step: every particle moved by `_advance`
-            _leave_lazy(x, v, h, w, float(step))
-            fresh = True
-        if was_lazy and not sync:
-            status, index, value = _lazy_step(x, v, w, f_w0, touching, h, m, rcrit, step,
-                                              fresh, c.sleep)
-            fresh = True
-        else:
-            status, index, value, kind, fresh = _advance(
-                x, v, w, f_w0, touching, h, m, rcrit, sample, step, kind, c, fresh, sync)
+        status, index, value, dense, fresh = _advance(
+            x, v, w, f_w0, touching, h, m, rcrit, sample, step, dense, c.dense, fresh)
         if status != OK:
             return (status, step, index, value) + wall + (h, t_seg)
         if sample:
@@ -1344,18 +980,6 @@ def _kernel(st, m, c, rec, rng, w):
                 rec.h[k - 1] = h
                 jseg = 0
                 t_seg = t_now
-        if sync and kind == LAZY_STEP and (seg_left if c.adaptive else c.sync_every) < \
-                LAZY_MIN_STEPS:
-            kind = CHAINS  # the next reset too close
-        if sync and kind == LAZY_STEP:  # lazy steps follow: every reference at this x
-            _reset(x, w, float(step + 1))
-            n_sync += 1
-            if was_lazy and (c.adaptive or n_sync % REBUILD_EVERY == 0):
-                # a new h (the free particles keep their v: v(t) = v(t + h/2)), or the
-                # re-rounding at the resets bounded
-                _rebuild(v, h, w, float(step + 1))
-        if sync and was_lazy and kind != LAZY_STEP:
-            _wake_all(w)
         wall = _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt,
                               sums if do_be and in_eq else no_sums)
         if x[N - 1] > m.L:
@@ -1372,8 +996,6 @@ def _kernel(st, m, c, rec, rng, w):
         jseg += 1
     if c.adaptive and (seg_left > 0 or k < c.n_samples):
         return (ERR_BUDGET, c.n_steps, -1, t_seg + jseg * h) + wall + (h, t_seg)
-    if kind == LAZY_STEP:
-        _materialise(x, v, h, w, float(c.n_steps))  # the final state
     return (OK, c.n_steps, -1, 0.0) + wall + (h, t_seg)
 
 
@@ -1545,8 +1167,7 @@ def _records(q, flags, N):
          else -(-q["n_steps"] // q["sample_every"]))
     clock = Clock(q["n_steps"], q["sample_every"], q["eq_steps"], q["h"], adaptive,
                   n if adaptive else 0, q["h_max"], q["h"], q["T0"], q["sample_dt"], q["t_end"],
-                  q["t_eq"], DENSE, LAZY if N >= LAZY_MIN_N else -1.0, SLEEP,
-                  (1 << 62) if adaptive else q["sample_every"])
+                  q["t_eq"], DENSE)
     nb = q["hist_bins"]
 
     def arr(flag, size, dtype=np.float64):
