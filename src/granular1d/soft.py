@@ -642,12 +642,13 @@ def _drift(x, v, h, flags):
 
 
 @numba.njit(cache=True, inline="always")
-def _advance(x, v, w, f_w0, touching, h, m, rcrit, sample, step, dense, dense_above, fresh):
+def _advance(x, v, w, f_w0, touching, h, m, c, rcrit, sample, step, dense, fresh):
     """The particles' step: v(t + h/2), and x(t + h) unless at a sample (v(t - h/2) is then
     kept in v_old). Only the chains in contact are solved and the rest drifts; when more than
-    `dense_above` of the pairs were in contact at the last probe (every PROBE_EVERY steps and
-    at samples), the whole line is swept at once. fresh: the contact flags were set by the
-    last step's drift; w: the `Work` arrays. Returns (status, index, value, dense, fresh)."""
+    c.dense (c: the `Clock`) of the pairs were in contact at the last probe (every
+    PROBE_EVERY steps and at samples), the whole line is swept at once. fresh: the contact
+    flags were set by the last step's drift; w: the `Work` arrays. Returns (status, index,
+    value, dense, fresh)."""
     cq, dp, v_old, edges, flags, words = w
     probe = sample or step % PROBE_EVERY == 0
     if dense and not probe:
@@ -660,7 +661,7 @@ def _advance(x, v, w, f_w0, touching, h, m, rcrit, sample, step, dense, dense_ab
             v_old[i] = v[i]
     n, pairs = _contacts(x, touching, flags, words, edges, fresh)
     if probe:
-        dense = pairs > dense_above * (x.shape[0] - 1)
+        dense = pairs > c.dense * (x.shape[0] - 1)
     status, index, value = _kick(x, v, cq, dp, edges, n, f_w0, h, m, rcrit)
     if status == OK and not sample:
         _drift(x, v, h, flags)
@@ -957,7 +958,7 @@ def _kernel(st, m, c, rec, rng, w):
             f_w0, touching = _wall_particle_force(r, touching, in_eq and do_be, cnt)
         x0_old, xN_old, v0_old, vN_old = x[0], x[N - 1], v[0], v[N - 1]
         status, index, value, dense, fresh = _advance(
-            x, v, w, f_w0, touching, h, m, rcrit, sample, step, dense, c.dense, fresh)
+            x, v, w, f_w0, touching, h, m, c, rcrit, sample, step, dense, fresh)
         if status != OK:
             return (status, step, index, value) + wall + (h, t_seg)
         if sample:
