@@ -24,7 +24,9 @@ scenes:
   table1_rigid:
     engine: rigid
     observables: [temperature, final_state]
-    one_job_per_case: true  # ~1 s runs: one start-up per case, not per replica
+    # Runs of ~1 s: one job per case, not per replica (one start-up, ~1.3 s, for all of
+    # them). true: every case; a list: those cases, the others one job per replica.
+    one_job_per_case: true
     params: {N: 100, L: 1.0, e: 0.0, T0: 1.0, T_wall: 1.0, init: random}
     cases:
       gaussian: {thermostat: gaussian}
@@ -57,6 +59,7 @@ scenes:
   fig2:
     engine: soft
     observables: [temperature, particle_ke]
+    one_job_per_case: true  # paper: 4 replicas of ~0.8 s
     params: {N: 100, rho: 0.83, gamma: 0.0, h: 0.002, T0: 1.0, T_wall: 1.0}
     cases:
       gaussian: {thermostat: gaussian}
@@ -72,6 +75,9 @@ scenes:
     engine: soft
     observables: [temperature, final_state]
     params: {N: 1000, T0: 1.0, h: 0.002, h_mode: adaptive, h_max: 0.01, thermostat: reflecting}
+    # gamma = 0.1 (paper: ~2 s of engine CPU per replica) in one job per case; the others
+    # (6-60 s per replica) one job per replica, spread over cores and cluster nodes.
+    one_job_per_case: [rho0.2_gamma0.1, rho0.83_gamma0.1]
     cases:
       rho0.2_gamma0.001: {rho: 0.2, gamma: 0.001}
       rho0.2_gamma0.01: {rho: 0.2, gamma: 0.01}
@@ -184,6 +190,9 @@ scenes:
     engine: rigid
     observables: [temperature, com, profiles]
     params: {N: 100, L: 1.0, T0: 1.0, T_wall: 1.0, init: random, hist_bins: 100}
+    # paper, engine CPU per replica: a ~0.5 s and the variant ~1.2 s in one job per case;
+    # b and c (c: ~12 s) one job per replica
+    one_job_per_case: [a_reflecting, variant]
     cases:
       a_reflecting: {e: 0.005, thermostat: reflecting}
       b_stochastic: {e: 0.005, thermostat: stochastic}

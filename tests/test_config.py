@@ -12,6 +12,7 @@ from snakemake.utils import validate
 
 from granular1d.errors import ConfigError
 from granular1d.params import check_rigid
+from granular1d.scenes import grouped_cases
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = str(ROOT / "workflow/schemas/config.schema.yaml")
@@ -114,3 +115,99 @@ def test_pipeline_checks_the_other_fidelity_too(tmp_path):
     out = snakemake_dry_run(tmp_path, config)
     assert out.returncode != 0
     assert re.search(r"scenes\.fig1\.cases\.\w+ \(quick\): t_eq = 100.0", out.stdout)
+
+
+def test_grouped_cases_reads_true_a_list_or_nothing():
+    config = copy.deepcopy(CONFIG)
+    fig4 = config["scenes"]["fig4"]
+    fig4["one_job_per_case"] = True
+    assert grouped_cases(config, "fig4") == list(fig4["cases"])
+    fig4["one_job_per_case"] = ["variant", "a_reflecting"]
+    assert grouped_cases(config, "fig4") == ["a_reflecting", "variant"]  # the config's order
+    del fig4["one_job_per_case"]
+    assert grouped_cases(config, "fig4") == []
+    fig4["one_job_per_case"] = ["a_reflecting", "d_missing"]
+    with pytest.raises(ConfigError, match=r"scenes\.fig4\.one_job_per_case: no such case "
+                                          r"'d_missing'; allowed: a_reflecting, b_stochastic"):
+        grouped_cases(config, "fig4")
+    fig4["one_job_per_case"] = "yes"
+    with pytest.raises(ConfigError, match=r"scenes\.fig4\.one_job_per_case = 'yes': allowed "
+                                          r"true, false or a list of case names"):
+        grouped_cases(config, "fig4")
+
+
+@pytest.mark.parametrize("value", [1, "a_reflecting", [1], ["variant", "variant"]])
+def test_schema_rejects_a_bad_one_job_per_case(value):
+    config = copy.deepcopy(CONFIG)
+    config["scenes"]["fig4"]["one_job_per_case"] = value
+    with pytest.raises(Exception, match="one_job_per_case"):
+        validate(config, SCHEMA)
+
+
+def dry_run_jobs(tmp_path, config, *targets):
+    """{(rule, wildcards): (benchmark, priority)} of every job of a forced dry run."""
+    path = tmp_path / "config.yaml"
+    path.write_text(yaml.safe_dump(config))
+    out = subprocess.run(
+        [sys.executable, "-m", "snakemake", *targets, "-n", "--forceall", "--cores", "1",
+         "--configfile", str(path)],
+        cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120)
+    assert out.returncode == 0, out.stdout[-3000:]
+    jobs = {}
+    for block in re.split(r"\n(?=rule \w+:)", out.stdout)[1:]:
+        rule = block.split(":", 1)[0].removeprefix("rule ")
+        fields = dict(re.findall(r"^    (\w+): (.*)$", block, flags=re.M))
+        jobs[(rule, fields.get("wildcards", ""))] = (fields.get("benchmark"),
+                                                     float(fields.get("priority", 0)))
+    return jobs
+
+
+def test_one_job_per_case_list_groups_only_the_cases_it_names(tmp_path):
+    """fig4 with one_job_per_case: [b_stochastic]: one job for b_stochastic's replicas (its
+    priority, the estimated CPU seconds, summed over them), one job per replica for the
+    other cases, each replica file made by exactly one job (Snakemake refuses ambiguity)."""
+    config = copy.deepcopy(CONFIG)
+    fig4 = config["scenes"]["fig4"]
+    n = fig4["lengths"]["paper"]["replicas"]
+    fig4["one_job_per_case"] = ["b_stochastic"]
+    grouped = dry_run_jobs(tmp_path, config, "fig4")
+    fig4["one_job_per_case"] = False
+    single = dry_run_jobs(tmp_path, config, "fig4")
+    sims = {key: value for key, value in grouped.items() if key[0].startswith("simulate")}
+    job = ("simulate_fig4", "scene=fig4, case=b_stochastic")
+    assert sims[job][0] == f"results/paper/benchmarks/simulate/fig4/b_stochastic/seeds0-{n - 1}.tsv"
+    others = [c for c in fig4["cases"] if c != "b_stochastic"]
+    assert set(sims) == {job} | {("simulate_fig4_per_replica",
+                                  f"scene=fig4, case={c}, seed={s}")
+                                 for c in others for s in range(n)}
+    per_replica = single[("simulate", "scene=fig4, case=b_stochastic, seed=0")][1]
+    assert sims[job][1] == pytest.approx(n * per_replica, rel=1e-12)
+    for c in others:  # the ungrouped cases are scheduled as before
+        key = f"scene=fig4, case={c}, seed=0"
+        assert sims[("simulate_fig4_per_replica", key)][1] == single[("simulate", key)][1]
+
+
+@pytest.mark.parametrize("value,pattern", [
+    (["a_reflecting", "d_missing"],
+     r"config: scenes\.fig4\.one_job_per_case: no such case 'd_missing'; allowed: "
+     r"a_reflecting, b_stochastic, c_stochastic, variant"),
+    ({"a": 1}, r"is not valid under any of the given schemas.*Failed validating 'oneOf' in "
+               r"schema\['properties'\]\['scenes'\].*\['one_job_per_case'\]"),
+])
+def test_pipeline_refuses_a_bad_one_job_per_case(tmp_path, value, pattern):
+    config = copy.deepcopy(CONFIG)
+    config["scenes"]["fig4"]["one_job_per_case"] = value
+    out = snakemake_dry_run(tmp_path, config)
+    assert out.returncode != 0
+    assert re.search(pattern, out.stdout, flags=re.S), out.stdout[-2000:]
+    assert "Job stats" not in out.stdout
+
+
+def test_pipeline_refuses_to_group_a_case_run_in_segments(tmp_path):
+    config = copy.deepcopy(CONFIG)
+    config["scenes"]["fig5"]["one_job_per_case"] = ["nh_gamma0.1"]
+    out = snakemake_dry_run(tmp_path, config)
+    assert out.returncode != 0
+    assert re.search(r"config: scenes\.fig5\.one_job_per_case: needs runs in one segment; "
+                     r"case nh_gamma0.1 has 20 \(paper\)", out.stdout), out.stdout[-2000:]
+    assert "Job stats" not in out.stdout

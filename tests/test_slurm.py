@@ -16,6 +16,8 @@ import yaml
 from conftest import copy_workflow, snakemake
 from matplotlib.image import imread
 
+from granular1d.scenes import grouped_cases
+
 ROOT = Path(__file__).resolve().parents[1]
 SLURM_LOCAL = ROOT / "bin/slurm-local"
 TARGETS = ["fig1", "fig2"]  # one artifact per engine: few jobs, each engine through SLURM
@@ -59,7 +61,7 @@ def test_slurm_profile_dry_run_gives_every_job_a_runtime_and_memory(tmp_path):
             if rule == "all":
                 continue
             assert int(res["runtime"]) >= 1 and int(res["mem_mb"]) >= 500, (rule, res)
-            if rule == "simulate":
+            if rule.startswith("simulate") and ", seed=" in wildcards:  # a job per replica
                 runtime[fidelity, wildcards.rsplit(", seed=", 1)[0]] = int(res["runtime"])
     # Derived from the run's length: the paper's 10x longer cooling runs ask for more time.
     longest = "scene=cooling_soft, case=rho0.2_gamma0.001"
@@ -116,10 +118,15 @@ def test_every_job_went_through_slurm(runs, cluster):
     local, slurm = runs
     expected = {"rule_compile_engine_wildcards_rigid", "rule_compile_engine_wildcards_soft",
                 *(f"rule_{t}" for t in TARGETS)}
-    for scene in SCENES:  # every replica the local run made for these targets
+    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    for scene in SCENES:  # every job the local run made for these targets
+        grouped = grouped_cases(config, scene)  # one job per case (rule simulate_{scene})
+        per_replica = f"simulate_{scene}_per_replica" if grouped else "simulate"
         for f in (local / "runs" / scene).glob("*/seed*.h5"):
-            expected.add(f"rule_simulate_wildcards_{scene}_{f.parent.name}_"
-                         f"{f.stem.removeprefix('seed')}")
+            case = f.parent.name
+            expected.add(f"rule_simulate_{scene}_wildcards_{scene}_{case}" if case in grouped
+                         else f"rule_{per_replica}_wildcards_{scene}_{case}_"
+                              f"{f.stem.removeprefix('seed')}")
     assert squeue_records(cluster) == dict.fromkeys(expected, "COMPLETED")
     # The plugin's own log of each job, kept by the profile (slurm-keep-successful-logs).
     assert len(list((slurm / ".snakemake/slurm_logs").rglob("*.log"))) == len(expected)

@@ -46,6 +46,23 @@ def scene(config, name, fidelity):
     return {**block, "replicas": replicas, "run_lengths": lengths, "per_case": per_case}
 
 
+def grouped_cases(config, name):
+    """Cases of a scene whose replicas run in one job, in the config's order:
+    `one_job_per_case: true` every case, a list those cases, false or absent none."""
+    block = config["scenes"][name]
+    value = block.get("one_job_per_case", False)
+    key = f"config: scenes.{name}.one_job_per_case"
+    if isinstance(value, bool):
+        return list(block["cases"]) if value else []
+    if not isinstance(value, list):
+        raise ConfigError(f"{key} = {value!r}: allowed true, false or a list of case names")
+    for case in value:
+        if case not in block["cases"]:
+            raise ConfigError(f"{key}: no such case {case!r}; allowed: "
+                              f"{', '.join(block['cases'])}")
+    return [case for case in block["cases"] if case in value]
+
+
 def observables(config, name):
     """The recorders a scene asks for (the schema's default when it names none)."""
     return list(config["scenes"][name].get("observables", DEFAULT_OBSERVABLES))

@@ -151,14 +151,21 @@ def report_inputs(wildcards):
     return [path for n in REPORT_SOURCES for path in getattr(rules, n).output]
 
 
-# Scenes with one_job_per_case run a case's replicas in one job (rule simulate_{scene});
-# every other scene runs one job per replica (rule simulate).
-PER_CASE = [name for name, block in config["scenes"].items() if block.get("one_job_per_case")]
+# Cases with one_job_per_case (true: every case of the scene, a list: those cases) run all
+# their replicas in one job (rule simulate_{scene}); every other case runs one job per
+# replica (rule simulate, or simulate_{scene}_per_replica in a partly grouped scene).
+try:
+    GROUPED = {name: scenes.grouped_cases(config, name) for name in config["scenes"]}
+except param_checks.ConfigError as err:
+    raise WorkflowError(str(err)) from None
+PER_CASE = [name for name, cases in GROUPED.items() if cases]
 for _name in PER_CASE:
-    for _case in config["scenes"][_name]["cases"]:
-        if run_segments(_name, _case) > 1:
-            raise WorkflowError(f"config: scenes.{_name}: one_job_per_case needs runs in one "
-                                f"segment; case {_case} has {run_segments(_name, _case)}")
+    for _fidelity in config["scenes"][_name]["lengths"]:
+        for _case in GROUPED[_name]:
+            if run_segments(_name, _case, _fidelity) > 1:
+                raise WorkflowError(
+                    f"config: scenes.{_name}.one_job_per_case: needs runs in one segment; "
+                    f"case {_case} has {run_segments(_name, _case, _fidelity)} ({_fidelity})")
 
 
 def one_name(names):
@@ -187,9 +194,9 @@ def _checked_run(wildcards):
 
 
 def _replicas_per_job(wildcards):
-    """Replicas one job runs: all of the case's with one_job_per_case, else one."""
-    s = scene(wildcards.scene)
-    return s["replicas"] if s.get("one_job_per_case") else 1
+    """Replicas one job runs: all of the case's if one_job_per_case groups it, else one."""
+    grouped = wildcards.case in GROUPED[wildcards.scene]
+    return scene(wildcards.scene)["replicas"] if grouped else 1
 
 
 def simulate_runtime(wildcards):

@@ -33,6 +33,9 @@ SIMULATE_PARAMS = dict(
 )
 
 
+# One job per replica, the seed a wildcard (so a cluster spreads the replicas): rule
+# simulate for the scenes that group no case, simulate_{scene}_per_replica (below) for the
+# cases one_job_per_case leaves out. Wildcard constraints give every run file one rule.
 rule simulate:
     input:
         lambda w: out(f"logs/compile_{scene(w.scene)['engine']}.sha256"),
@@ -56,11 +59,42 @@ rule simulate:
 
 
 for _name in PER_CASE:
+    _ungrouped = [c for c in config["scenes"][_name]["cases"] if c not in GROUPED[_name]]
+    if not _ungrouped:
+        continue
+
+    rule:
+        # As rule simulate, for the cases of a partly grouped scene that are not grouped.
+        name:
+            f"simulate_{_name}_per_replica"
+        input:
+            out(f"logs/compile_{scene(_name)['engine']}.sha256"),
+        output:
+            out("runs/{scene}/{case}/seed{seed}.h5"),
+        log:
+            out("logs/simulate/{scene}/{case}/seed{seed}.log"),
+        benchmark:
+            out("benchmarks/simulate/{scene}/{case}/seed{seed}.tsv")
+        wildcard_constraints:
+            scene=one_name([_name]),
+            case=one_name(_ungrouped),
+        params:
+            **SIMULATE_PARAMS,
+        threads: 1
+        priority: simulate_priority
+        resources:
+            runtime=simulate_runtime,
+            mem_mb=simulate_mem_mb,
+        script:
+            "../scripts/simulate.py"
+
+
+for _name in PER_CASE:
     _seeds = list(range(scene(_name)["replicas"]))
 
     rule:
-        # Every replica of one case in one process: one start-up instead of one each. A
-        # killed job reruns whole (Snakemake removes the outputs of an incomplete job).
+        # Every replica of one grouped case in one process: one start-up instead of one
+        # each. A killed job reruns whole (Snakemake removes the outputs of an incomplete job).
         name:
             f"simulate_{_name}"
         input:
@@ -73,6 +107,7 @@ for _name in PER_CASE:
             out(f"benchmarks/simulate/{{scene}}/{{case}}/seeds{_seeds[0]}-{_seeds[-1]}.tsv")
         wildcard_constraints:
             scene=one_name([_name]),
+            case=one_name(GROUPED[_name]),
         params:
             **SIMULATE_PARAMS,
             seeds=_seeds,

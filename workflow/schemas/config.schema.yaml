@@ -99,12 +99,16 @@ $defs:
                  boundary_energy, profiles, dissipation, final_state, wall_energy, wall_speeds]
         default: [temperature]
       one_job_per_case:
-        type: boolean
+        oneOf:
+          - {type: boolean}
+          - {type: array, items: {type: string}, uniqueItems: true}
         default: false
         description: >
           run all replicas of a case in one job (rule simulate_{scene}) instead of one job
-          per replica; for runs of about a second, where a job's start-up (interpreter,
-          imports, numba's first call: ~1.3 s) would cost more than the run
+          per replica: true for every case of the scene, a list of case names for those
+          cases only (the names are checked against the scene's cases at parse time); for
+          short runs, where a job's start-up (interpreter, imports, numba's first call:
+          ~1.3 s) is a large share of the job
       params: {$ref: "#/$defs/run_params"}
       cases:
         type: object
