@@ -100,8 +100,10 @@ sweep's rows start afresh at a chain's first particle (no division chain across 
 When nearly all pairs are in contact (> DENSE) one sweep of the whole line (no chain ends
 to find) runs instead. The loop is compiled without numba's reference counting
 (it allocates nothing): with it, every call of a small function on arrays costs ~4 ns per
-array. Figures: benchmarks/bench.py, docs/validation.md. numba's on-disk cache holds the
-compiled loop; call `warmup()` once before starting parallel jobs so they load it instead of
+array. And with numba's error_model "numpy": no test for zero before every division (a
+division by zero gives inf; a gap of 0 then fails the gap check before v is written).
+Figures: benchmarks/bench.py, docs/validation.md. numba's on-disk cache holds the compiled
+loop; call `warmup()` once before starting parallel jobs so they load it instead of
 racing to write it.
 
 Stability: the run stops with `InstabilityError` (cause and a smaller h) when a gap r falls
@@ -459,14 +461,22 @@ def dissipative_step(x, v, a, h, gamma, p):
 @numba.njit(cache=True, inline="always")
 def _thomas_row(v_i, v_prev, v_next, gl, gr, a, h, cq_prev, dp_prev):
     """Row i of the implicit step (hg / 2 couplings gl to the left, gr to the right, force a):
-    its Thomas coefficients (cq, dp) from those of row i - 1. A row with gl = 0 does not
-    depend on the one before (same result, and it breaks the division chain)."""
+    its Thomas coefficients (cq, dp) from those of row i - 1 (a chain's first row: gl = 0,
+    cq_prev = dp_prev = 0 give 1 / (1 + gr) and rhs / (1 + gr) exactly)."""
     rhs = v_i * (1.0 - gl - gr) + gl * v_prev + gr * v_next + h * a
-    if gl == 0.0:
-        inv = 1.0 / (1.0 + gr)
-        return gr * inv, rhs * inv
     inv = 1.0 / (1.0 + gl + gr - gl * cq_prev)
     return gr * inv, (rhs + gl * dp_prev) * inv
+
+
+@numba.njit(cache=True, inline="always")
+def _thomas_row_line(v_i, v_prev, v_next, gl, gr, a, h, cq_prev, dp_prev):
+    """`_thomas_row` for a sweep of the whole line: a row with gl = 0 (a chain's first) does
+    not depend on the one before (same result), and the branch breaks the division chain."""
+    if gl == 0.0:
+        rhs = v_i * (1.0 - gl - gr) + gl * v_prev + gr * v_next + h * a
+        inv = 1.0 / (1.0 + gr)
+        return gr * inv, rhs * inv
+    return _thomas_row(v_i, v_prev, v_next, gl, gr, a, h, cq_prev, dp_prev)
 
 
 @numba.njit(cache=True, inline="always")
@@ -574,7 +584,7 @@ def _kick(x, v, cq, dp, edges, n, f_w0, h, m, rcrit):
     return OK, -1, 0.0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _sweep_all(x, v, cq, dp, f_left, h, m, rcrit):
     """Pass 1 of a dense step (most pairs in contact): `_sweep_forward` over all particles,
     checking every pair (f_left: the force on particle 0 from the wall particle). Returns
@@ -606,7 +616,7 @@ def _sweep_all(x, v, cq, dp, f_left, h, m, rcrit):
                     gr = h2 * _g_of(RC - r, m.gamma, m.pmode, m.p)
                     if gr > 0.5 * DAMP_MAX:
                         return ERR_DAMP, i, 2.0 * gr
-        cq_prev, dp_prev = _thomas_row(v_i, v_prev, v_next, gl, gr, f_left - F, h,
+        cq_prev, dp_prev = _thomas_row_line(v_i, v_prev, v_next, gl, gr, f_left - F, h,
                                        cq_prev, dp_prev)
         cq[i] = cq_prev
         dp[i] = dp_prev
@@ -619,7 +629,7 @@ def _sweep_all(x, v, cq, dp, f_left, h, m, rcrit):
     return OK, -1, 0.0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _back_drift(x, v, cq, dp, h):
     """Pass 2 of a dense step without a sample: back substitution v(t + h/2), drift x(t + h)."""
     vn = 0.0
@@ -908,8 +918,9 @@ def _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt, sums)
 
 # _nrt=False: the loop allocates nothing, and without numba's reference counting the calls of
 # the small functions on arrays cost nothing (with it: ~4 ns per array and call, 15 ns per
-# chain at rho = 0.83)
-@numba.njit(cache=True, _nrt=False)
+# chain at rho = 0.83). error_model="numpy": no zero test before each division (rho = 0.83:
+# 5-7 % of a step; a zero gap gives inf and fails the gap check, T = 0 gives h = h_max)
+@numba.njit(cache=True, _nrt=False, error_model="numpy")
 def _kernel(st, m, c, rec, rng, w):
     """The time loop from state `st` (its x and v_half are advanced in place; w: the `Work`
     scratch arrays). Returns (status, step, index, value, x_w, p_w, zeta, h, t_sample): the
