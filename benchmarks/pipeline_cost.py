@@ -11,7 +11,8 @@ core; Snakemake's "Elapsed time" is the real figure), and the engines' own CPU s
 0.5 s, then every 30 s, and misses the last interval (a 90 s job shows ~70 s).
 Predicted: each simulate job's CPU seconds per unit of work (granular1d.cost.work_estimate:
 particle-steps or collisions) measured in that folder's run files, per scene and case,
-times the other fidelity's work; aggregation jobs as measured. Adaptive soft runs and
+times the other fidelity's work (a case whose replicas run in one job, `one_job_per_case`:
+one job of their sum); aggregation jobs as measured. Adaptive soft runs and
 cooling rigid runs are bounded above by the work estimate, so the prediction is rough
 (say so beside any figure taken from it).
 """
@@ -83,6 +84,9 @@ def predict(results, config, fidelity, jobs):
     for (scene, case), rates in per_unit.items():
         u, replicas = units(config, scene, case, fidelity)
         rate = sum(rates) / len(rates)
+        if case in scenes.grouped_cases(config, scene):  # one job runs every replica
+            out[f"simulate/{scene}/{case}/seeds0-{replicas - 1}"] = rate * u * replicas
+            continue
         for seed in range(replicas):
             out[f"simulate/{scene}/{case}/seed{seed}"] = rate * u
     return out
