@@ -146,3 +146,23 @@ def test_cooling_law_recovers_haff_parameters():
     assert (r["t_min"], r["t_max"]) == (0.0, 1e4)
     # Its late-time power law is alpha = 2.
     assert abs(fit_power_law(t, T, window=(1e3, 1e4))["alpha"] - 2.0) < 0.05
+
+
+def test_local_slope_regression_is_linregress_to_the_bit():
+    """local_slope's inlined regression (no per-call argument checks) gives the very floats
+    of scipy.stats.linregress, constant windows (NaN r) included."""
+    from scipy import stats
+
+    from granular1d.fit import _slope_stderr
+
+    rng = np.random.default_rng(11)
+    for k in range(300):
+        n = int(rng.integers(3, 25))
+        x = np.sort(rng.normal(size=n)) * rng.uniform(0.1, 10.0)
+        y = x * rng.normal() + rng.normal(size=n) * rng.uniform(0.0, 5.0)
+        if k % 10 == 0:
+            y = np.full(n, 2.0)
+        ref = stats.linregress(x, y)
+        slope, stderr = _slope_stderr(x, y)
+        assert np.array_equal(slope, ref.slope, equal_nan=True)
+        assert np.array_equal(stderr, ref.stderr, equal_nan=True)

@@ -41,6 +41,19 @@ def _positive_pairs(t, T):
     return t[order], T[order]
 
 
+def _slope_stderr(x, y):
+    """(slope, stderr) of ``scipy.stats.linregress(x, y)`` for n >= 3 finite points, by its
+    own arithmetic (same np.cov call, same formulas, so the same floats). Why: the loops
+    below fit thousands of 3-20 point windows, and linregress's argument checking costs
+    ~1 ms a call, ten times the fit."""
+    ssxm, ssxym, _, ssym = np.cov(x, y, bias=1).flat
+    if ssxm == 0.0 or ssym == 0.0:
+        r = np.nan if ssxym == 0 else 0.0
+    else:
+        r = min(max(ssxym / np.sqrt(ssxm * ssym), -1.0), 1.0)
+    return ssxym / ssxm, np.sqrt((1 - r**2) * ssym / ssxm / (x.size - 2))
+
+
 def _log_bins(t, T, points_per_decade):
     """Geometric-mean (ln t, ln T) per log-spaced bin of width 1/points_per_decade decades."""
     lt, lT = np.log(t), np.log(T)
@@ -82,10 +95,10 @@ def local_slope(t, T, points_per_decade=10, window_decades=0.5, return_err=False
         # Only symmetric neighbourhoods, so s is not biased towards one side near the ends.
         if bt[i] - half < bt[0] - 1e-9 or bt[i] + half > bt[-1] + 1e-9:
             continue
-        res = stats.linregress(bt[sel], bT[sel])
+        slope, stderr = _slope_stderr(bt[sel], bT[sel])
         tc.append(math.exp(bt[i]))
-        s.append(-res.slope)
-        se.append(res.stderr if np.isfinite(res.stderr) else 0.0)
+        s.append(-slope)
+        se.append(stderr if np.isfinite(stderr) else 0.0)
     if return_err:
         return np.array(tc), np.array(s), np.array(se)
     return np.array(tc), np.array(s)
