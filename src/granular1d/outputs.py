@@ -32,10 +32,29 @@ def write_table(frame, csv_path, meta_path, **extra):
     return meta
 
 
+def _freeze_layout(event):
+    """After the first draw, keep what it placed: the layout engine's axes positions and
+    where each axes legend went (loc "best" searches every line's points). The second
+    format is then drawn without placing anything again (half the saving time of a
+    constrained-layout figure with long curves); positions are in figure and axes
+    fractions, so the same at any dpi."""
+    fig = event.canvas.figure
+    fig.canvas.mpl_disconnect(fig._granular1d_freeze)
+    for ax in fig.axes:
+        legend = ax.get_legend()
+        if legend is not None:
+            anchor, box = legend.get_bbox_to_anchor(), legend.legendPatch
+            legend.set_loc(((box.get_x() - anchor.x0) / anchor.width,
+                            (box.get_y() - anchor.y0) / anchor.height))
+    fig.set_layout_engine("none")
+
+
 def save_figure(fig, png_path, pdf_path, **extra):
-    """Save a matplotlib figure as PNG and PDF with provenance in their metadata."""
+    """Save a matplotlib figure as PNG and PDF with provenance in their metadata; the PDF
+    keeps the PNG's layout (``_freeze_layout``)."""
     meta = provenance(**extra)
     text = json.dumps(meta, default=str)
+    fig._granular1d_freeze = fig.canvas.mpl_connect("draw_event", _freeze_layout)
     _atomic(png_path, lambda p: fig.savefig(p, dpi=150, format="png",
                                             metadata={"Description": text}))
     _atomic(pdf_path, lambda p: fig.savefig(p, format="pdf",
