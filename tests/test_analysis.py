@@ -139,3 +139,13 @@ def test_z_score():
     with np.errstate(all="raise"):
         assert math.isnan(z_score(1.0, 0.0, 1.0, 0.0))
     np.testing.assert_allclose(z_score(np.array([1.0, 2.0]), 1.0, 0.0, 0.0), [1.0, 2.0])
+
+
+def test_mtest_chi2_quantile_is_scipy_stats_to_the_bit():
+    from scipy import stats
+
+    from granular1d.analysis import _chi2_quantile
+
+    for q in (0.5, 0.9, 0.95, 0.99, 0.6827):
+        for df in range(1, 40):
+            assert _chi2_quantile(q, df) == stats.chi2.ppf(q, df=df)

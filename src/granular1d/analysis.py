@@ -14,7 +14,7 @@ Two kinds of error bar are used in this project, and every result says which:
 import math
 
 import numpy as np
-from scipy import stats
+from scipy import special
 
 from .errors import SimulationError
 
@@ -83,6 +83,12 @@ def blocking_levels(x):
     }
 
 
+def _chi2_quantile(q, df):
+    """scipy.stats.chi2.ppf(q, df) by its own formula (the same floats), without importing
+    scipy.stats: ~1 s of every pipeline job that needs nothing else from it."""
+    return 2.0 * special.gammaincinv(df / 2, q)
+
+
 def _plateau_level(table, rule, alpha, min_test_blocks=4):
     """Index of the chosen level (see ``block_average``) and whether the test accepted it."""
     n = table["n_blocks"]
@@ -96,7 +102,7 @@ def _plateau_level(table, rule, alpha, min_test_blocks=4):
         terms = n[: last + 1] * table["rho1"][: last + 1] ** 2
         m_stat = np.cumsum(terms[::-1])[::-1]
         for j in range(last + 1):
-            if m_stat[j] < stats.chi2.ppf(1.0 - alpha, df=last + 1 - j):
+            if m_stat[j] < _chi2_quantile(1.0 - alpha, last + 1 - j):
                 return j, True
         return last, False
     if rule == "growth":
