@@ -166,3 +166,12 @@ def test_local_slope_regression_is_linregress_to_the_bit():
         slope, stderr = _slope_stderr(x, y)
         assert np.array_equal(slope, ref.slope, equal_nan=True)
         assert np.array_equal(stderr, ref.stderr, equal_nan=True)
+
+
+def test_fit_without_diagnostics_is_the_same_fit():
+    t, T = synth(3)
+    full = fit_power_law(t, T, window=(10.0, 1000.0))
+    bare = fit_power_law(t, T, window=(10.0, 1000.0), diagnostics=False)
+    assert set(full) - set(bare) == {"alpha_sys", "slope_spread"}
+    assert all(bare[k] == full[k] for k in bare)
+    assert abs(bare["alpha"] - ALPHA) < 0.05

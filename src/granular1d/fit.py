@@ -194,7 +194,7 @@ def _window_sensitivity(t, T, t_min, t_max):
     return float(abs(s_full - s_in))
 
 
-def fit_power_law(t, T, window=None, **window_kw):
+def fit_power_law(t, T, window=None, diagnostics=True, **window_kw):
     """Fit T = prefactor * t^-alpha by ``scipy.stats.linregress`` of ln T on ln t.
 
     Only points with t_min <= t <= t_max are used; ``window`` = (t_min, t_max) or None for
@@ -212,7 +212,9 @@ def fit_power_law(t, T, window=None, **window_kw):
     the noise of the inner fit, so on a clean power law it is of order alpha_err).
 
     Returns dict(alpha, alpha_err, alpha_sys, prefactor, prefactor_err, t_min, t_max,
-    n_points, rvalue, slope_spread, window_source).
+    n_points, rvalue, slope_spread, window_source); without alpha_sys and slope_spread
+    when ``diagnostics`` is False (for callers that use only alpha: the two take most of
+    the time of a fit).
     """
     t, T = _positive_pairs(t, T)
     source = "given"
@@ -227,19 +229,21 @@ def fit_power_law(t, T, window=None, **window_kw):
         raise ValueError(f"fewer than 3 points in the window [{t_min:g}, {t_max:g}]")
     res = stats.linregress(np.log(t[sel]), np.log(T[sel]))
     pref = math.exp(res.intercept)
-    return {
+    fit = {
         "alpha": float(-res.slope),
         "alpha_err": float(res.stderr),
-        "alpha_sys": _window_sensitivity(t, T, t_min, t_max),
         "prefactor": pref,
         "prefactor_err": float(pref * res.intercept_stderr),
         "t_min": t_min,
         "t_max": t_max,
         "n_points": int(sel.sum()),
         "rvalue": float(res.rvalue),
-        "slope_spread": _slope_spread(t, T, t_min, t_max, window_kw),
         "window_source": source,
     }
+    if diagnostics:
+        fit["alpha_sys"] = _window_sensitivity(t, T, t_min, t_max)
+        fit["slope_spread"] = _slope_spread(t, T, t_min, t_max, window_kw)
+    return fit
 
 
 def check_window(key, window, run_end=None):
@@ -314,7 +318,7 @@ def fit_power_law_replicas(curves, window=None, min_replicas=4, n_boot=400, seed
     if window is None:
         window = power_law_window(tm, Tm, **window_kw)
         source = "auto (replica mean)"
-    fits = [fit_power_law(t, T, window=window) for t, T in curves]
+    fits = [fit_power_law(t, T, window=window, diagnostics=False) for t, T in curves]
     alphas = np.array([f["alpha"] for f in fits])
     mean, sem, n = replica_mean(alphas)
     boot = float("nan")

@@ -54,7 +54,8 @@ def alpha_window_grid(curves, gamma, windows_gamma_t, min_points=5):
         alpha = sem = ci = float("nan")
         n = len(curves)
         if covered:
-            alphas = [fit_power_law(t, T, window=(lo, hi))["alpha"] for t, T in curves]
+            alphas = [fit_power_law(t, T, window=(lo, hi), diagnostics=False)["alpha"]
+                      for t, T in curves]
             alpha, sem, n = replica_mean(alphas)
             ci = t_quantile_err(sem, n)
         rows.append({"gt_min": g0, "gt_max": g1, "covered": covered, "alpha": alpha,
