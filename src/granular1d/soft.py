@@ -617,7 +617,7 @@ def _sweep_all(x, v, cq, dp, f_left, h, m, rcrit):
                     if gr > 0.5 * DAMP_MAX:
                         return ERR_DAMP, i, 2.0 * gr
         cq_prev, dp_prev = _thomas_row_line(v_i, v_prev, v_next, gl, gr, f_left - F, h,
-                                       cq_prev, dp_prev)
+                                            cq_prev, dp_prev)
         cq[i] = cq_prev
         dp[i] = dp_prev
         f_left = F
