@@ -81,7 +81,7 @@ Maxwell-Boltzmann velocities at T0, total momentum zero, rescaled so (1/N) sum v
 exactly. A lattice closer than sigma = 1 (rho > 1) is an overlapping start.
 
 Code: `init(params, rng) -> State` and `run(state, params, observables, rng) -> (State,
-result)` over typed records (`State`, `Model`, `Clock`, `Recorders`, `Work`: NamedTuples
+result)` over typed records (`State`, `Model`, `Clock`, `Recorders`, `Work`, `Carry`: NamedTuples
 numba compiles and caches); `simulate` is the two in one call. The time loop `_kernel` calls
 one small inlined function per job: `_advance` (the particles' step: `_contacts`, the
 contact bookkeeping; `_kick`, the implicit step of the chains in contact, made of
@@ -332,6 +332,14 @@ class Work(NamedTuple):
         flags = np.zeros(8 * (N // 8 + 1), dtype=np.uint8)
         return cls(np.empty(N), np.empty(N), np.empty(N), np.empty(2 * N + 2, np.int64),
                    flags, flags.view(np.uint64))
+
+
+class Carry(NamedTuple):
+    """What one particles' step (`_advance`) hands to the next: dense, more than Clock.dense
+    of the pairs were in contact at the last probe (sweep the whole line); fresh, the last
+    drift set the contact flags."""
+    dense: bool
+    fresh: bool
 
 
 # counters of the loop (Recorders.counts), by slot; the last three (and the sums) only over
@@ -652,31 +660,32 @@ def _drift(x, v, h, flags):
 
 
 @numba.njit(cache=True, inline="always")
-def _advance(x, v, w, f_w0, touching, h, m, c, rcrit, sample, step, dense, fresh):
+def _advance(x, v, w, f_w0, h, m, c, rcrit, sample, step, carry):
     """The particles' step: v(t + h/2), and x(t + h) unless at a sample (v(t - h/2) is then
     kept in v_old). Only the chains in contact are solved and the rest drifts; when more than
     c.dense (c: the `Clock`) of the pairs were in contact at the last probe (every
-    PROBE_EVERY steps and at samples), the whole line is swept at once. fresh: the contact
-    flags were set by the last step's drift; w: the `Work` arrays. Returns (status, index,
-    value, dense, fresh)."""
+    PROBE_EVERY steps and at samples), the whole line is swept at once. f_w0: the wall
+    particle's push on particle 0, which starts a chain when nonzero (a contact whose force
+    rounds to 0 leaves particle 0's row the identity: free flight, as the whole-line sweep
+    has it too); w: the `Work` arrays; carry: the last step's `Carry`. Returns (status,
+    index, value, carry)."""
     cq, dp, v_old, edges, flags, words = w
     probe = sample or step % PROBE_EVERY == 0
-    if dense and not probe:
+    if carry.dense and not probe:
         status, index, value = _sweep_all(x, v, cq, dp, f_w0, h, m, rcrit)
         if status == OK:
             _back_drift(x, v, cq, dp, h)
-        return status, index, value, dense, False
+        return status, index, value, Carry(True, False)
     if sample:
         for i in range(x.shape[0]):
             v_old[i] = v[i]
-    n, pairs = _contacts(x, touching, flags, words, edges, fresh)
-    if probe:
-        dense = pairs > c.dense * (x.shape[0] - 1)
+    n, pairs = _contacts(x, f_w0 != 0.0, flags, words, edges, carry.fresh)
+    dense = pairs > c.dense * (x.shape[0] - 1) if probe else carry.dense
     status, index, value = _kick(x, v, cq, dp, edges, n, f_w0, h, m, rcrit)
     if status == OK and not sample:
         _drift(x, v, h, flags)
-        return status, index, value, dense, True
-    return status, index, value, dense, False
+        return status, index, value, Carry(dense, True)
+    return status, index, value, Carry(dense, False)
 
 
 @numba.njit(cache=True, inline="always")
@@ -944,8 +953,7 @@ def _kernel(st, m, c, rec, rng, w):
     # contact with the wall particle at the previous step (x(t - h) = x(t) - h v(t - h/2)), so
     # a continuation does not count again a contact begun before it
     touching = nh and (x[0] - h * v[0]) - (st.x_w - h * st.p_w) < RC
-    dense = False  # most pairs in contact at the last probe (`_advance`)
-    fresh = False  # the contact flags set by the last drift (`_advance`)
+    carry = Carry(False, False)  # what `_advance` hands from one step to the next
     k = 0  # samples taken
     seg_left = 0  # adaptive: steps left in the sample interval, taken in it, its start
     jseg = 0
@@ -968,8 +976,8 @@ def _kernel(st, m, c, rec, rng, w):
                 return (ERR_GAP, step, -1, r) + wall + (h, t_seg)
             f_w0, touching = _wall_particle_force(r, touching, in_eq and do_be, cnt)
         x0_old, xN_old, v0_old, vN_old = x[0], x[N - 1], v[0], v[N - 1]
-        status, index, value, dense, fresh = _advance(
-            x, v, w, f_w0, touching, h, m, c, rcrit, sample, step, dense, fresh)
+        status, index, value, carry = _advance(x, v, w, f_w0, h, m, c, rcrit, sample, step,
+                                               carry)
         if status != OK:
             return (status, step, index, value) + wall + (h, t_seg)
         if sample:
