@@ -32,14 +32,12 @@ def write_table(frame, csv_path, meta_path, **extra):
     return meta
 
 
-def _freeze_layout(event):
-    """After the first draw, keep what it placed: the layout engine's axes positions and
-    where each axes legend went (loc "best" searches every line's points). The second
-    format is then drawn without placing anything again (half the saving time of a
-    constrained-layout figure with long curves); positions are in figure and axes
-    fractions, so the same at any dpi."""
-    fig = event.canvas.figure
-    fig.canvas.mpl_disconnect(fig._granular1d_freeze)
+def _freeze_layout(fig):
+    """After the first draw (called from its draw event), keep what it placed: the layout
+    engine's axes positions and where each axes legend went (loc "best" searches every
+    line's points). The second format is then drawn without placing anything again (half
+    the saving time of a constrained-layout figure with long curves); positions are in
+    figure and axes fractions, so the same at any dpi."""
     for ax in fig.axes:
         legend = ax.get_legend()
         if legend is not None:
@@ -54,7 +52,12 @@ def save_figure(fig, png_path, pdf_path, **extra):
     keeps the PNG's layout (``_freeze_layout``)."""
     meta = provenance(**extra)
     text = json.dumps(meta, default=str)
-    fig._granular1d_freeze = fig.canvas.mpl_connect("draw_event", _freeze_layout)
+
+    def freeze_once(event):  # in the draw, where the legends' boxes match its dpi
+        fig.canvas.mpl_disconnect(hook)
+        _freeze_layout(fig)
+
+    hook = fig.canvas.mpl_connect("draw_event", freeze_once)
     _atomic(png_path, lambda p: fig.savefig(p, dpi=150, format="png",
                                             metadata={"Description": text}))
     _atomic(pdf_path, lambda p: fig.savefig(p, format="pdf",
