@@ -51,6 +51,7 @@ from typing import NamedTuple
 import numba
 import numpy as np
 
+from . import kernelcache  # noqa: F401  (before the first cached kernel)
 from . import walls
 from .errors import CollapseError, ConfigError
 from .params import check_rigid

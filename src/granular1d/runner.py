@@ -8,6 +8,7 @@ import zlib
 import numpy as np
 
 from . import params as param_checks
+from .kernelcache import engine_code
 from .store import write_run
 
 ENGINES = param_checks.ENGINES
@@ -101,6 +102,7 @@ def run_case(engine, run_params, observables, base_seed, scene_name, case, repli
     cpu_s = time.process_time() - cpu_start  # this process only: honest on a loaded machine
     attrs = {
         "engine": engine,
+        "engine_code": engine_code(engine),  # the key the compiled kernels were cached under
         "scene": scene_name,
         "case": case,
         "replica": int(replica),

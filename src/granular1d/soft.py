@@ -129,6 +129,7 @@ from typing import NamedTuple
 import numba
 import numpy as np
 
+from . import kernelcache  # noqa: F401  (before the first cached kernel)
 from . import walls
 from .errors import ConfigError, InstabilityError
 from .params import SOFT_OBSERVABLES, resolve_soft as resolve_params

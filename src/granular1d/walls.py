@@ -9,9 +9,8 @@ tests/test_config.py) come from it. The right boundary is always a hard reflecti
 Adding a thermostat: an entry here, its branch in the engines that implement it (for a wall
 law, `outgoing_speed` below serves both engines), and the schema's enum.
 
-numba caches the engines' kernels keyed on their own files only: after editing this
-module, clear src/granular1d/__pycache__/*.nb[ic] (the pipeline's compile_engine rule
-does).
+The engines inline these laws into their compiled loops; `kernelcache` keys their cached
+kernels on this module's code too, so an edit here recompiles them.
 """
 
 import math
@@ -19,6 +18,7 @@ from typing import NamedTuple
 
 import numba
 
+from . import kernelcache  # noqa: F401  (before the first cached kernel)
 from .errors import ConfigError
 
 # Integer codes, module globals so that the compiled loops see them as constants.

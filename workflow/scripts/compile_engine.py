@@ -8,15 +8,8 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 
 import numpy as np  # noqa: E402
 
-import granular1d  # noqa: E402
-
 sm = snakemake  # noqa: F821
 engine = sm.wildcards.engine
-# numba's cache tracks only the file of the cached function, not what it inlines from
-# other modules (walls.py): this rule runs when the engine's code changed, so start clean.
-for stale in Path(granular1d.__file__).parent.glob(f"__pycache__/{engine}.*.nb[ic]"):
-    stale.unlink()
-
 start = time.perf_counter()
 if engine == "rigid":
     from granular1d import rigid
