@@ -36,7 +36,11 @@ for _name, _artifact in ARTIFACTS.items():
 
 
 rule all:
-    # Every artifact of workflow/artifacts.yaml.
+    # Every artifact of workflow/artifacts.yaml, and every run file: Snakemake looks for
+    # missing files only among the targets' own inputs and outputs (a run file deleted after
+    # its tables were made is otherwise ignored: "Nothing to be done"); as an input of the
+    # default target it is remade, and with it every step that reads it.
     default_target: True
     input:
         [out(path) for artifact in ARTIFACTS.values() for path in artifact["outputs"]],
+        [path for name in config["scenes"] for path in run_files(name)],
