@@ -152,3 +152,92 @@ def test_every_dataset_an_engine_writes_is_in_the_units_table(rng):
                                   "t_end": 0.5, "sample_dt": 0.1}, ["temperature"], rng)["series"])
     assert written - set(DATASETS) == set()
     assert {"h", "wall_speeds", "profile_T", "wall_v_hist"} <= written
+
+
+@pytest.mark.parametrize(("name", "value"), [
+    ("param_T_wall", 2.0), ("param_N", 21), ("count_collisions", 7), ("wall_s", 1e-3),
+    ("spawn_key", "[1, 2]"), ("base_seed", 12), ("params_json", '{"N": 20}'),
+    ("git_commit", "0" * 40), ("T_final", 1.5), ("format", 1),
+])
+def test_an_attribute_edited_after_the_run_is_refused_by_name(runs, name, value):
+    """Every root attribute is in the checksummed record (store: record_json, record_sha256)."""
+    path = runs[0]
+    with h5py.File(path, "r+") as f:
+        assert name in f.attrs
+        f.attrs[name] = value if f.attrs[name] != value else False
+    with pytest.raises(RunFileError, match=f"^{path}: attribute {name} = .* but the "
+                                           "checksummed record says"):
+        store.read_run(path)
+
+
+def test_an_attribute_added_or_deleted_or_a_consistent_rewrite_is_refused(runs):
+    with h5py.File(runs[0], "r+") as f:
+        f.attrs["param_extra"] = 1.0
+    with pytest.raises(RunFileError, match=f"^{runs[0]}: attribute param_extra: added after"):
+        store.read_run(runs[0])
+    with h5py.File(runs[1], "r+") as f:
+        del f.attrs["count_collisions"]
+    with pytest.raises(RunFileError, match=f"^{runs[1]}: attribute count_collisions: deleted"):
+        store.read_run(runs[1])
+    with h5py.File(runs[2], "r+") as f:  # the record edited too, its checksum not
+        f.attrs["record_json"] = f.attrs["record_json"].replace('"param_N": 20', '"param_N": 2')
+        f.attrs["param_N"] = 2
+    with pytest.raises(RunFileError, match=f"^{runs[2]}: attribute record_json: checksum"):
+        store.read_run(runs[2])
+    with h5py.File(runs[3], "r+") as f:  # data and its sha256 attribute rewritten together
+        f["series/T"][0] = 0.5
+        f["series/T"].attrs["sha256"] = store.array_sha256(f["series/T"][()])
+    with pytest.raises(RunFileError, match=f"^{runs[3]}: series/T: checksum mismatch"):
+        store.read_run(runs[3])
+
+
+def test_a_file_without_the_attribute_record_is_refused(runs):
+    with h5py.File(runs[0], "r+") as f:  # what format 1 wrote
+        for name in ("record_json", "record_sha256", "series_sha256", "format"):
+            del f.attrs[name]
+    with pytest.raises(RunFileError, match=f"^{runs[0]}: no attribute record \\(format 1"):
+        store.read_run(runs[0])
+
+
+def test_the_record_reads_back_what_was_written(runs):
+    series, attrs, params = store.read_run(runs[0])
+    with h5py.File(runs[0], "r") as f:
+        assert attrs["format"] == store.FORMAT == 2
+        assert attrs["param_T_wall"] == params["T_wall"] == f.attrs["param_T_wall"]
+        assert attrs["count_collisions"] == f.attrs["count_collisions"] > 0
+        assert set(attrs) == set(f.attrs) - {"record_json", "record_sha256"}
+
+
+def test_a_file_of_another_segment_layout_is_refused(tmp_path, runs):
+    """A run of one segment filed where the config asks for segments (as the CLI wrote
+    fig5 before it ran the scene's segments) is refused before its layout is read."""
+    mini = CONFIG["scenes"]["mini"]
+    segmented = {**CONFIG, "scenes": {"mini": {**mini, "lengths": {
+        **mini["lengths"], "quick": {**mini["lengths"]["quick"], "segments": 2}}}}}
+    with pytest.raises(RunFileError, match=f"^{runs[0]}: attribute segments = 1 but the "
+                                           "config gives 2"):
+        collect.runs_by_case(runs, segmented)
+
+
+def test_disk_full_is_one_clear_error_and_leaves_nothing(tmp_path):
+    """A write that fails (here a file-size limit, EFBIG, as a full disk fails with ENOSPC)
+    ends with a message naming the file and the fix, no traceback, no segfault, no file."""
+    import subprocess
+    import sys
+
+    script = ("import resource, signal, sys, numpy;"
+              "from granular1d import rigid; from granular1d.cli import main;"
+              "rigid.simulate({'N': 5, 't_end': 1.0, 'sample_dt': 0.5}, ['temperature'],"
+              " numpy.random.default_rng(0));"  # kernels loaded (or cached) before the limit
+              "signal.signal(signal.SIGXFSZ, signal.SIG_IGN);"
+              "resource.setrlimit(resource.RLIMIT_FSIZE, (20000, 20000));"
+              "sys.exit(main())")
+    out = tmp_path / "full" / "r.h5"
+    done = subprocess.run([sys.executable, "-c", script, "run", "rigid", str(out), "--set",
+                           "N=20", "t_end=2000", "sample_dt=0.01", "--quiet"],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 2, done.stderr
+    assert done.stderr.startswith(f"granular1d: {out}: cannot write the run file (File too "
+                                  "large); free space or choose another folder"), done.stderr
+    assert "Traceback" not in done.stderr
+    assert list(out.parent.iterdir()) == []

@@ -35,7 +35,9 @@ def expected_run(config, fidelity, scene, case, replica):
     params = resolve(rep["engine"], rep["params"], rep["observables"])
     attrs = {"fidelity": fidelity, "scene": scene, "case": case, "replica": replica,
              "engine": rep["engine"], "base_seed": rep["base_seed"],
-             "observables": json.dumps(rep["observables"])}
+             "observables": json.dumps(rep["observables"]),
+             # the layout: a run in segments keeps per-segment series the scene's step reads
+             "segments": rep["segments"]}
     return attrs, params
 
 

@@ -111,6 +111,7 @@ def run_case(engine, run_params, observables, base_seed, scene_name, case, repli
         "observables": list(observables),
         "wall_s": wall_s,
         "cpu_s": cpu_s,
+        "segments": int(segments),  # the layout: > 1 keeps per-segment series
         **(extra_attrs or {}),
     }
     write_run(out, result, attrs)

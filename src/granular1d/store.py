@@ -11,11 +11,19 @@ interrupted run never leaves a file that looks finished; it is readable by the g
 Two checksums guard each dataset: HDF5's fletcher32 filter (h5py verifies it on every
 read, so flipped bytes on disk fail to read) and a SHA-256 of the array in its `sha256`
 attribute (catches a dataset rewritten through HDF5 itself, which refreshes
-fletcher32). `read_run` checks both and names the file in every error.
+fletcher32). The root attributes, these SHA-256s among them (`series_sha256`), are
+covered by one checksummed record: `record_json` holds every root attribute as JSON,
+`record_sha256` the SHA-256 of that text, so an attribute edited, added or deleted after
+the run (`param_T_wall`, `count_collisions`, `wall_s`, `spawn_key`, ...) no longer matches
+the record. `read_run` checks all of it and names the file and the dataset or attribute
+in every error.
+
+Format (root attribute `format`): 2 since the attribute record; files of format 1 (no
+record) are refused, to be rerun.
 """
 
 import hashlib
-
+import io
 import json
 import os
 import platform
@@ -30,6 +38,9 @@ import numpy as np
 from . import __version__
 from .errors import RunFileError
 from .units import dataset_attrs
+
+FORMAT = 2  # run-file layout: 2 = root attributes in the checksummed record
+RECORD = ("record_json", "record_sha256")  # the record itself: outside the record
 
 
 def git_commit(path="."):
@@ -78,6 +89,19 @@ def array_sha256(data):
     return digest.hexdigest()
 
 
+def _plain(value):
+    """An attribute value as h5py reads it back, as plain JSON-able Python."""
+    if isinstance(value, bytes):
+        return value.decode()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    return value.item() if hasattr(value, "item") else value
+
+
+def _json(value):
+    return json.dumps(_plain(value), sort_keys=True)
+
+
 def _file_mode():
     """What open() would give a new file: 0666 less the process umask."""
     mask = os.umask(0)
@@ -95,7 +119,10 @@ def write_run(path, result, attrs):
         os.chmod(tmp, _file_mode())  # mkstemp makes 0600
         meta = {**provenance(), "created_utc": datetime.now(timezone.utc).isoformat(
             timespec="seconds"), **result["attrs"], **attrs}
-        with h5py.File(tmp, "w") as f:
+        # HDF5 writes into memory, Python writes the bytes: a full disk is then a plain
+        # OSError (HDF5 failing to write its own file left it open and crashed at exit)
+        buffer = io.BytesIO()
+        with h5py.File(buffer, "w") as f:
             group = f.create_group("series")
             for name, data in result["series"].items():
                 data = np.asarray(data)
@@ -109,17 +136,62 @@ def write_run(path, result, attrs):
                 f.attrs[f"count_{key}"] = value
             for key, value in meta.items():
                 f.attrs[key] = _attr(value)
+            f.attrs["series_sha256"] = json.dumps({name: ds.attrs["sha256"]
+                                                   for name, ds in group.items()})
+            f.attrs["format"] = FORMAT
             f.attrs["complete"] = True
+            # the record from the attributes as written, read back: what read_run compares
+            record = json.dumps({key: _plain(v) for key, v in f.attrs.items()}, sort_keys=True)
+            f.attrs["record_json"] = record
+            f.attrs["record_sha256"] = hashlib.sha256(record.encode()).hexdigest()
+        with open(tmp, "wb") as out:
+            out.write(buffer.getbuffer())
         os.replace(tmp, path)
+    except OSError as err:  # disk full, quota, file size limit: say so, leave nothing behind
+        Path(tmp).unlink(missing_ok=True)
+        raise RunFileError(f"{path}: cannot write the run file ({err.strerror or err}); "
+                           "free space or choose another folder, then rerun") from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
 
 
+def _read_record(f):
+    """The root attributes, checked against the checksummed record; RunFileError naming
+    the attribute that was edited, added or deleted after the run."""
+    if "record_json" not in f.attrs:
+        raise RunFileError(f"no attribute record (format {f.attrs.get('format', 1)}, written "
+                           f"before format {FORMAT} checksummed the attributes); rerun the "
+                           "simulation")
+    text = _plain(f.attrs["record_json"])
+    if hashlib.sha256(text.encode()).hexdigest() != _plain(f.attrs.get("record_sha256")):
+        raise RunFileError("attribute record_json: checksum mismatch, the record was changed "
+                           "after the run; rerun the simulation")
+    record = json.loads(text)
+    attrs = {key: v for key, v in f.attrs.items() if key not in RECORD}
+    for key in sorted(set(record) | set(attrs)):
+        if key not in attrs:
+            raise RunFileError(f"attribute {key}: deleted after the run (the checksummed "
+                               f"record has {record[key]!r}); rerun the simulation")
+        if key not in record:
+            raise RunFileError(f"attribute {key}: added after the run (not in the "
+                               "checksummed record); rerun the simulation")
+        if _json(attrs[key]) != json.dumps(record[key], sort_keys=True):
+            raise RunFileError(f"attribute {key} = {_plain(attrs[key])!r} but the checksummed "
+                               f"record says {record[key]!r}: changed after the run; rerun "
+                               "the simulation")
+    return record
+
+
 def _read_verified(f):
     if not f.attrs.get("complete", False):
         raise RunFileError("incomplete run file (no 'complete' attribute)")
+    attrs = _read_record(f)
+    hashes = json.loads(attrs["series_sha256"])
+    if sorted(hashes) != sorted(f["series"]):
+        raise RunFileError(f"series: datasets {sorted(f['series'])} but the checksummed record "
+                           f"lists {sorted(hashes)}: changed after the run; rerun the simulation")
     series = {}
     for name, ds in f["series"].items():
         try:
@@ -131,11 +203,10 @@ def _read_verified(f):
         if stored is None:
             raise RunFileError(f"series/{name}: no sha256 attribute (written before "
                                "checksums); rerun the simulation")
-        if array_sha256(data) != stored:
+        if array_sha256(data) != stored or stored != hashes[name]:
             raise RunFileError(f"series/{name}: checksum mismatch, the data were changed "
                                "after the run; rerun the simulation")
         series[name] = data
-    attrs = {key: (v.item() if hasattr(v, "item") else v) for key, v in f.attrs.items()}
     return series, attrs, json.loads(attrs["params_json"])
 
 
