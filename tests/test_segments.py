@@ -138,3 +138,43 @@ def test_snapshot_of_an_unfinished_run_is_its_first_segments(tmp_path):
                        tmp_path / "two", log=lambda *_: None)
     np.testing.assert_array_equal(part["series"]["T"], two["series"]["T"])
     assert part["attrs"]["segments"] == 2
+
+
+@pytest.mark.parametrize("damaged", ["progress.pkl", "segment_1.pkl"])
+def test_a_damaged_checkpoint_is_named_and_the_run_starts_afresh(tmp_path, damaged):
+    """A truncated checkpoint file (written atomically, so damaged afterwards) does not
+    block the rerun with an UnpicklingError: the log names the file, the directory is
+    discarded and the run ends equal to one never interrupted."""
+    p = params("stochastic", n_steps=12000)
+    ref = segments.run(soft.simulate, p, OBS, np.random.default_rng(9), 6, tmp_path / "ref",
+                       log=lambda *_: None)
+    ck = tmp_path / "ck"
+    with pytest.raises(Interrupt):
+        segments.run(dying_after(3), p, OBS, np.random.default_rng(9), 6, ck,
+                     log=lambda *_: None)
+    with open(ck / damaged, "r+b") as f:
+        f.truncate(f.seek(0, 2) // 2)
+    with pytest.raises(OSError, match=f"^{ck / damaged}: cannot read"):
+        segments.snapshot(ck)
+    lines = []
+    again = segments.run(soft.simulate, p, OBS, np.random.default_rng(9), 6, ck,
+                         log=lines.append)
+    assert lines[0].startswith(f"segments: damaged checkpoint {ck / damaged}: cannot read "
+                               "(") and lines[0].endswith("starting afresh"), lines[0]
+    assert not any("resuming" in line for line in lines)
+    for name, value in ref["series"].items():
+        np.testing.assert_array_equal(again["series"][name], value, err_msg=name)
+
+
+def test_a_full_disk_while_checkpointing_is_one_clear_error(tmp_path, monkeypatch):
+    def full(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(segments.pickle, "dump", full)
+    p = params("stochastic", n_steps=12000)
+    with pytest.raises(OSError, match=f"^{tmp_path / 'ck' / 'segment_0.pkl'}: cannot write "
+                                      r"the checkpoint \(No space left on device\); free "
+                                      "space, then rerun: the run resumes"):
+        segments.run(soft.simulate, p, OBS, np.random.default_rng(9), 6, tmp_path / "ck",
+                     log=lambda *_: None)
+    assert [f.name for f in (tmp_path / "ck").iterdir()] == []

@@ -10,7 +10,8 @@ after segment k, the rng's bit_generator state and k + 1. Each file is written u
 temporary name and renamed, so a kill at any moment leaves the last complete checkpoint.
 A rerun with the same fingerprint (parameters, observables, n, the rng's starting state,
 the engine package's source) loads them and goes on with the same state and random stream;
-any other fingerprint discards the directory and starts afresh. The caller writes the run
+any other fingerprint, or a checkpoint file that cannot be read back (truncated, say),
+discards the directory and starts afresh, saying which file. The caller writes the run
 file (atomically) only from the complete result and then removes the directory.
 
 Combined result. Time series (`TIME_SERIES`, sampled on one grid across segments when the
@@ -37,7 +38,7 @@ from pathlib import Path
 import numpy as np
 
 from .codehash import code_hash
-from .errors import ConfigError
+from .errors import ConfigError, RunFileError
 
 # Series sampled in time: concatenated across segments (engines' names).
 TIME_SERIES = ("t", "h", "T", "com", "kinetic", "potential", "total", "particle_energy",
@@ -117,25 +118,45 @@ def _write_atomic(path, obj):
         with os.fdopen(fd, "wb") as f:
             pickle.dump(obj, f, protocol=pickle.HIGHEST_PROTOCOL)
         os.replace(tmp, path)
+    except OSError as err:  # disk full: the checkpoints before this one stay valid
+        Path(tmp).unlink(missing_ok=True)
+        raise RunFileError(f"{path}: cannot write the checkpoint ({err.strerror or err}); "
+                           "free space, then rerun: the run resumes") from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
 
 
+class DamagedCheckpoint(RunFileError):
+    """A checkpoint file that cannot be read back (truncated, overwritten, missing)."""
+
+
+def _unpickle(path):
+    """The object in a checkpoint file; DamagedCheckpoint naming the file otherwise."""
+    try:
+        with path.open("rb") as f:
+            return pickle.load(f)
+    except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError,
+            IndexError, TypeError, ValueError) as err:
+        raise DamagedCheckpoint(f"{path}: cannot read ({type(err).__name__}: {err})") from None
+
+
 def _load(directory, key, log):
-    """(done, state, rng_state, results) of a matching checkpoint, or None."""
+    """(done, state, rng_state, results) of a matching checkpoint, or None. A damaged file
+    (written atomically, so damaged after the fact) voids the directory: the run starts
+    afresh rather than continue from a state it cannot trust."""
     progress = directory / "progress.pkl"
     if not progress.exists():
         return None
-    with progress.open("rb") as f:
-        saved = pickle.load(f)
-    if saved.get("fingerprint") != key:
-        log(f"segments: checkpoint {directory} belongs to another run; starting afresh")
+    try:
+        saved = _unpickle(progress)
+        if not isinstance(saved, dict) or saved.get("fingerprint") != key:
+            log(f"segments: checkpoint {directory} belongs to another run; starting afresh")
+            return None
+        results = [_unpickle(directory / f"segment_{k}.pkl") for k in range(saved["done"])]
+    except DamagedCheckpoint as err:
+        log(f"segments: damaged checkpoint {err}; discarding {directory} and starting afresh")
         return None
-    results = []
-    for k in range(saved["done"]):
-        with (directory / f"segment_{k}.pkl").open("rb") as f:
-            results.append(pickle.load(f))
     return saved["done"], saved["state"], saved["rng_state"], results
 
 
@@ -183,12 +204,8 @@ def snapshot(directory):
     progress = directory / "progress.pkl"
     if not progress.exists():
         return None
-    with progress.open("rb") as f:
-        done = pickle.load(f)["done"]
-    results = []
-    for k in range(done):
-        with (directory / f"segment_{k}.pkl").open("rb") as f:
-            results.append(pickle.load(f))
+    done = _unpickle(progress)["done"]
+    results = [_unpickle(directory / f"segment_{k}.pkl") for k in range(done)]
     return combine(results, {}, done)
 
 
