@@ -55,6 +55,7 @@ from . import kernelcache  # noqa: F401  (before the first cached kernel)
 from . import walls
 from .errors import CollapseError, ConfigError
 from .params import check_rigid
+from .sigint import compiled_loop
 
 # Status codes returned by the compiled loop.
 OK = 0
@@ -551,7 +552,8 @@ def run(state, params, observables, rng):
     rec = _recorder(p, obs, t_grid if sampled else t_grid[:0], N)
     counts = np.zeros(len(COUNTERS), dtype=np.int64)
     start = time.perf_counter()
-    status, t_reached, out = _loop(_copy(state), _loop_params(p, t_stop), rec, counts, rng)
+    with compiled_loop():  # Ctrl-C ends the process at once (granular1d.sigint)
+        status, t_reached, out = _loop(_copy(state), _loop_params(p, t_stop), rec, counts, rng)
     wall_s = time.perf_counter() - start
     c = dict(zip(COUNTERS, map(int, counts)))
     if status != OK:

@@ -133,6 +133,7 @@ from . import kernelcache  # noqa: F401  (before the first cached kernel)
 from . import walls
 from .errors import ConfigError, InstabilityError
 from .params import SOFT_OBSERVABLES, resolve_soft as resolve_params
+from .sigint import compiled_loop
 
 RC = 2.0 ** (1.0 / 6.0)
 OMEGA_H_MAX = 1.5  # stop when h * omega(closest gap) exceeds this
@@ -1335,8 +1336,9 @@ def run(state, params, observables, rng):
     model, clock, rec = _records(q, flags, N)
     clock = clock._replace(h=st.h)
     t_start = time.perf_counter()
-    status, step, index, value, x_w, p_w, zeta, h_last, t_sample = _kernel(
-        st, model, clock, rec, rng, Work.empty(N))
+    with compiled_loop():  # Ctrl-C ends the process at once (granular1d.sigint)
+        status, step, index, value, x_w, p_w, zeta, h_last, t_sample = _kernel(
+            st, model, clock, rec, rng, Work.empty(N))
     wall_time = time.perf_counter() - t_start
     x, v = st.x, st.v_half
     if status != OK:
