@@ -179,3 +179,73 @@ def test_every_parameter_and_observable_has_a_units_entry():
         assert set(table) - set(PARAMETERS) == set(), "add them to granular1d.units.PARAMETERS"
     missing = set(params.RIGID_OBSERVABLES + params.SOFT_OBSERVABLES) - set(OBSERVABLES)
     assert missing == set(), "add them to granular1d.units.OBSERVABLES"
+
+
+def test_a_scene_in_segments_is_run_in_the_pipelines_segments(capsys, tmp_path):
+    """`run --scene` of a scene whose lengths ask for segments writes the pipeline's layout:
+    the per-segment series and the same sample times, bit for bit, as the pipeline's file
+    (the simulate rule: run_case with the scene's segments), which the pipeline's checks
+    accept; a one-segment file at that path is refused."""
+    from granular1d import collect, scenes
+
+    text = ("seed: 3\nscenes:\n  s:\n    engine: soft\n    observables: [temperature, "
+            "profiles]\n    params: {N: 10, rho: 0.5, gamma: 0.1, T0: 1.0}\n"
+            "    cases: {st: {thermostat: stochastic}}\n    lengths:\n"
+            "      paper: {n_steps: 4000, sample_every: 100, replicas: 1, segments: 4}\n"
+            "      quick: {n_steps: 4000, sample_every: 100, replicas: 1, segments: 4}\n")
+    (tmp_path / "c.yaml").write_text(text)
+    config = scenes.load_config(tmp_path / "c.yaml")
+    cli_file = tmp_path / "quick" / "runs" / "s" / "st" / "seed0.h5"
+    code, _, err = run(capsys, "run", str(cli_file), "--scene", "s", "--case", "st",
+                       "--fidelity", "quick", "--config", str(tmp_path / "c.yaml"))
+    assert code == 0, err
+    rep = scenes.replica(config, "s", "st", 0, "quick")
+    ref = tmp_path / "ref.h5"
+    run_case(rep["engine"], rep["params"], rep["observables"], rep["base_seed"], "s", "st", 0,
+             ref, extra_attrs={"fidelity": "quick"}, segments=rep["segments"], log=print)
+    (a, attrs, _), (b, _, _) = read_run(cli_file), read_run(ref)
+    assert set(a) == set(b) and "segment_profile_counts" in a and attrs["segments"] == 4
+    assert all(np.array_equal(a[k], b[k]) for k in a)
+    assert list(collect.runs_by_case([cli_file], config)) == ["st"]
+    run_case(rep["engine"], rep["params"], rep["observables"], rep["base_seed"], "s", "st", 0,
+             cli_file, extra_attrs={"fidelity": "quick"})  # one segment: another layout
+    with pytest.raises(OSError, match="attribute segments = 1 but the config gives 4"):
+        collect.runs_by_case([cli_file], config)
+
+
+@pytest.mark.parametrize("engine,params", [
+    ("rigid", ["N=1000", "t_end=100000.0", "sample_dt=1.0"]),
+    ("soft", ["N=1000", "rho=0.5", "gamma=0", "T0=1", "n_steps=1000000000",
+              "sample_every=1000"]),
+])
+def test_ctrl_c_in_the_compiled_loop_exits_130_at_once_with_nothing_written(tmp_path, engine,
+                                                                             params):
+    """SIGINT while the engine's compiled loop runs (hours of work ahead) ends the process
+    within seconds with the shell's 130 (128 + SIGINT), no run file and no partial one."""
+    import signal
+    import time
+
+    out = tmp_path / "r.h5"
+    script = ("import sys; from granular1d import cli, rigid, soft;"  # kernels loaded first
+              "rigid.simulate({'N': 5, 't_end': 1.0, 'sample_dt': 0.5}, ['temperature'],"
+              " __import__('numpy').random.default_rng(0));"
+              "soft.simulate({'N': 5, 'rho': 0.5, 'gamma': 0.0, 'T0': 1.0, 'n_steps': 10,"
+              " 'sample_every': 5, 'thermostat': 'reflecting'},"
+              " ['temperature'], __import__('numpy').random.default_rng(0));"
+              "print('loaded', file=sys.stderr, flush=True); sys.exit(cli.main())")
+    proc = subprocess.Popen([sys.executable, "-c", script, "run", engine, str(out), "--set",
+                             *params, "thermostat=stochastic", "--force"],
+                            stderr=subprocess.PIPE, text=True)
+    lines = []
+    for line in proc.stderr:
+        lines.append(line)
+        if line.startswith(("  work:", "granular1d:")):  # the last line before the run
+            break
+    assert lines[-1].startswith("  work:"), "".join(lines)
+    time.sleep(2.0)  # into the compiled loop (the kernels are in memory already)
+    proc.send_signal(signal.SIGINT)
+    sent = time.monotonic()
+    code = proc.wait(timeout=60)
+    assert code in (130, -signal.SIGINT), (code, proc.stderr.read())
+    assert time.monotonic() - sent < 10
+    assert list(tmp_path.iterdir()) == []

@@ -9,9 +9,11 @@ Examples:
   granular1d show results/quick/runs/table1_rigid/gaussian/seed3.h5
 
 `run --scene S --case C --replica K` redoes replica K of that case of the pipeline's
-config (config/config.yaml, base seed and fidelity lengths included): the same arrays
-as the pipeline's results/{fidelity}/runs/S/C/seedK.h5. Parameters are checked before
-any work (the same ranges as the pipeline's); the HDF5 file has the pipeline's layout.
+config (config/config.yaml, base seed, fidelity lengths and segments included): the same
+arrays as the pipeline's results/{fidelity}/runs/S/C/seedK.h5 (a run in segments keeps
+its checkpoints beside the output until it is done, and a rerun resumes). Parameters are
+checked before any work (the same ranges as the pipeline's); the HDF5 file has the
+pipeline's layout.
 
 Exit codes: 0 done, 2 bad input (the message names the key or file), 3 numerical
 failure (the message names the cause and a fix), 1 internal error (a bug: please report).
@@ -30,7 +32,7 @@ import yaml
 from . import __version__, cost, progress, scenes
 from . import params as param_tables
 from .errors import ConfigError, RunFileError, SimulationError
-from .runner import ENGINES, check_params, run_case
+from .runner import ENGINES, check_params, check_segments, run_case
 from .store import git_commit, read_run
 from .units import OBSERVABLES, UNIT_SYSTEMS, dataset_attrs, parameter_unit
 
@@ -168,7 +170,8 @@ def _check_writable(out):
 
 
 def _run_spec(args):
-    """(engine, params, observables, seed, scene, case, replica, extra attrs) of a `run`."""
+    """(engine, params, observables, seed, scene, case, replica, extra attrs, segments) of
+    a `run`."""
     overrides = parse_assignments(args.set)
     if args.scene is None:
         for flag in ("case", "fidelity"):
@@ -178,7 +181,7 @@ def _run_spec(args):
             raise ConfigError(f"engine: required without --scene; allowed: {', '.join(ENGINES)}")
         observables = args.observables if args.observables is not None else ["temperature"]
         return (args.engine, overrides, observables, args.seed or 0, "cli",
-                args.case or args.engine, args.replica, {})
+                args.case or args.engine, args.replica, {}, 1)
     config = scenes.load_config(args.config)
     if args.case is None:
         raise ConfigError("--case: required with --scene; allowed: "
@@ -194,19 +197,22 @@ def _run_spec(args):
     return (rep["engine"], {**rep["params"], **overrides},
             args.observables if args.observables is not None else rep["observables"],
             rep["base_seed"] if args.seed is None else args.seed, args.scene, args.case,
-            args.replica, extra)
+            args.replica, extra, rep["segments"])
 
 
 def cmd_run(args):
-    engine, run_params, observables, seed, scene, case, replica, extra = _run_spec(args)
+    engine, run_params, observables, seed, scene, case, replica, extra, segments = \
+        _run_spec(args)
     completed = check_params(engine, run_params, observables)
+    check_segments(engine, run_params, segments, observables)
     cost.check_cost(engine, completed, force=args.force)
     _check_writable(args.out)
     stream = io.StringIO() if args.quiet else sys.stderr
     started = progress.start(engine, completed, observables, stream, scene=scene, case=case,
                              replica=replica, base_seed=seed, **extra)
     result = run_case(engine, run_params, observables, seed, scene, case, replica, args.out,
-                      extra_attrs=extra)
+                      extra_attrs=extra, segments=segments,
+                      log=lambda line: progress.say(line, stream))
     progress.summary(result, started, stream)
     print(f"wrote {args.out}")
     return EXIT_OK
@@ -230,6 +236,7 @@ def show_text(path):
     lines += ["", "counts:"]
     lines += [f"  {k[6:]:24s} {v}" for k, v in attrs.items() if k.startswith("count_")]
     rest = [k for k in attrs if k not in ident + prov + ("params_json", "complete", "package")
+            and k not in ("record_json", "record_sha256", "series_sha256", "format")
             and not k.startswith(("count_", "param_"))]
     lines += ["", "attributes:"] + [f"  {k:24s} {attrs[k]}" for k in rest]
     lines += ["", "recordings (/series):"]
