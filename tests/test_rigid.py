@@ -2,11 +2,12 @@
 its State: continued runs equal one run bit for bit."""
 import pickle
 
+import numba
 import numpy as np
 import pytest
 from scipy import stats
 
-from granular1d import rigid
+from granular1d import rigid, walls
 from granular1d.errors import CollapseError, ConfigError
 from granular1d.fit import late_exponent
 
@@ -52,21 +53,56 @@ def test_stochastic_wall_emits_flux_weighted_speeds(rng):
     assert stats.kstest(speeds, stats.halfnorm(scale=np.sqrt(2.0)).cdf).pvalue < 1e-6
 
 
-def replica_temperatures(thermostat, n=8, **params):
+def replica_temperatures(thermostat, n=8, t_end=300.0, t_eq=30.0, **params):
     means = []
     for seed in range(n):
-        r = run(np.random.default_rng(seed), t_end=300.0, thermostat=thermostat, **params)
-        means.append(r["series"]["T"][r["series"]["t"] >= 30.0].mean())
+        r = run(np.random.default_rng(seed), t_end=t_end, thermostat=thermostat, **params)
+        means.append(r["series"]["T"][r["series"]["t"] >= t_eq].mean())
     return np.mean(means), np.std(means, ddof=1) / np.sqrt(n)
 
 
-@pytest.mark.parametrize("thermostat,period", [("stochastic", 0.0243), ("frequency", 0.0243),
-                                               ("frequency", 2.4299)])
-def test_stochastic_and_frequency_walls_hold_T_wall(thermostat, period):
-    """Mean over 8 replicas within 4 standard errors of T_wall = 1 (error below 0.05)."""
-    mean, sem = replica_temperatures(thermostat, period=period)
+def test_slow_frequency_wall_holds_T_wall():
+    """period 2.4299 (Table I's frequency_b), N = 100: the mean over 8 replicas within 4
+    replica standard errors of T_wall = 1 (error below 0.05; the law's constant is held
+    tightly by test_stochastic_and_frequency_walls_hold_T_wall_to_a_percent)."""
+    mean, sem = replica_temperatures("frequency", period=2.4299)
     assert sem < 0.05
     assert abs(mean - 1.0) < 4 * sem
+
+
+@pytest.mark.parametrize("thermostat", ["stochastic", "frequency"])
+def test_stochastic_and_frequency_walls_hold_T_wall_to_a_percent(thermostat):
+    """An elastic gas at either wall is in equilibrium at T_wall exactly, whatever N: N = 10,
+    t = 50..10^4 (about 5e5 collisions a run), period 0.0243 (Table I's frequency_a), T_wall
+    = 1.5. Tolerance: 4 replica standard errors of the mean of 8 fixed seeds, the error
+    itself below 0.5 % (measured 0.26 % and 0.29 % at t = 2e4), so the tolerance stays
+    below 2 %: the law's temperature off by 5 % fails by more than 10 standard errors."""
+    mean, sem = replica_temperatures(thermostat, N=10, t_end=10_000.0, t_eq=50.0,
+                                     T_wall=1.5, T0=1.5, period=0.0243)
+    assert sem < 0.005 * 1.5
+    assert abs(mean / 1.5 - 1.0) < 4 * sem / 1.5, (mean, sem)
+
+
+@numba.njit  # not cached: a cached caller would keep an edited law's old code
+def _emitted(kind, T_wall, rng, n):
+    out = np.empty(n)
+    for i in range(n):
+        out[i] = walls.outgoing_speed(kind, T_wall, rng, -1.0)
+    return out
+
+
+@pytest.mark.parametrize("thermostat,moment", [("gaussian", 1.0), ("stochastic", 2.0)])
+def test_wall_laws_emit_speeds_of_their_second_moment(thermostat, moment):
+    """The speed law both engines draw from (walls.outgoing_speed) at T_wall = 1.5, 2e5
+    draws of a fixed seed: E[v^2] = T_wall (half-normal), 2 T_wall (Rayleigh, the
+    flux-weighted Maxwellian). Tolerance 4 standard errors of the mean of v^2, sqrt(var(v^2)
+    / n) (relative 0.32 % and 0.22 %), about 1.3 % and 0.9 %: a law 5 % off in its
+    temperature fails by more than 15 standard errors. (The constant wall's law is exact:
+    test_constant_wall_makes_every_speed_exactly_sqrt_T_wall.)"""
+    v2 = _emitted(walls.code(thermostat), 1.5, np.random.default_rng(5), 200_000) ** 2
+    se = v2.std(ddof=1) / np.sqrt(v2.size)
+    assert se < 0.004 * moment * 1.5
+    assert abs(v2.mean() - moment * 1.5) < 4 * se, (v2.mean(), se)
 
 
 def test_gaussian_wall_cools_the_gas():
@@ -75,10 +111,12 @@ def test_gaussian_wall_cools_the_gas():
 
 
 def test_constant_wall_makes_every_speed_exactly_sqrt_T_wall(rng):
-    r = run(rng, t_end=2000.0, sample_dt=10.0, thermostat="constant", T_wall=1.0,
+    """Exact: every particle has left the wall at sqrt(T_wall) (elastic: speeds only
+    swap), to rounding; any change of the law's constant fails."""
+    r = run(rng, t_end=2000.0, sample_dt=10.0, thermostat="constant", T_wall=1.5,
             observables=("final_state",))
-    assert np.all(np.abs(r["series"]["v_final"]) == 1.0)
-    assert r["attrs"]["T_final"] == 1.0
+    np.testing.assert_allclose(np.abs(r["series"]["v_final"]), np.sqrt(1.5), rtol=1e-15)
+    assert r["attrs"]["T_final"] == pytest.approx(1.5, rel=1e-14)
 
 
 @pytest.mark.parametrize("thermostat,e", [("stochastic", 0.0), ("stochastic", 0.005),

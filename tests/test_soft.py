@@ -229,6 +229,25 @@ def test_thermostat_holds_T_wall(thermostat):
         assert out["counts"]["wall_particle_contact_steps"] > 10000
 
 
+def test_nose_hoover_wall_particle_has_mean_kinetic_energy_T_wall_over_2():
+    """Exact law of the thermostat: zeta' = (p_w^2 / T_wall - 1) / tau^2 with zeta bounded, so
+    the time average of p_w^2 over a run is T_wall (1 + tau^2 (zeta_end - zeta_start) / t),
+    here T_wall to ~1e-4 (tau = 0.15, t = 700 after eq_steps). Measured: the second moment of
+    the wall particle's velocity histogram filled at every step (wall_v_hist, 50 bins over
+    +-5 sqrt(T_wall): binning error w^2 / 12 = 0.33 % of T_wall, the only error of size; the
+    histogram holds the step's midpoint velocity, O(h^2) from the law's). Tolerance 1 %
+    (3 x the binning term), T_wall = 1.5, fixed seed: a target temperature 5 % off fails."""
+    params = {"N": 20, "rho": 0.83, "gamma": 0.0, "T0": 1.5, "T_wall": 1.5, "n_steps": 400_000,
+              "sample_every": 1, "eq_steps": 50_000, "thermostat": "wall_particle_nh",
+              "hist_vmax": 5.0 * np.sqrt(1.5)}
+    out = soft.simulate(params, ["temperature", "wall_v_hist"], np.random.default_rng(7))
+    hist, edges = out["series"]["wall_v_hist"], out["series"]["wall_v_hist_edges"]
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    assert out["counts"]["wall_v_hist_overflow"] == 0 and hist.sum() > 100_000
+    mean_p2 = (hist * centres**2).sum() / hist.sum()
+    assert mean_p2 == pytest.approx(1.5, rel=0.01)
+
+
 PAPER_SOFT = yaml.safe_load((ROOT / "config/paper.yaml").read_text())["table1"]["soft"]
 
 
