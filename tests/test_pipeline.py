@@ -312,12 +312,15 @@ def test_error_vs_cost_table(results):
     assert set(step.h) == {0.002, 0.004, 0.008}
 
 
-def dry_run_after(workdir, tmp_path, edits):
+def dry_run_after(workdir, tmp_path, edits, remove=()):
     """{(rule, scene or engine)} that a dry run would run after `edits` ({module: (old, new)}
-    text replacements, old None = append new) to a copy of the package, in a copy of the
-    pipeline's finished working directory (mtimes and Snakemake's metadata kept)."""
+    text replacements, old None = append new) to a copy of the package, and with the files
+    `remove` (paths in the working directory) deleted, in a copy of the pipeline's finished
+    working directory (mtimes and Snakemake's metadata kept)."""
     work = tmp_path / "work"
     shutil.copytree(workdir, work, symlinks=True)
+    for path in remove:
+        (work / path).unlink()
     src = work / "src"
     shutil.copytree(ROOT / "src", src, ignore=shutil.ignore_patterns("__pycache__"))
     for module, (old, new) in edits.items():
@@ -345,6 +348,15 @@ def test_docstring_and_comment_edits_rerun_nothing(results, workdir, tmp_path):
     edits = {"soft": ('"""', '"""Edited docstring. '), "rigid": (None, "# a comment\n"),
              "fit": ('"""', '"""Edited. '), "walls": ("import math\n", "import math  # why\n")}
     assert dry_run_after(workdir, tmp_path, edits) == set()
+
+
+@pytest.mark.pipeline
+def test_a_deleted_run_file_is_remade_with_the_steps_that_read_it(results, workdir, tmp_path):
+    """Snakemake looks for missing files only among a target's own: rule all lists every run
+    file, so a run file deleted after fig1 was made is remade (before: nothing to be done)."""
+    jobs = dry_run_after(workdir, tmp_path, {},
+                         remove=["results/quick/runs/fig1/stochastic/seed0.h5"])
+    assert jobs == {("simulate", "fig1"), ("fig1", None), ("report", None)}, jobs
 
 
 @pytest.mark.pipeline
