@@ -33,6 +33,7 @@ from . import __version__, cost, progress, scenes
 from . import params as param_tables
 from .errors import ConfigError, RunFileError, SimulationError
 from .runner import ENGINES, check_params, check_segments, run_case
+from .segments import checkpoint_dir
 from .store import git_commit, read_run
 from .units import OBSERVABLES, UNIT_SYSTEMS, dataset_attrs, parameter_unit
 
@@ -264,7 +265,11 @@ def main(argv=None):
         print(f"granular1d: numerical failure: {err}", file=sys.stderr)
         return EXIT_NUMERICAL
     except KeyboardInterrupt:
-        print("granular1d: interrupted; nothing was written", file=sys.stderr)
+        kept = args.command == "run" and checkpoint_dir(args.out).is_dir()
+        print("granular1d: interrupted; " + (f"no run file was written; the finished segments "
+                                             f"are in {checkpoint_dir(args.out)}, and the same "
+                                             "command resumes" if kept else
+                                             "nothing was written"), file=sys.stderr)
         return 130
     except Exception:  # a bug, not a user mistake: keep the traceback for the report
         traceback.print_exc()
