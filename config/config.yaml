@@ -229,6 +229,37 @@ scenes:
       paper: {t_end: 4000.0, t_eq: 200.0, sample_dt: 0.8, replicas: 4}
       quick: {t_end: 200.0, t_eq: 40.0, sample_dt: 0.8, replicas: 1}
 
+  # Time-step check of the cooling exponent (rule error_vs_cost): cooling_soft's strong
+  # cases again at h_max = 0.005 (cooling_soft: 0.01), compared over the common span; the
+  # rule refuses runs that differ from cooling_soft's in anything but h_max and length.
+  # Paper: ~2-4 s of engine CPU per replica.
+  timestep_cooling:
+    engine: soft
+    observables: [temperature]
+    one_job_per_case: true
+    params: {N: 1000, T0: 1.0, h: 0.002, h_mode: adaptive, h_max: 0.005, thermostat: reflecting,
+             gamma: 0.1}
+    cases:
+      rho0.2_gamma0.1: {rho: 0.2}
+      rho0.83_gamma0.1: {rho: 0.83}
+    lengths:
+      paper: {replicas: 8, gamma_sample_dt: 0.01, gamma_t_end: 1000.0}
+      quick: {N: 500, replicas: 4, gamma_sample_dt: 0.01, gamma_t_end: 30.0}
+
+  # Time-step check of Fig. 5 (e) (rule error_vs_cost): its system (stochastic wall,
+  # gamma = 0.01, rho = 0.2, N as fig5's) at h = 0.002 and 0.001 from the same start,
+  # mean T over [t_eq, t_end]. Paper: ~4 and ~8 s of engine CPU per replica.
+  timestep_fig5:
+    engine: soft
+    observables: [temperature]
+    params: {N: 1000, rho: 0.2, gamma: 0.01, T0: 1.0, T_wall: 1.0, thermostat: stochastic}
+    cases:
+      h0.002: {h: 0.002}
+      h0.001: {h: 0.001}
+    lengths:
+      paper: {t_end: 10000.0, t_eq: 5000.0, sample_dt: 1.0, replicas: 4}
+      quick: {N: 100, t_end: 1000.0, t_eq: 500.0, sample_dt: 1.0, replicas: 2}
+
 # Beyond the paper: onset of inelastic collapse of the freely cooling rigid gas at
 # e = 0.005 as N grows (the paper quotes N_min = 599 below which e = 0.005 does not
 # cluster), swept with snakemake.utils.Paramspace over the cartesian product of `space`

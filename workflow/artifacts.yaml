@@ -60,8 +60,11 @@ stability:
   shows: "stiff and extreme cases of both engines: stable, or a clear error"
 error_vs_cost:
   outputs: [tables/error_vs_cost.csv, tables/error_vs_cost.provenance.json,
-            figures/error_vs_cost.png, figures/error_vs_cost.pdf]
-  shows: "the error of reproduced numbers against simulated time and CPU seconds; the soft time-step error"
+            tables/error_vs_cost_fits.csv, tables/error_vs_cost_fits.provenance.json,
+            tables/timestep_checks.csv, tables/timestep_checks.provenance.json,
+            figures/error_vs_cost.png, figures/error_vs_cost.pdf,
+            figures/timestep_checks.png, figures/timestep_checks.pdf]
+  shows: "the error of every judged number against averaging time and CPU seconds, its fitted slope beside -1/2; the time-step checks (soft engine, cooling h_max, Fig. 5 (e) h)"
 report:
   outputs: [report/report.md, report/report.html]
   shows: "the comparison report: our number beside the paper's, its error, cost and verdict"
