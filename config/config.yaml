@@ -10,7 +10,7 @@ seed: 1998
 scenes:
   fig1:
     engine: rigid
-    observables: [temperature]
+    observables: [temperature, final_state]  # final speeds: panel (b)'s unit-speed fraction
     params: {N: 100, L: 1.0, e: 0.0, T0: 1.0, T_wall: 1.0, init: random}
     cases:
       gaussian: {thermostat: gaussian}

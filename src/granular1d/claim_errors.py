@@ -61,13 +61,13 @@ def _cpu(rep, t):
 
 
 def stationary_claim(claim, quantity, case, reps, parts, starts, dt, weights=None,
-                     smallest=8):
+                     smallest=8, measure="T"):
     """(rows, summary) of a time average over `parts` (per replica, from time `starts`,
     dt per sample; weights: a ratio estimator's denominators)."""
     levels = subwindow_errors(parts, weights, smallest)
     R = len(parts)
-    rows = [{"claim": claim, "quantity": quantity, "case": case, "estimator": "sub-windows",
-             "n_replicas": R, "n_estimates": lv["n_windows"],
+    rows = [{"claim": claim, "measure": measure, "quantity": quantity, "case": case,
+             "estimator": "sub-windows", "n_replicas": R, "n_estimates": lv["n_windows"],
              "avg_time": lv["n_samples"] * dt, "avg_time_total": R * lv["n_samples"] * dt,
              "sim_time": float(sum(s + lv["n_samples"] * dt for s in starts)),
              "cpu_s": float(sum(_cpu(rep, s + lv["n_samples"] * dt)
@@ -77,8 +77,8 @@ def stationary_claim(claim, quantity, case, reps, parts, starts, dt, weights=Non
     values = [p.sum() / (p.size if weights is None else w.sum())
               for p, w in zip(parts, weights or parts)]
     value, sem, _ = replica_mean(values)
-    full = {"claim": claim, "quantity": quantity, "case": case, "estimator": "sub-windows",
-            "n_replicas": R, "value": value, "err_full": sem,
+    full = {"claim": claim, "measure": measure, "quantity": quantity, "case": case,
+            "estimator": "sub-windows", "n_replicas": R, "value": value, "err_full": sem,
             "err_full_source": "replica standard error" if R >= 2 else "",
             "avg_time_total_full": float(sum(p.size for p in parts) * dt),
             "cpu_s_full": float(sum(_cpu(rep, s + p.size * dt)
@@ -86,7 +86,7 @@ def stationary_claim(claim, quantity, case, reps, parts, starts, dt, weights=Non
     return rows, full
 
 
-def grouped_claim(claim, quantity, case, reps, items, estimate, avg_time, t_needed,
+def grouped_claim(claim, measure, quantity, case, reps, items, estimate, avg_time, t_needed,
                   full_err=None):
     """(rows, summary) of an estimate from replica sets: groups of n replicas (items, one
     per replica, estimate(list) -> number); avg_time per replica, t_needed the simulated
@@ -94,7 +94,7 @@ def grouped_claim(claim, quantity, case, reps, items, estimate, avg_time, t_need
     (default: the jackknife)."""
     levels = error_vs_groups(items, estimate)
     cpu_rep = float(np.mean([_cpu(rep, t_needed) for rep in reps]))
-    rows = [{"claim": claim, "quantity": quantity, "case": case,
+    rows = [{"claim": claim, "measure": measure, "quantity": quantity, "case": case,
              "estimator": "replica groups", "n_replicas": lv["n_replicas"],
              "n_estimates": lv["n_groups"], "avg_time": avg_time,
              "avg_time_total": lv["n_replicas"] * avg_time,
@@ -104,7 +104,7 @@ def grouped_claim(claim, quantity, case, reps, items, estimate, avg_time, t_need
     value, err = jackknife(items, estimate)
     if full_err is not None:
         err = full_err
-    full = {"claim": claim, "quantity": quantity, "case": case,
+    full = {"claim": claim, "measure": measure, "quantity": quantity, "case": case,
             "estimator": "replica groups", "n_replicas": len(items), "value": value,
             "err_full": err, "err_full_source": "replica standard error"
             if full_err is not None else "jackknife over replicas",
@@ -219,7 +219,8 @@ def energy_loading_claims(runs, rule):
             value = st["mean"] / nh["mean"]
             rel = math.hypot(st["err"] / st["mean"], nh["err"] / nh["mean"])
             R = st["n_replicas"]
-            rows.append({"claim": "energy_loading", "case": f"gamma{gamma:g}",
+            rows.append({"claim": "energy_loading", "measure": "ratio_per_event",
+                         "case": f"gamma{gamma:g}",
                          "quantity": f"energy loading, gamma = {gamma:g}: per event, "
                                      "stochastic / wall particle",
                          "estimator": "sub-windows", "n_replicas": R,
@@ -229,13 +230,14 @@ def energy_loading_claims(runs, rule):
                                                for s in parts[th][2])),
                          "cpu_s": float(sum(_cpu(rep, s + b * dt) for th in parts
                                             for rep, s in zip(pair[th], parts[th][2]))),
-                         "value": value, "err": value * rel,
+                         "value": value, "err": abs(value) * rel,
                          "err_rel_unc": 1 / math.sqrt(2 * (min(st["n_windows"],
                                                                nh["n_windows"]) - 1)),
                          "n_over_tau": min(st["n_over_tau"], nh["n_over_tau"])})
         ratio = {th: np.mean([a.sum() / b_.sum() for a, b_ in zip(*parts[th][:2])])
                  for th in parts}
-        full = {"claim": "energy_loading", "case": f"gamma{gamma:g}",
+        full = {"claim": "energy_loading", "measure": "ratio_per_event",
+                "case": f"gamma{gamma:g}",
                 "quantity": rows[0]["quantity"] if rows else "", "estimator": "sub-windows",
                 "n_replicas": len(pair["stochastic"]),
                 "value": ratio["stochastic"] / ratio["wall_particle_nh"], "err_full": math.nan,
@@ -261,11 +263,12 @@ def eq17_claims(runs, fit):
         ratio = [c / eq17_rate(rho, p["e"], a["U0"]) for c, (_, a, _) in zip(C, reps)]
         alpha = [late_exponent(t, T, c, fit["late_window"]) for c, (t, T) in zip(C, curves)]
         t_late = fit["late_window"] / float(np.mean(C))
-        out.append(grouped_claim(f"eq17.prefactor.{case}", f"Eq. (17) N = {p['N']}: C / C_17",
-                                 case, reps, ratio, np.mean, t_fit, t_fit,
-                                 replica_mean(ratio)[1]))
-        out.append(grouped_claim(f"eq17.alpha.{case}", f"rigid cooling N = {p['N']}: alpha",
-                                 case, reps, alpha, np.mean, p["t_end"] - t_late, p["t_end"],
+        out.append(grouped_claim(f"eq17.prefactor.{case}", "C_ratio",
+                                 f"Eq. (17) N = {p['N']}: C / C_17", case, reps, ratio,
+                                 np.mean, t_fit, t_fit, replica_mean(ratio)[1]))
+        out.append(grouped_claim(f"eq17.alpha.{case}", "alpha",
+                                 f"rigid cooling N = {p['N']}: alpha", case, reps, alpha,
+                                 np.mean, p["t_end"] - t_late, p["t_end"],
                                  replica_mean(alpha)[1]))
     return out
 
@@ -292,26 +295,27 @@ def table2_claims(runs, table2, paper):
             lo, hi = windows.loc[case, ["fit_t_min", "fit_t_max"]]
             alphas = [fit_power_law(t, T, window=(lo, hi), diagnostics=False)["alpha"]
                       for t, T in curves]
-            out.append(grouped_claim(key, f"Table II {case}: alpha over gamma t "
+            out.append(grouped_claim(key, "alpha_window", f"Table II {case}: alpha over gamma t "
                                      f"[{p['gamma'] * lo:.3g}, {p['gamma'] * hi:.3g}]", case,
                                      reps, alphas, np.mean, hi - lo, hi,
                                      replica_mean(alphas)[1]))
         target = ref.get((p["rho"], p["gamma"]), math.nan)
         peak = _curve_stat(p["gamma"], target, "slope_max")
-        out.append(grouped_claim(key, f"Table II {case}: peak of the local slope", case, reps,
-                                 curves, peak, t_end, t_end))
+        out.append(grouped_claim(key, "slope_max", f"Table II {case}: peak of the local slope",
+                                 case, reps, curves, peak, t_end, t_end))
         cross = _curve_stat(p["gamma"], target, "gt_cross")
         if np.isfinite(cross(curves)):
-            out.append(grouped_claim(key, f"Table II {case}: gamma t where the local slope "
-                                     f"reaches {target}", case, reps, curves, cross, t_end,
-                                     t_end))
+            out.append(grouped_claim(key, "gt_cross", f"Table II {case}: gamma t where the "
+                                     f"local slope reaches {target}", case, reps, curves, cross,
+                                     t_end, t_end))
     return out
 
 
 def fit_rows(claims):
     """One row per claim: the summary beside the fitted slope of ln err against ln
     avg_time_total (convergence.fit_levels, fit_error_slope); a one-replica claim's
-    error is the fit's value at its whole averaging time (err_full_source says so)."""
+    error is the fit's value at its whole averaging time when the slope is negative, else
+    the longest window's (a lower bound; err_full_source says which)."""
     out, long_rows = [], []
     for rows, full in claims:
         if not rows:
@@ -325,10 +329,14 @@ def fit_rows(claims):
         fit = fit_error_slope(frame.avg_time_total[mask], frame.err[mask],
                               frame.err_rel_unc[mask])
         row = {**full, **fit}
-        if not np.isfinite(row["err_full"]) and np.isfinite(fit["slope"]):
+        if not np.isfinite(row["err_full"]) and fit["slope"] < 0:
             row["err_full"] = math.exp(fit["intercept"]
                                        + fit["slope"] * math.log(full["avg_time_total_full"]))
             row["err_full_source"] = "fit extrapolated to the whole window (one replica)"
+        elif not np.isfinite(row["err_full"]):
+            row["err_full"] = float(frame.err.iloc[0])
+            row["err_full_source"] = ("longest measured window; the error does not fall "
+                                      "with time: a lower bound (one replica)")
         row.update({
             "asymptotic": asymptotic,
             "n_over_tau_min_fitted": float(frame.n_over_tau[mask].min()),

@@ -2,6 +2,7 @@
 each claim is rebuilt and measured) and granular1d.convergence; this script reads runs,
 writes the three tables and draws the two figures."""
 import sys
+import textwrap
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 
@@ -9,6 +10,7 @@ import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
@@ -53,7 +55,8 @@ def soft(claim):
     return claim.startswith(SOFT_ARTIFACTS)
 
 
-fig, axes = plt.subplots(2, 3, figsize=(15, 9), constrained_layout=True)
+fig, axes = plt.subplots(2, 3, figsize=(18, 10.5), constrained_layout=True,
+                         gridspec_kw={"width_ratios": [1, 1, 1.25]})
 panels = [
     (axes[0, 0], lambda f: f.claim.str.startswith("table1.rigid"),
      f"averaging time, all replicas, t >= t_eq [{RIGID_T}]", "(a) Table I, rigid"),
@@ -80,7 +83,9 @@ for ax, select, xlabel, title in panels:
         color = f"C{k % 10}"
         label = f.quantity.split(":")[0] if ":" in f.quantity else f.quantity
         label = f"{label}{'' if ':' not in f.quantity else ': ' + f.quantity.split(': ')[-1]}"
-        ax.errorbar(x, rel, yerr=rel * g.err_rel_unc, fmt="o", ms=3, color=color, lw=0.6,
+        ax.errorbar(x, rel, yerr=[rel * (1 - np.exp(-g.err_rel_unc)),
+                                  rel * (np.exp(g.err_rel_unc) - 1)], fmt="o", ms=3,
+                    color=color, lw=0.6,
                     mfc=color if f.asymptotic else "none",
                     label=f"{label[:44]}: {f.slope:.2f} [{f.ci_lo:.2f}, {f.ci_hi:.2f}]")
         if np.isfinite(f.slope):  # the fitted line over the fitted levels
@@ -92,16 +97,19 @@ for ax, select, xlabel, title in panels:
     ax.set_yscale("log")
     ax.set_xlabel(xlabel)
     ax.set_ylabel("relative error of the estimate")
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.set_title(title + "; legend: fitted slope [95 % CI]", fontsize=9)
-    ax.legend(fontsize=5.5, ncol=1)
+    ax.legend(fontsize=5.5, ncol=1, framealpha=0.6)
 
 ax = axes[1, 1]
 for k, f in enumerate(fits.itertuples()):
     g = stat[(stat.claim == f.claim) & (stat.quantity == f.quantity) & (stat.case == f.case)]
-    ax.loglog(g.cpu_s, g.err / abs(f.value), "-", lw=0.7, color="C1" if soft(f.claim)
-              else "C0", alpha=0.7)
-ax.plot([], [], "C0-", label="rigid (Table I, Eq. 17)")
-ax.plot([], [], "C1-", label="soft (Table I, Fig. 2, Table II, Fig. 5, energy loading)")
+    color = "C1" if soft(f.claim) else "C0"
+    ax.loglog(g.cpu_s, g.err / abs(f.value), "-", lw=0.6, color=color, alpha=0.5)
+    ax.loglog(f.cpu_s_full, f.err_full / abs(f.value), "o", ms=3, color=color)
+ax.plot([], [], "C0o-", ms=3, label="rigid (Table I, Eq. 17)")
+ax.plot([], [], "C1o-", ms=3, label="soft (Table I, Fig. 2, Table II, Fig. 5, energy loading)")
+ax.plot([], [], "ko", ms=3, label="dots: the claim's own run (its error, its CPU)")
 ax.set_xlabel("CPU seconds of the estimate (engine process time, pro rata of its work)")
 ax.set_ylabel("relative error of the estimate")
 ax.set_title("(e) every claim: error against CPU", fontsize=9)
@@ -112,14 +120,15 @@ order = fits.reset_index(drop=True)
 y = np.arange(len(order))
 ax.errorbar(order.slope, y, xerr=[order.slope - order.ci_lo, order.ci_hi - order.slope],
             fmt="none", ecolor="0.4", lw=0.8)
-ax.scatter(order.slope, y, s=12, c=np.where(order.asymptotic, "C0", "C3"), zorder=3)
+ax.scatter(order.slope.clip(-2.45, 0.95), y, s=12, c=np.where(order.asymptotic, "C0", "C3"),
+           zorder=3)
 ax.axvline(-0.5, color="k", ls="--", lw=0.8)
 ax.set_yticks(y)
-ax.set_yticklabels([q[:48] for q in order.quantity], fontsize=5)
+ax.set_yticklabels([q[:70] for q in order.quantity], fontsize=5.5)
 ax.invert_yaxis()
-ax.set_xlim(-1.6, 0.6)
-ax.set_xlabel("slope of ln error against ln averaging time (95 % CI; dashed: -1/2)")
-ax.set_title("(f) fitted slopes; red: fitted windows < 20 tau_int (not asymptotic)", fontsize=9)
+ax.set_xlim(-2.5, 1.0)  # slopes outside are drawn at the edge: see the table
+ax.set_xlabel("slope of ln error against ln averaging time (95 % CI)")
+ax.set_title("(f) fitted slopes beside -1/2 (dashed); red: windows < 20 tau_int", fontsize=9)
 fig.suptitle(f"Error against averaging time and CPU, every judged claim "
              f"({sm.params.fidelity} profile); open markers: claims fitted on windows "
              "shorter than 20 correlation times", fontsize=10)
@@ -159,7 +168,8 @@ yy = np.arange(len(cool))
 ax.errorbar(cool.rel_diff, yy, xerr=cool.diff_err / cool.value_a.abs(), fmt="o", ms=4)
 ax.axvline(0, color="k", lw=0.6)
 ax.set_yticks(yy)
-ax.set_yticklabels([q[:60] for q in cool.quantity], fontsize=6)
+ax.set_yticklabels([textwrap.fill(q.replace(" (table2.csv's window)", ""), 34)
+                    for q in cool.quantity], fontsize=6.5)
 ax.invert_yaxis()
 ax.set_xlabel("(h_max 0.005 - h_max 0.01) / value at 0.01 (1 s.e. bars)")
 ax.set_title("(c) soft cooling, gamma = 0.1: h_max 0.005 against 0.01", fontsize=9)
@@ -177,9 +187,9 @@ f5 = checks[checks.check == "Fig. 5 (e) h"].iloc[0]
 ax.axvspan(by_h[0][0][2]["t_eq"], by_h[0][0][0]["t"][-1], color="0.92", zorder=0)
 ax.set_xlabel(f"t [{SOFT_T}]")
 ax.set_ylabel(r"T [$\epsilon/k_B$] (band: replica s.e.)")
-ax.set_title(f"(d) Fig. 5 (e) system, N = {by_h[0][0][2]['N']}: mean T in the shaded "
-             f"window {f5.value_a:.4f} +- {f5.err_a:.4f} (h = {f5.h_a:g}), {f5.value_b:.4f} "
-             f"+- {f5.err_b:.4f} (h = {f5.h_b:g})\ndifference {f5['diff']:+.4f} +- "
+ax.set_title(f"(d) Fig. 5 (e) system, N = {by_h[0][0][2]['N']}: mean T in the shaded window\n"
+             f"{f5.value_a:.4f} +- {f5.err_a:.4f} (h = {f5.h_a:g}), {f5.value_b:.4f} +- "
+             f"{f5.err_b:.4f} (h = {f5.h_b:g}); difference {f5['diff']:+.4f} +- "
              f"{f5.diff_err:.4f}", fontsize=8)
 ax.legend(fontsize=8)
 fig_s.suptitle(f"Time-step checks ({sm.params.fidelity} profile)", fontsize=10)

@@ -33,7 +33,12 @@ t = curves[0][0]
 T = np.mean([T for _, T in curves], axis=0)
 keep = t > 0
 fig, ax = plt.subplots(figsize=(6, 4), constrained_layout=True)
-ax.plot(np.log(t[keep]), T[keep], lw=0.6, label=f"replica mean ({fit['n_replicas']} replicas)")
+Ts = np.array([T for _, T in curves])
+err = Ts.std(axis=0, ddof=1) / np.sqrt(len(curves)) if len(curves) > 1 else 0 * T
+ax.fill_between(np.log(t[keep]), (T - err)[keep], (T + err)[keep], color="C0", alpha=0.3,
+                lw=0)
+ax.plot(np.log(t[keep]), T[keep], lw=0.6,
+        label=f"replica mean ({fit['n_replicas']} replicas, band: s.e.)")
 lt_hi = np.log(t[-1])
 if np.isfinite(fit["t_target"]):
     lt_hi = max(lt_hi, min(np.log(fit["t_target"]) * 1.05, 3 * np.log(t[-1])))
@@ -44,8 +49,8 @@ ax.axhline(target, color="C3", lw=0.8, label=f"paper {target}")
 if np.isfinite(fit["t_target"]):
     ax.axvline(np.log(fit["t_target"]), color="C3", ls=":", lw=0.8,
                label=f"T = {target} at t = {fit['t_target']:.3g}")
-ax.set_xlabel("ln t")
-ax.set_ylabel("T")
+ax.set_xlabel(r"ln (t / $t_0$)")
+ax.set_ylabel(r"T / $T_{wall}$")
 ax.set_title(f"Rigid elastic gas, N = {p['N']}, Gaussian wall: no steady state", fontsize=10)
 ax.legend(fontsize=8)
 prov = {"runs": [run_summary(a) for _, a, _ in reps], "fidelity": sm.params.fidelity}

@@ -1,7 +1,8 @@
 """Fig. 1: temperature against time for four thermostats (rigid, elastic, N = 100).
 
 fig1.csv: per thermostat the mean and the rms of the replica-mean T over the second half
-of the run.
+of the run, and (constant wall) the fraction of final speeds equal to sqrt(T_wall), which
+panel (b) shows with the histogram of the final speeds.
 """
 import sys
 
@@ -16,6 +17,7 @@ import pandas as pd  # noqa: E402
 
 from granular1d.collect import runs_by_case  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.temperatures import unit_speed_fraction  # noqa: E402
 
 sm = snakemake  # noqa: F821
 TITLES = {"gaussian": "(a) Gaussian wall", "constant": "(b) constant-velocity wall",
@@ -32,15 +34,26 @@ for ax, case in zip(axes.flat, sm.params.cases):
     ax.plot(t, T, lw=0.6)
     ax.axhline(reps[0][2]["T_wall"], color="k", ls="--", lw=0.8, label="$T_{wall}$")
     ax.set_title(TITLES.get(case, case), fontsize=10)
-    ax.set_ylabel("T")
+    ax.set_ylabel(r"T / $T_{wall}$")
     late = T[t >= 0.5 * t[-1]].mean()
+    frac = float(np.mean([unit_speed_fraction(s, p) for s, _, p in reps]))
     rows.append({"case": case, "T_second_half": late,
                  "T_rms_second_half": T[t >= 0.5 * t[-1]].std(), "n_replicas": len(reps),
-                 "t_end": t[-1]})
+                 "t_end": t[-1], "unit_speed_fraction": frac})
+    if np.isfinite(frac):  # the claim of panel (b): every speed becomes sqrt(T_wall)
+        speeds = np.concatenate([np.abs(s["v_final"]) for s, _, _ in reps])
+        inset = ax.inset_axes([0.3, 0.22, 0.42, 0.3])
+        inset.hist(speeds, bins=np.linspace(0, 3, 61), color="C1")
+        inset.set_xlabel(r"final |v| / $\sqrt{k_BT_{wall}/m}$", fontsize=6)
+        inset.set_yscale("log")  # the few speeds not yet reset stay visible
+        inset.set_ylabel("particles", fontsize=6)
+        inset.tick_params(labelsize=6)
+        inset.set_title(f"final speeds: {frac:.1%} equal sqrt(T_wall) to round-off",
+                        fontsize=7)
     ax.text(0.98, 0.05, f"mean T (second half) = {late:.3f}", transform=ax.transAxes,
             ha="right", fontsize=8)
 for ax in axes[1]:
-    ax.set_xlabel("t")
+    ax.set_xlabel(r"t / $t_0$")
 axes[0, 0].legend(fontsize=8)
 fig.suptitle("Rigid elastic gas, N = 100, L = 1, MB start at T = 1", fontsize=10)
 prov = {"runs": [run_summary(a) for reps in runs.values() for _, a, _ in reps]}

@@ -40,7 +40,7 @@ ax.axhline(mean_i.mean(), color="C1", label=f"system mean T = {mean_i.mean():.3f
 ax.axhline(sm.params.paper_mean, color="k", ls="--", lw=0.8,
            label=f"paper T = {sm.params.paper_mean}")
 ax.set_xlabel("particle index i (1 = next to the Gaussian wall)")
-ax.set_ylabel(r"$2\langle KE_i\rangle = \langle v_i^2\rangle$")
+ax.set_ylabel(r"$2\langle KE_i\rangle = \langle v_i^2\rangle$ [$\epsilon$] (bars: replica s.e.)")
 ax.set_title(f"Soft, N = {mean_i.size}, rho = 0.83, Gaussian wall, {len(runs)} replicas",
              fontsize=10)
 if not all(equilibrated):

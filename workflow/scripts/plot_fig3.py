@@ -20,8 +20,13 @@ row = pd.read_csv(sm.input.table2).set_index("case").loc[sm.params.case]
 curves = cooling_curves(runs)
 t, T = mean_curve(curves)
 
+# Replica band: the standard error of ln T over the replicas, on the mean curve's grid.
+lnT_reps = np.array([np.interp(np.log(t), np.log(tt), np.log(TT)) for tt, TT in curves])
+band = lnT_reps.std(axis=0, ddof=1) / np.sqrt(len(curves)) if len(curves) > 1 else 0 * t
+
 fig, ax = plt.subplots(figsize=(6, 4.5), constrained_layout=True)
-ax.plot(np.log(t), np.log(T), lw=1, label=f"mean of {len(curves)} replicas")
+ax.fill_between(np.log(t), np.log(T) - band, np.log(T) + band, color="C0", alpha=0.3, lw=0)
+ax.plot(np.log(t), np.log(T), lw=1, label=f"mean of {len(curves)} replicas (band: s.e.)")
 if np.isfinite(row.alpha):
     inside = (t >= row.fit_t_min) & (t <= row.fit_t_max)
     lnT0 = np.mean(np.log(T[inside]) + row.alpha * np.log(t[inside]))
@@ -32,8 +37,8 @@ if np.isfinite(row.alpha):
                label=f"fit window gamma t = {row.fit_gt_min:.3g}-{row.fit_gt_max:.3g}")
 else:
     ax.text(0.5, 0.5, "no flat fit window found", transform=ax.transAxes, ha="center")
-ax.set_xlabel("ln t")
-ax.set_ylabel("ln T")
+ax.set_xlabel(r"ln t  (t in $\sigma\sqrt{m/\epsilon}$)")
+ax.set_ylabel(r"ln T  (T in $\epsilon/k_B$)")
 ax.set_title(f"Soft cooling, N = {runs[0][2]['N']}, rho = {row.rho}, gamma = {row.gamma}"
              f" (paper alpha = {row.paper_alpha})", fontsize=10)
 ax.legend(fontsize=8)

@@ -45,7 +45,7 @@ for ax, (system, case, reps) in zip(axes[0], shown):
     rows.append({"system": system, "case": case, "n_values": n, "excess_kurtosis": kurt,
                  "bimodality_coefficient": bc, "bimodal": bool(bc > 5 / 9),
                  "T_final_mean": float(np.mean([np.mean(s["v_final"] ** 2) for s, _, _ in reps]))})
-axes[0, 0].set_ylabel("density")
+axes[0, 0].set_ylabel(r"probability density [1 / $\sqrt{\langle v^2 \rangle}$]")
 axes[0, 0].legend(fontsize=7)
 table = pd.DataFrame(rows)
 prov = {"runs": [run_summary(a) for _, _, reps in shown for _, a, _ in reps]}

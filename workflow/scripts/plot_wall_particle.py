@@ -38,8 +38,8 @@ chi2 = float(np.sum((counts - expected) ** 2 / np.maximum(expected, 1.0)) / coun
 fig, ax = plt.subplots(figsize=(6, 4), constrained_layout=True)
 ax.errorbar(centres, density, yerr=err, fmt="o", ms=3, label="wall particle (NH)")
 ax.plot(centres, maxwell.pdf(centres), "k--", label=f"Maxwellian, T = {T_wall}")
-ax.set_xlabel("wall particle velocity")
-ax.set_ylabel("density")
+ax.set_xlabel(r"wall particle velocity [$\sqrt{\epsilon/m}$]")
+ax.set_ylabel(r"probability density [$\sqrt{m/\epsilon}$]")
 ax.set_title(f"<v^2> = {v2:.3f}, <v^4>/<v^2>^2 = {kurt:.2f} (Maxwellian 3), "
              f"chi2/bin = {chi2:.2f}", fontsize=9)
 ax.legend(fontsize=8)
