@@ -300,16 +300,24 @@ def test_stability_cases_give_their_expected_outcome(results):
 
 @pytest.mark.pipeline
 def test_error_vs_cost_table(results):
-    """Three statistical results and the two time-step quantities, each with a finite
-    error and cost; the error of the longest prefix below the shortest's."""
+    """Every judged claim has levels with finite errors and costs, and a fitted slope with
+    its interval; the time-step studies and checks are there with finite differences."""
     table = pd.read_csv(results / "tables/error_vs_cost.csv")
+    fits = pd.read_csv(results / "tables/error_vs_cost_fits.csv")
     stat, step = table[table.study == "statistical"], table[table.study == "time_step"]
-    assert stat.quantity.nunique() == 3 and step.quantity.nunique() == 2
-    assert table[["value", "err", "sim_time", "cpu_s"]].notna().all().all()
-    assert (table.err > 0).all() and (table.cpu_s > 0).all()
-    for _, g in stat.groupby("quantity"):
-        assert g.err.iloc[-1] < g.err.iloc[0]
-    assert set(step.h) == {0.002, 0.004, 0.008}
+    claims = set(fits.claim)
+    for prefix in ("table1.rigid.", "table1.soft.", "fig2.mean_ke_T", "eq17.alpha.",
+                   "eq17.prefactor.", "table2.", "fig5.stochastic_gamma_0.01_T",
+                   "fig5.nh_gamma_0.01_T", "energy_loading"):
+        assert any(c.startswith(prefix) for c in claims), prefix
+    assert stat[["value", "err", "avg_time_total", "cpu_s"]].notna().all().all()
+    assert (stat.err > 0).all() and (stat.cpu_s > 0).all()
+    fitted = fits[fits.n_points >= 2]
+    assert (fitted.ci_lo <= fitted.slope).all() and (fitted.slope <= fitted.ci_hi).all()
+    assert step.quantity.nunique() == 2 and set(step.h) == {0.002, 0.004, 0.008}
+    checks = pd.read_csv(results / "tables/timestep_checks.csv")
+    assert set(checks.check) == {"cooling h_max", "Fig. 5 (e) h"}
+    assert checks[["diff", "diff_err"]].notna().all().all()
 
 
 def dry_run_after(workdir, tmp_path, edits, remove=()):

@@ -42,7 +42,7 @@ for ax, case in zip(axes.flat, sm.params.cases):
                  "t_end": t[-1], "unit_speed_fraction": frac})
     if np.isfinite(frac):  # the claim of panel (b): every speed becomes sqrt(T_wall)
         speeds = np.concatenate([np.abs(s["v_final"]) for s, _, _ in reps])
-        inset = ax.inset_axes([0.3, 0.22, 0.42, 0.3])
+        inset = ax.inset_axes([0.3, 0.3, 0.42, 0.27])
         inset.hist(speeds, bins=np.linspace(0, 3, 61), color="C1")
         inset.set_xlabel(r"final |v| / $\sqrt{k_BT_{wall}/m}$", fontsize=6)
         inset.set_yscale("log")  # the few speeds not yet reset stay visible
