@@ -252,6 +252,7 @@ scenes:
   timestep_fig5:
     engine: soft
     observables: [temperature]
+    one_job_per_case: true  # 4 replicas of 5-10 s in one start-up
     params: {N: 1000, rho: 0.2, gamma: 0.01, T0: 1.0, T_wall: 1.0, thermostat: stochastic}
     cases:
       h0.002: {h: 0.002}
