@@ -329,6 +329,9 @@ def fit_rows(claims):
         fit = fit_error_slope(frame.avg_time_total[mask], frame.err[mask],
                               frame.err_rel_unc[mask])
         row = {**full, **fit}
+        # the same fit against CPU seconds (steeper: the transient is paid once)
+        cpu = fit_error_slope(frame.cpu_s[mask], frame.err[mask], frame.err_rel_unc[mask])
+        row.update({f"cpu_{k}": cpu[k] for k in ("slope", "ci_lo", "ci_hi")})
         if not np.isfinite(row["err_full"]) and fit["slope"] < 0:
             row["err_full"] = math.exp(fit["intercept"]
                                        + fit["slope"] * math.log(full["avg_time_total_full"]))
