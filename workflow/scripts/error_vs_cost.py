@@ -189,7 +189,7 @@ ax.set_xlabel(f"t [{SOFT_T}]")
 ax.set_ylabel(r"T [$\epsilon/k_B$] (band: replica s.e.)")
 ax.set_title(f"(d) Fig. 5 (e) system, N = {by_h[0][0][2]['N']}: mean T in the shaded window\n"
              f"{f5.value_a:.4f} +- {f5.err_a:.4f} (h = {f5.h_a:g}), {f5.value_b:.4f} +- "
-             f"{f5.err_b:.4f} (h = {f5.h_b:g}); difference {f5['diff']:+.4f} +- "
+             f"{f5.err_b:.4f} (h = {f5.h_b:g})\ndifference {f5['diff']:+.4f} +- "
              f"{f5.diff_err:.4f}", fontsize=8)
 ax.legend(fontsize=8)
 fig_s.suptitle(f"Time-step checks ({sm.params.fidelity} profile)", fontsize=10)
