@@ -281,10 +281,16 @@ onset:
 
 # Numerical stability on stiff and extreme cases (rule stability -> tables/stability.csv).
 # Each case is run for real (granular1d.stability): `expect` is the outcome it must give,
-# "stable" or the exact error (ConfigError before any work, InstabilityError or
-# CollapseError during the run); `preflight: false` skips the checks made before any work,
-# to show the engine's own run-time detection. Same cases for every fidelity (~5 s CPU).
+# "stable", "inaccurate" (runs, but misses the accuracy bound), "mixed" (seeds differ) or
+# the exact error (ConfigError before any work, InstabilityError or CollapseError during
+# the run); `preflight: false` skips the checks made before any work, to show the engine's
+# own run-time detection. An elastic soft case is "stable" only if its energy error per
+# particle and unit time, relative to max(T0, T_wall), stays below `accuracy_tol` with
+# |mean| + 2 replica errors (thermostats: the energy balance, so sample_every 1 and the
+# boundary energy); `replicas` seeds per case (default 1). A null removes a default.
+# Same cases for every fidelity (~10 s CPU).
 stability:
+  accuracy_tol: 1.0e-5
   soft_defaults: {N: 100, rho: 0.83, gamma: 0.0, T0: 1.0, thermostat: reflecting,
                   n_steps: 20000, sample_every: 100}
   rigid_defaults: {N: 100, L: 1.0, e: 0.0, T0: 1.0, thermostat: reflecting, t_end: 100.0,
@@ -297,26 +303,59 @@ stability:
     soft_gamma_1e5: {engine: soft, params: {gamma: 100000.0}, expect: ConfigError}
     soft_gamma_1e5_no_preflight: {engine: soft, params: {gamma: 100000.0}, preflight: false,
                                   expect: InstabilityError}
-    soft_h_0.001: {engine: soft, params: {h: 0.001, n_steps: 40000, sample_every: 200}, expect: stable}
-    soft_h_0.002: {engine: soft, params: {h: 0.002}, expect: stable}
-    soft_h_0.005: {engine: soft, params: {h: 0.005, n_steps: 8000, sample_every: 40}, expect: stable}
-    soft_h_0.01: {engine: soft, params: {h: 0.01, n_steps: 4000, sample_every: 20}, expect: stable}
-    soft_h_0.012: {engine: soft, params: {h: 0.012, n_steps: 3334, sample_every: 20}, expect: stable}
+    soft_h_0.001: {engine: soft, params: {h: 0.001, n_steps: 40000, sample_every: 200},
+                   replicas: 4, expect: stable}
+    soft_h_0.002: {engine: soft, params: {h: 0.002}, replicas: 4, expect: stable}
+    soft_h_0.005: {engine: soft, params: {h: 0.005, n_steps: 8000, sample_every: 40},
+                   replicas: 4, expect: inaccurate}
+    soft_h_0.01: {engine: soft, params: {h: 0.01, n_steps: 4000, sample_every: 20},
+                  replicas: 4, expect: inaccurate}
+    soft_h_0.012: {engine: soft, params: {h: 0.012, n_steps: 3334, sample_every: 20},
+                   replicas: 4, expect: inaccurate}
     soft_h_0.02: {engine: soft, params: {h: 0.02, n_steps: 2000, sample_every: 10}, expect: ConfigError}
     soft_h_0.02_no_preflight: {engine: soft, params: {h: 0.02, n_steps: 20000, sample_every: 10},
                                preflight: false, expect: InstabilityError}
-    soft_T_10: {engine: soft, params: {T0: 10.0, T_wall: 10.0, thermostat: stochastic}, expect: stable}
+    # every thermostat at T_wall = 1 (elastic, h = 0.002): judged by the energy balance
+    soft_stochastic: {engine: soft, params: {thermostat: stochastic, sample_every: 1},
+                      replicas: 4, expect: stable}
+    soft_gaussian: {engine: soft, params: {thermostat: gaussian, sample_every: 1},
+                    replicas: 4, expect: stable}
+    soft_constant: {engine: soft, params: {thermostat: constant, sample_every: 1},
+                    replicas: 4, expect: stable}
+    soft_wall_particle_nh: {engine: soft, params: {thermostat: wall_particle_nh, sample_every: 1},
+                            replicas: 4, expect: stable}
+    soft_frequency_a: {engine: soft, params: {thermostat: frequency, period_steps: 100,
+                       sample_every: 1}, replicas: 4, expect: inaccurate,
+                       note: "the replacement is booked with v(t + h/2), an O(h) error per draw
+                              (docs/validation.md): the balance cannot show the accuracy"}
+    soft_frequency_b: {engine: soft, params: {thermostat: frequency, period_steps: 1,
+                       sample_every: 1}, replicas: 4, expect: inaccurate,
+                       note: "as soft_frequency_a, a draw at every step"}
+    soft_T_10: {engine: soft, params: {T0: 10.0, T_wall: 10.0, thermostat: stochastic,
+                sample_every: 1}, replicas: 4, expect: inaccurate}
     soft_T_100: {engine: soft, params: {T0: 100.0, T_wall: 100.0, thermostat: stochastic},
                  expect: ConfigError}
     soft_T_100_no_preflight: {engine: soft, params: {T0: 100.0, T_wall: 100.0,
                               thermostat: stochastic}, preflight: false, expect: InstabilityError}
     soft_T_100_h_0.00097: {engine: soft, params: {T0: 100.0, T_wall: 100.0, thermostat: stochastic,
-                           h: 0.00097}, expect: stable}
+                           h: 0.00097, sample_every: 1}, replicas: 4, expect: inaccurate}
     soft_T_wall_1000_h_0.00025: {engine: soft, params: {T_wall: 1000.0, thermostat: stochastic,
-                                 h: 0.00025}, expect: stable}
-    soft_rho_0.01: {engine: soft, params: {rho: 0.01}, expect: stable}
-    soft_rho_0.2: {engine: soft, params: {rho: 0.2}, expect: stable}
-    soft_rho_0.9: {engine: soft, params: {rho: 0.9}, expect: stable}
+                                 h: 0.00025, sample_every: 1}, replicas: 4, expect: inaccurate}
+    # high T with strong damping: stable up to the damping bound, refused beyond it
+    soft_T_100_gamma_1e3: {engine: soft, params: {T0: 100.0, T_wall: 100.0, thermostat: stochastic,
+                           h: 0.00097, gamma: 1000.0}, expect: stable}
+    soft_T_100_gamma_1e4: {engine: soft, params: {T0: 100.0, T_wall: 100.0, thermostat: stochastic,
+                           h: 0.00097, gamma: 10000.0}, expect: ConfigError}
+    # the adaptive step of the cooling runs down to T ~ 1e-6, and the elastic error at its
+    # cap h_max = 0.01 at that temperature
+    soft_adaptive_cooling_T_1e-6: {engine: soft, params: {gamma: 10.0, h_mode: adaptive,
+                                   n_steps: null, sample_every: null, t_end: 1500.0,
+                                   sample_dt: 15.0}, expect: stable}
+    soft_T0_1e-6_h_0.01: {engine: soft, params: {T0: 1.0e-6, h: 0.01}, replicas: 4, expect: stable}
+    soft_rho_0.01: {engine: soft, params: {rho: 0.01}, replicas: 4, expect: stable}
+    soft_rho_0.2: {engine: soft, params: {rho: 0.2}, replicas: 4, expect: stable}
+    soft_rho_0.9: {engine: soft, params: {rho: 0.9}, replicas: 4, expect: stable}
+    soft_rho_1.0: {engine: soft, params: {rho: 1.0}, replicas: 4, expect: inaccurate}
     soft_rho_1.2: {engine: soft, params: {rho: 1.2}, expect: ConfigError}
     soft_rho_1.2_no_preflight: {engine: soft, params: {rho: 1.2}, preflight: false,
                                 expect: InstabilityError}
@@ -324,6 +363,19 @@ stability:
     rigid_e_1e-7_stochastic: {engine: rigid, params: {e: 1.0e-7, thermostat: stochastic}, expect: stable}
     rigid_e_0.005_N_100: {engine: rigid, params: {e: 0.005, t_end: 1000.0, sample_dt: 10.0},
                           expect: stable}
+    # collapse onset of the cooling gas at N = 100 (t = 1e4, 8 seeds each)
+    rigid_N_100_e_0.01: {engine: rigid, params: {e: 0.01, t_end: 10000.0, sample_dt: 100.0},
+                         replicas: 8, expect: stable}
+    rigid_N_100_e_0.015: {engine: rigid, params: {e: 0.015, t_end: 10000.0, sample_dt: 100.0},
+                          replicas: 8, expect: stable}
+    rigid_N_100_e_0.02: {engine: rigid, params: {e: 0.02, t_end: 10000.0, sample_dt: 100.0},
+                         replicas: 8, expect: mixed}
+    rigid_N_100_e_0.03: {engine: rigid, params: {e: 0.03, t_end: 10000.0, sample_dt: 100.0},
+                         replicas: 8, expect: CollapseError}
+    rigid_N_100_e_0.05: {engine: rigid, params: {e: 0.05, t_end: 10000.0, sample_dt: 100.0},
+                         replicas: 8, expect: CollapseError}
+    rigid_N_100_e_0.1: {engine: rigid, params: {e: 0.1, t_end: 10000.0, sample_dt: 100.0},
+                        replicas: 8, expect: CollapseError}
     rigid_e_0.005_N_1000: {engine: rigid, params: {e: 0.005, N: 1000, t_end: 1000.0,
                            sample_dt: 10.0}, expect: CollapseError}
     rigid_e_0.005_N_1000_tc: {engine: rigid, params: {e: 0.005, N: 1000, t_end: 10.0,

@@ -35,7 +35,8 @@ def test_same_h_refused_before_any_work_with_a_working_step():
     assert h <= soft.h_limit(1.0) < 0.02
     case = {**CASES["soft_h_0.02"], "params": {**CASES["soft_h_0.02"]["params"], "h": h,
                                                "n_steps": 4000, "sample_every": 20}}
-    assert run_stability_case("soft_h_suggested", case)["status"] == "stable"
+    # the suggested step runs (its accuracy is another matter: h ~ 0.012 is "inaccurate")
+    assert run_stability_case("soft_h_suggested", case)["outcomes"] == "completed 1/1"
 
 
 def test_dense_lattice_refused_before_work():
@@ -69,3 +70,49 @@ def test_overdamped_midpoint_reversal_detected(name):
     velocities; refused before any work, or stopped at the first such contact."""
     row = run_stability_case(name, CASES[name])
     assert row["status"] == CASES[name]["expect"] and "reverse" in row["message"]
+
+
+def test_accuracy_rule_on_known_numbers():
+    from granular1d.stability import judge_accuracy
+    assert judge_accuracy([3e-6, 4e-6, 5e-6, 4e-6])[2]  # 4e-6 +- 0.41e-6: inside 1e-5
+    mean, err, ok = judge_accuracy([2e-5, -2e-5, 3e-5, -3e-5])  # mean 0, err 1.47e-5
+    assert mean == 0 and math.isclose(err, 1.472e-5, rel_tol=1e-3) and not ok
+    assert judge_accuracy([9e-6], tol=1e-5) == (9e-6, 0.0, True)
+
+
+def test_large_h_runs_but_is_inaccurate():
+    """h = 0.012 (below the preflight bound 0.0124) completes, drifts ~50x more than
+    h = 0.002 (second order: 36x), above the 1e-5 bound: "inaccurate", not "stable"."""
+    row = run_stability_case("soft_h_0.012", CASES["soft_h_0.012"])
+    ref = run_stability_case("soft_h_0.002", CASES["soft_h_0.002"])
+    assert row["status"] == "inaccurate" and "above 1e-05" in row["message"]
+    assert ref["status"] == "stable" and row["replicas"] == ref["replicas"] == 4
+    assert row["energy_error_rate"] > 20 * ref["energy_error_rate"] > 0
+    assert ref["energy_error_rate"] + 2 * ref["energy_error_err"] < 1e-5
+
+
+@pytest.mark.parametrize("name", ["soft_stochastic", "soft_wall_particle_nh"])
+def test_thermostat_energy_balance_shows_accuracy(name):
+    """Elastic, h = 0.002: the energy the boundary hands in accounts for the energy change
+    to better than 1e-5 per particle and unit time (the wall particle's neighbour may
+    enter x < 0: not an escape)."""
+    row = run_stability_case(name, CASES[name])
+    assert row["status"] == "stable" and row["outcomes"] == "completed 4/4"
+    assert abs(row["energy_error_rate"]) + 2 * row["energy_error_err"] < 1e-5
+
+
+def test_collapse_onset_at_N_100_is_mixed_between_stable_and_collapsing():
+    """e = 0.015 never collapses (8 seeds, t = 1e4), e = 0.02 in some seeds, e = 0.03 in all:
+    McNamara & Young's N = ln(2/e) / (2e) crosses 100 at e = 0.0225."""
+    rows = {n: run_stability_case(n, CASES[n]) for n in
+            ("rigid_N_100_e_0.015", "rigid_N_100_e_0.02", "rigid_N_100_e_0.03")}
+    assert rows["rigid_N_100_e_0.015"]["status"] == "stable"
+    mixed = rows["rigid_N_100_e_0.02"]
+    assert mixed["status"] == "mixed" and "CollapseError" in mixed["outcomes"]
+    assert "completed" in mixed["outcomes"]
+    assert rows["rigid_N_100_e_0.03"]["outcomes"] == "CollapseError 8/8"
+
+
+def test_null_removes_a_default():
+    case = CASES["soft_adaptive_cooling_T_1e-6"]
+    assert "sample_every" not in case["params"] and "n_steps" not in case["params"]

@@ -51,6 +51,7 @@ properties:
     required: [cases]
     description: stiff and extreme cases run by rule stability (granular1d.stability)
     properties:
+      accuracy_tol: {type: number, exclusiveMinimum: 0, description: "energy error per particle and unit time (relative to max(T0, T_wall)) an elastic soft case may have to be stable (default 1e-5)"}
       soft_defaults: {$ref: "#/$defs/run_params_unchecked"}
       rigid_defaults: {$ref: "#/$defs/run_params_unchecked"}
       cases:
@@ -64,9 +65,10 @@ properties:
             engine: {type: string, enum: [rigid, soft]}
             params: {$ref: "#/$defs/run_params_unchecked"}
             preflight: {type: boolean, default: true, description: "false: skip the checks made before any work"}
+            replicas: {type: integer, minimum: 1, maximum: 64, default: 1, description: "independent seeds (accuracy error, collapse fraction)"}
             expect:
               type: string
-              enum: [stable, ConfigError, InstabilityError, CollapseError]
+              enum: [stable, inaccurate, mixed, ConfigError, InstabilityError, CollapseError]
               description: the outcome the case must give
             note: {type: string}
 
@@ -198,8 +200,8 @@ $defs:
     type: object
     description: >
       run parameters of a stability case: the engine's own checks (and the preflight)
-      judge them, since some cases are out of range on purpose
-    additionalProperties: {type: [number, string]}
+      judge them, since some cases are out of range on purpose (null removes a default)
+    additionalProperties: {type: [number, string, "null"]}
 
   run_params:
     type: object

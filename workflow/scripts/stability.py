@@ -17,11 +17,13 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from granular1d.outputs import save_figure, write_table  # noqa: E402
-from granular1d.stability import STATUSES, cases_from_config, run_stability  # noqa: E402
+from granular1d.stability import (  # noqa: E402
+    ACCURACY_TOL, STATUSES, cases_from_config, run_stability)
 
 sm = snakemake  # noqa: F821
 cases = cases_from_config(sm.params.block)
-table = pd.DataFrame(run_stability(cases, seed=sm.params.seed))
+tol = sm.params.block.get("accuracy_tol", ACCURACY_TOL)
+table = pd.DataFrame(run_stability(cases, seed=sm.params.seed, accuracy_tol=tol))
 print(table.to_string())
 garbage = table[table.status == "garbage"]
 if len(garbage):
@@ -42,7 +44,8 @@ ax.set_xlabel("h")
 ax.set_ylabel("energy drift per particle and unit time")
 ax.set_title("Soft, elastic, reflecting walls, N = 100, rho = 0.83", fontsize=9)
 ax.legend(fontsize=8)
-colours = dict(zip(STATUSES, ("tab:green", "tab:blue", "tab:orange", "tab:purple", "tab:red")))
+colours = dict(zip(STATUSES, ("tab:green", "gold", "tab:blue", "tab:orange", "tab:purple",
+                              "tab:brown", "tab:red")))
 y = np.arange(len(table))[::-1]
 for yi, row in zip(y, table.itertuples()):
     bx.plot(0, yi, "s", color=colours[row.status], ms=8)
