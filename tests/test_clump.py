@@ -83,3 +83,28 @@ def test_steady_rule_flags_a_drifting_centre_of_mass():
     steady = clump.panel_row("a", "A", clump.replica_summary(noisy), noisy, {"A": paper})
     moving = clump.panel_row("a", "A", clump.replica_summary(drifting), drifting, {"A": paper})
     assert steady["steady"] and not moving["steady"]
+
+
+def test_period_in_each_unit_of_collision_time():
+    """A sine of period 4 with 5000 collisions and 40 left-wall hits over t = 100 (N = 100,
+    T = 0.01): t_coll = 1, t_sys = 0.02, t_free = 0.1, t_wall = 2.5, so the period is 4, 200,
+    40 and 1.6 of them; the nearest to 16 (in ln) is the mean free time's 40. (The crossing
+    period counts 25 or 26 crossings in the window: 4 within 4 %.)"""
+    rng = np.random.default_rng(7)
+    t = np.linspace(0.0, 100.0, 10_001)
+    reps = []
+    for _ in range(3):
+        series, attrs, params = run(rng, 0.01 * np.sin(2 * np.pi * t / 4.0), uniform_counts(rng),
+                                    T=0.01)
+        reps.append((series, {**attrs, "count_wall_hits_left": 40}, params))
+    runs = {"A": reps, "B": reps, "C": reps, "V": reps}
+    paper = {"A": {"clump": False, "reads": ""}, "variant_period_collision_times": 16}
+    table, _ = clump.fig4_table(runs, {"a": "A", "b": "B", "c": "C", "variant": "V"},
+                                {**paper, "B": paper["A"], "C": paper["A"], "V": paper["A"]})
+    v = table.set_index("panel").loc["variant"]
+    assert v.period == pytest.approx(4.0, rel=0.05)
+    assert v.period_in_collision_times == pytest.approx(4.0, rel=0.05)
+    assert v.period_system_collision_times == pytest.approx(200.0, rel=0.05)
+    assert v.period_mean_free_times == pytest.approx(40.0, rel=0.05)
+    assert v.period_wall_times == pytest.approx(1.6, rel=0.05)
+    assert v.unit_nearest_paper == "period_mean_free_times" and v.T_steady

@@ -206,26 +206,35 @@ def test_fig4_clump_only_with_the_stochastic_wall_at_e_0005(results):
     density uniform at T near T_wall (4 standard errors); the variant row says whether its
     <x> oscillates more than (c)'s, and the table carries its rules and runs."""
     table = pd.read_csv(results / "tables/fig4.csv").set_index("panel")
-    assert list(table.index) == ["a", "b", "c", "variant"]
-    assert list(table.verdict) == ["no clump", "clump", "no clump", "no clump"]
-    assert table.agrees.all()
+    assert list(table.index) == ["a", "b", "c", "variant", "variant_e0.005", "variant_e1e-5"]
+    claimed = table.loc[["a", "b", "c", "variant"]]
+    assert list(claimed.verdict) == ["no clump", "clump", "no clump", "no clump"]
+    assert claimed.agrees.astype(bool).all()
+    assert table.loc[["variant_e0.005", "variant_e1e-5"], "agrees"].isna().all()  # no claim
     assert table.loc["b", "frac_right"] > 0.5 and table.loc["b", "com_mean"] > 0.3
     c = table.loc["c"]
     assert c.uniform and abs(c["T"] - 1.0) < 4 * c.T_err + 0.05
     assert table.loc["variant", "larger_oscillation"] in ("yes", "no")
-    assert np.isfinite(table.loc["variant", ["osc_ratio_to_c", "period", "collision_time"]]
+    assert np.isfinite(table.loc["variant", ["osc_ratio_to_c", "period", "collision_time",
+                                             "period_system_collision_times",
+                                             "period_mean_free_times", "period_wall_times"]]
                        .astype(float)).all()
+    assert table.loc["variant", "unit_nearest_paper"] in (
+        "period", "period_in_collision_times", "period_system_collision_times",
+        "period_mean_free_times", "period_wall_times")
     meta = json.loads((results / "tables/fig4.provenance.json").read_text())
     assert {"clump", "uniform", "larger_oscillation"} <= set(meta["rules"])
-    assert len(meta["runs"]) == 4 * CONFIG["scenes"]["fig4"]["lengths"]["quick"]["replicas"]
+    assert len(meta["runs"]) == (len(CONFIG["scenes"]["fig4"]["cases"])
+                                 * CONFIG["scenes"]["fig4"]["lengths"]["quick"]["replicas"])
 
 
 @pytest.mark.pipeline
 def test_onset_sweep_collapses_above_and_not_below(workdir, results):
-    """The Paramspace sweep beyond the paper (target onset, not in `all`; quick: N = 100
-    and 1000, 3 replicas, t_end = 1e4, e = 0.005): at N = 100 no replica collapses, at
-    N = 1000 every one does (measured with other seeds: 0 of 8 at N = 100 to t = 1e5,
-    8 of 8 at N = 1000 before t = 210)."""
+    """The Paramspace sweep (target onset, in `all`; quick: N = 100 and 1000, 3 replicas,
+    t_end = 1e4, e = 0.005): at N = 100 no replica collapses, at N = 1000 every one does
+    (measured with other seeds: 0 of 8 at N = 100 to t = 1e5, 8 of 8 at N = 1000 before
+    t = 210); onset_nmin.csv then brackets the crossing of 1/2 by 100 and 1000 (a perfect
+    separation: no fit)."""
     out = snakemake(workdir, "--profile", "profiles/quick", "onset")
     assert out.returncode == 0, out.stdout[-4000:]
     table = pd.read_csv(results / "tables/onset.csv").set_index("N")
@@ -234,6 +243,10 @@ def test_onset_sweep_collapses_above_and_not_below(workdir, results):
     assert (results / "figures/onset.png").stat().st_size > 0
     meta = json.loads((results / "tables/onset.provenance.json").read_text())
     assert meta["onset"]["paper_N_min"] == 599 and len(meta["points"]) == 2
+    nmin = pd.read_csv(results / "tables/onset_nmin.csv")
+    last = nmin[nmin.is_t_end].iloc[0]
+    assert last.bracket_lo == 100 and last.bracket_hi == 1000 and np.isnan(last.N_half)
+    assert round(last.mcnamara_young_N) == 599
 
 
 def paper_keys(node, prefix=""):

@@ -54,6 +54,10 @@ energy_loading:
             tables/energy_loading_ratio.csv, tables/energy_loading_ratio.provenance.json,
             figures/energy_loading.png, figures/energy_loading.pdf]
   shows: "the energy each boundary hands in, per event, per contact and per unit time, against the dissipation"
+onset:
+  outputs: [tables/onset.csv, tables/onset.provenance.json, tables/onset_nmin.csv,
+            tables/onset_nmin.provenance.json, figures/onset.png, figures/onset.pdf]
+  shows: "collapse onset of the cooling rigid gas at e = 0.005 against N: the fraction collapsed before t, and the N where it crosses 1/2 (the paper's quoted N_min = 599)"
 stability:
   outputs: [tables/stability.csv, tables/stability.provenance.json, figures/stability.png,
             figures/stability.pdf]

@@ -10,7 +10,18 @@ Per replica, over the averaging window t >= t_eq (the scene sets t_eq = t_end / 
   period     mean-crossing period of <x>(t): 2 x window / number of crossings of its mean
              (given for (c) and the variant, whose oscillations the text compares);
   t_coll     mean time between two collisions of one particle, N t_end / (2 collisions).
-  drift      com_mean over the first half of the window minus that over the second half.
+  t_sys      mean time between two collisions anywhere in the system, t_end / collisions.
+  t_free     the kinetic mean free time at the window's temperature, L / (N sqrt(T_mean)).
+  t_wall     mean time between two arrivals at the left wall, t_end / left-wall hits.
+  drift      com_mean over the first half of the window minus that over the second half;
+  T_drift    the same for T.
+
+The period of <x> in each unit of "collision time" (the paper's variant: "about 16
+collision times", a unit it does not define) is a column: period (the time unit
+L sqrt(m / kB T_wall), our reading of the paper's own), period_in_collision_times (t_coll),
+period_system_collision_times (t_sys), period_mean_free_times (t_free) and
+period_wall_times (t_wall); unit_nearest_paper names the unit whose value is nearest the
+paper's, in ln.
 Every value is the mean over independent replicas with the replica standard error
 (ddof = 1); steady = |drift| <= 3 standard errors (a drift test on the two half-window
 means). MSER is not used here: the clump of (b) breaks up now and then (<x> dips to
@@ -45,8 +56,11 @@ RULES = {
     "steady": f"|drift| <= {N_SIGMA} err: replica-mean <x> over the two halves of the window",
     "errors": "replica standard error (ddof = 1) of per-replica time averages over t >= t_eq",
 }
-STATS = ("com_mean", "com_rms", "frac_right", "T_mean", "period", "t_coll", "drift",
-         *(f"tenth{k}" for k in range(10)))
+STATS = ("com_mean", "com_rms", "frac_right", "T_mean", "period", "t_coll", "t_sys", "t_free",
+         "t_wall", "drift", "T_drift", *(f"tenth{k}" for k in range(10)))
+# the period's units: column -> replica statistic (module docstring)
+PERIOD_UNITS = {"period_in_collision_times": "t_coll", "period_system_collision_times": "t_sys",
+                "period_mean_free_times": "t_free", "period_wall_times": "t_wall"}
 FIRST_COLUMNS = ["panel", "case", "e", "thermostat", "init", "com_mean", "com_err",
                  "frac_right", "frac_right_err", "T", "T_err", "verdict", "paper_verdict",
                  "agrees"]
@@ -67,14 +81,20 @@ def replica_values(series, attrs, params):
     right = series["profile_x"] > 0.4
     counts = series["profile_counts"]
     tenths = counts.reshape(10, -1).sum(axis=1) / counts.sum()
+    T_mean = series["T"][keep].mean()
+    wall_hits = attrs.get("count_wall_hits_left", 0)
     return {
         "com_mean": com[keep].mean(),
         "com_rms": com[keep].std(),
         "frac_right": counts[right].sum() / counts.sum(),
-        "T_mean": series["T"][keep].mean(),
+        "T_mean": T_mean,
         "period": crossing_period(t[keep], com[keep]),
         "t_coll": params["N"] * params["t_end"] / (2.0 * attrs["count_collisions"]),
+        "t_sys": params["t_end"] / attrs["count_collisions"],
+        "t_free": params.get("L", 1.0) / (params["N"] * np.sqrt(T_mean)),
+        "t_wall": params["t_end"] / wall_hits if wall_hits else np.nan,
         "drift": com[keep & (t < mid)].mean() - com[t >= mid].mean(),
+        "T_drift": series["T"][keep & (t < mid)].mean() - series["T"][t >= mid].mean(),
         **{f"tenth{k}": tenths[k] for k in range(10)},
     }
 
@@ -108,27 +128,36 @@ def panel_row(panel, case, s, reps, paper):
     """One row of fig4.csv from a replica summary `s` of the runs `reps` of `case`."""
     params = reps[0][2]
     uniform, max_dev = is_uniform(s, params["N"], len(reps))
-    oscillating = panel in ("c", "variant")
+    oscillating = panel == "c" or panel.startswith("variant")
     verdict = "clump" if s["frac_right"] >= CLUMP_FRACTION else "no clump"
-    paper_verdict = "clump" if paper[case]["clump"] else "no clump"
+    claim = paper.get(case)  # the variants at other e have no claim of the paper
+    paper_verdict = ("clump" if claim["clump"] else "no clump") if claim else ""
+    units = {col: s["period"] / s[unit] if oscillating else np.nan
+             for col, unit in PERIOD_UNITS.items()}
     return {
         "panel": panel, "case": case, "e": params["e"], "thermostat": params["thermostat"],
         "init": params["init"],
         "com_mean": s["com_mean"], "com_err": s["com_mean_err"],
         "frac_right": s["frac_right"], "frac_right_err": s["frac_right_err"],
         "T": s["T_mean"], "T_err": s["T_mean_err"],
-        "verdict": verdict, "paper_verdict": paper_verdict, "agrees": verdict == paper_verdict,
+        "verdict": verdict, "paper_verdict": paper_verdict,
+        "agrees": verdict == paper_verdict if claim else np.nan,
         "uniform": uniform, "max_tenth_deviation": max_dev,
         "com_rms": s["com_rms"], "com_rms_err": s["com_rms_err"],
         "period": s["period"] if oscillating else np.nan,
         "period_err": s["period_err"] if oscillating else np.nan,
-        "collision_time": s["t_coll"],
-        "period_in_collision_times": s["period"] / s["t_coll"] if oscillating else np.nan,
+        "collision_time": s["t_coll"], "system_collision_time": s["t_sys"],
+        "mean_free_time": s["t_free"], "wall_time": s["t_wall"],
+        **units,
+        "period_in_collision_times_err": (units["period_in_collision_times"] * s["period_err"]
+                                          / s["period"] if oscillating else np.nan),
         "osc_ratio_to_c": np.nan, "osc_ratio_err": np.nan, "larger_oscillation": "",
-        "paper_period_in_collision_times": np.nan,
+        "paper_period_in_collision_times": np.nan, "unit_nearest_paper": "",
         "t_avg_start": params["t_eq"], "t_end": params["t_end"],
         "drift": s["drift"], "drift_err": s["drift_err"],
         "steady": bool(abs(s["drift"]) <= N_SIGMA * s["drift_err"]),
+        "T_drift": s["T_drift"], "T_drift_err": s["T_drift_err"],
+        "T_steady": bool(abs(s["T_drift"]) <= N_SIGMA * s["T_drift_err"]),
         "collapse": params["collapse"], "n_replicas": len(reps),
         "wall_s": wall_seconds(reps), "paper_reads": paper[case]["reads"],
     }
@@ -144,6 +173,13 @@ def fig4_table(runs, panels, paper):
     vi = table.index[table.panel == "variant"][0]
     table.loc[vi, ["osc_ratio_to_c", "osc_ratio_err"]] = ratio, err
     table.loc[vi, "larger_oscillation"] = larger
-    table.loc[vi, "paper_period_in_collision_times"] = paper["variant_period_collision_times"]
+    target = paper["variant_period_collision_times"]
+    table.loc[vi, "paper_period_in_collision_times"] = target
+    values = {"period": table.loc[vi, "period"],
+              **{col: table.loc[vi, col] for col in PERIOD_UNITS}}
+    finite = {col: v for col, v in values.items() if np.isfinite(v) and v > 0}
+    if finite:
+        table.loc[vi, "unit_nearest_paper"] = min(finite,
+                                                  key=lambda c: abs(np.log(finite[c] / target)))
     table = table[FIRST_COLUMNS + [c for c in table.columns if c not in FIRST_COLUMNS]]
     return table, stats

@@ -3,7 +3,8 @@
 
 FIG4_CASES = {panel: case_of("fig4", case) for panel, case in
               (("a", "a_reflecting"), ("b", "b_stochastic"), ("c", "c_stochastic"),
-               ("variant", "variant"))}
+               ("variant", "variant"), ("variant_e0.005", "variant_e0.005"),
+               ("variant_e1e-5", "variant_e1e-5"))}
 if config["scenes"]["fig4"]["params"].get("hist_bins", 100) % 10:
     raise WorkflowError("config: scenes.fig4.params.hist_bins: must be a multiple of 10 "
                         "(the table counts the particles in the right-most tenth of the box)")

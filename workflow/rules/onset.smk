@@ -1,7 +1,7 @@
-# Beyond the paper: onset of inelastic collapse of the freely cooling rigid gas against N
-# (config `onset`), swept with snakemake.utils.Paramspace (workflow/rules/onset_space.smk).
-# Not part of `all`: `snakemake --cores 2 onset` (paper) or
-# `snakemake --profile profiles/quick onset`.
+# Onset of inelastic collapse of the freely cooling rigid gas against N (config `onset`),
+# swept with snakemake.utils.Paramspace (workflow/rules/onset_space.smk): the N_min the paper
+# quotes for e = 0.005. Part of `all` (~70 s of job time at paper fidelity); alone:
+# `snakemake --cores 2 onset`.
 
 
 rule onset_run:
@@ -35,6 +35,8 @@ rule onset:
     output:
         csv=out("tables/onset.csv"),
         meta=out("tables/onset.provenance.json"),
+        nmin_csv=out("tables/onset_nmin.csv"),
+        nmin_meta=out("tables/onset_nmin.provenance.json"),
         png=report(out("figures/onset.png"), caption="../report/onset.rst", category="Figures"),
         pdf=out("figures/onset.pdf"),
     log:

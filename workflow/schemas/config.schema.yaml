@@ -24,8 +24,8 @@ properties:
   onset:
     type: object
     description: >
-      Beyond the paper: collapse onset of the cooling rigid gas, a Paramspace sweep
-      (rule onset, not in `all`); `space` lists values per parameter and fidelity, the
+      collapse onset of the cooling rigid gas (the N_min the paper quotes), a Paramspace sweep
+      (rule onset, in `all`); `space` lists values per parameter and fidelity, the
       sweep is their cartesian product
     additionalProperties: false
     required: [params, space, lengths]

@@ -36,7 +36,8 @@ print(table.to_string())
 fig, axes = plt.subplots(2, 4, figsize=(15, 6.8), constrained_layout=True)
 titles = {"a": "(a) e = 0.005, reflecting walls", "b": "(b) e = 0.005, stochastic wall",
           "c": "(c) e = 1e-7, stochastic wall", "variant": "variant: as (c), one moving at t = 0"}
-colors = {"a": "C0", "b": "C3", "c": "C2", "variant": "C1"}
+colors = {"a": "C0", "b": "C3", "c": "C2", "variant": "C1", "variant_e0.005": "C4",
+          "variant_e1e-5": "C5"}
 
 
 def replica_band(reps, key, edges):

@@ -1,5 +1,6 @@
-"""Collapse onset of the freely cooling rigid gas against N (beyond the paper): onset.csv
-and the figure, with the paper's quoted clustering threshold N_min = 599 for e = 0.005.
+"""Collapse onset of the freely cooling rigid gas against N: onset.csv (a row per point),
+onset_nmin.csv (the N where the collapsed fraction crosses 1/2, per detector tolerance and
+cut time) and the figure, beside the paper's quoted N_min = 599 for e = 0.005.
 
 Per point of the space (N, collapse_tol): the fraction of replicas in which the engine
 detects inelastic collapse before t_end, with its Clopper-Pearson 68 % interval (scipy),
@@ -7,8 +8,9 @@ and the collapse times of those that did (median, range; also in units of the Ha
 1 / C, C = 4 rho e (1 - e) sqrt(T0 / pi), rho = N / L). The detector's tolerance is a
 column of the space: a collapse found at the same time with a tolerance 1e4 times
 smaller (where the collision-rate backstop fires instead) is not an artefact of it.
-Measured onset: the largest N with no collapse and the smallest N where at least half of
-the replicas collapse (at the engine's default tolerance).
+onset_nmin.csv: granular1d.onset (logistic fit in ln N, its 68 % interval, the model-free
+bracket, McNamara & Young's formula ln(2/e) / (2e)); the row with is_t_end and the
+largest tolerance is the N_min estimate.
 """
 import json
 import sys
@@ -21,8 +23,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from scipy import stats  # noqa: E402
 
+from granular1d.onset import fraction_ci, nmin_table  # noqa: E402
 from granular1d.outputs import save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
@@ -32,12 +34,12 @@ for doc in docs:
     p, reps = doc["params"], doc["replicas"]
     n = len(reps)
     k = sum(r["collapsed"] for r in reps)
-    ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.6827, method="exact")
+    lo, hi = fraction_ci(k, n)
     t = np.array([r["t"] for r in reps if r["collapsed"]])
     C = 4 * p["N"] / p["L"] * p["e"] * (1 - p["e"]) * np.sqrt(p["T0"] / np.pi)
     rows.append({
         "N": p["N"], "e": p["e"], "collapse_tol": p["collapse_tol"], "n_replicas": n,
-        "n_collapsed": k, "fraction": k / n, "fraction_lo": ci.low, "fraction_hi": ci.high,
+        "n_collapsed": k, "fraction": k / n, "fraction_lo": lo, "fraction_hi": hi,
         "t_collapse_median": np.median(t) if k else np.nan,
         "t_collapse_min": t.min() if k else np.nan, "t_collapse_max": t.max() if k else np.nan,
         "Ct_collapse_median": C * np.median(t) if k else np.nan, "t_end": p["t_end"],
@@ -52,12 +54,25 @@ half = default.N[default.fraction >= 0.5]
 onset = {"largest_N_without_collapse": int(never.max()) if len(never) else None,
          "smallest_N_half_collapsed": int(half.min()) if len(half) else None,
          "paper_N_min": sm.params.N_min, "t_end": float(table.t_end.iloc[0])}
+nmin = pd.DataFrame(nmin_table([(d["params"], d["replicas"]) for d in docs], sm.params.N_min))
+estimate = nmin[nmin.is_t_end & (nmin.collapse_tol == nmin.collapse_tol.max())].iloc[0]
+onset.update(N_half=estimate.N_half, N_half_lo=estimate.N_half_lo,
+             N_half_hi=estimate.N_half_hi, bracket_lo=estimate.bracket_lo,
+             bracket_hi=estimate.bracket_hi, mcnamara_young_N=estimate.mcnamara_young_N)
 prov = {"artifact": "onset", "fidelity": sm.params.fidelity, "onset": onset,
         "points": [{"point": d["point"], "base_seed": d["base_seed"],
                     "git_commit": d["git_commit"], "package_version": d["package_version"]}
                    for d in docs]}
 write_table(table, sm.output.csv, sm.output.meta, **prov)
+write_table(nmin, sm.output.nmin_csv, sm.output.nmin_meta, **prov,
+            column_meanings={"t_cut": "fractions count collapses at t <= t_cut (same runs)",
+                     "N_half": "N where the logistic fit in ln N crosses 1/2 (NaN: undefined)",
+                     "N_half_lo": "68 % interval (delta method)", "N_half_hi": "68 % interval",
+                     "bracket_lo": "largest N whose 68 % Clopper-Pearson interval is below 1/2",
+                     "bracket_hi": "smallest N whose interval is above 1/2",
+                     "mcnamara_young_N": "ln(2/e) / (2e): the formula behind the quoted 599"})
 print(table.to_string())
+print(nmin.to_string())
 print(onset)
 
 fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
@@ -68,6 +83,10 @@ for (tol, group), marker in zip(table.groupby("collapse_tol", sort=False), "os^"
     pts = [(N, t) for N, tl, t in times if tl == tol]
     if pts:
         ax1.plot(*zip(*pts), marker, ms=3, alpha=0.6, label=f"tolerance {tol:g}")
+if np.isfinite(onset["N_half"]):
+    ax0.axvspan(onset["N_half_lo"], onset["N_half_hi"], color="C1", alpha=0.2, lw=0,
+                label=f"fraction 1/2 at N = {onset['N_half']:.0f} "
+                      f"[{onset['N_half_lo']:.0f}, {onset['N_half_hi']:.0f}]")
 for ax in (ax0, ax1):
     ax.axvline(sm.params.N_min, color="k", ls="--", lw=0.8,
                label=f"paper: N_min = {sm.params.N_min}")

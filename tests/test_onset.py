@@ -1,0 +1,52 @@
+"""Collapse-onset statistics (granular1d.onset) on data with known answers."""
+import math
+
+import numpy as np
+
+from granular1d.onset import cut_times, half_crossing, mcnamara_young_N, nmin_table
+
+
+def test_mcnamara_young_formula_gives_the_quoted_599():
+    assert round(mcnamara_young_N(0.005), 1) == 599.1
+    assert round(mcnamara_young_N(0.025)) == 88  # their "roughly 88 if r = 0.95"
+
+
+def test_half_crossing_recovers_a_logistic_curve():
+    """Fractions drawn from P = 1 / (1 + (N / 400)^-6) with 400 replicas per N (seed 3):
+    N_half within its 68 % interval of 400 (2 sigma allowed), bracket around it."""
+    rng = np.random.default_rng(3)
+    N = np.array([100, 200, 300, 350, 400, 450, 500, 700, 1000])
+    p = 1 / (1 + (N / 400.0) ** -6)
+    n = np.full(N.size, 400)
+    k = rng.binomial(n, p)
+    out = half_crossing(N, k, n)
+    sd = (math.log(out["N_half_hi"]) - math.log(out["N_half_lo"])) / 2
+    assert abs(math.log(out["N_half"] / 400)) < 2 * sd < 0.05
+    assert out["bracket_lo"] <= 350 and out["bracket_hi"] >= 450
+    assert abs(out["slope"] - 6) < 1.0
+
+
+def test_perfect_separation_gives_only_a_bracket():
+    out = half_crossing([100, 1000], [0, 3], [3, 3])
+    assert math.isnan(out["N_half"]) and out["bracket_lo"] == 100 and out["bracket_hi"] == 1000
+
+
+def test_nmin_table_counts_collapses_before_each_cut():
+    reps = {100: [{"collapsed": False, "t": 1e5}] * 4,
+            300: [{"collapsed": True, "t": t} for t in (10.0, 5e3)]
+            + [{"collapsed": False, "t": 1e5}] * 2,
+            500: [{"collapsed": True, "t": t} for t in (20.0, 5e3, 5e4)]
+            + [{"collapsed": False, "t": 1e5}],
+            900: [{"collapsed": True, "t": 50.0}] * 4}
+    points = [({"N": N, "e": 0.005, "collapse_tol": 1e-9, "t_end": 1e5}, r)
+              for N, r in reps.items()]
+    rows = nmin_table(points, 599)
+    assert cut_times(1e5) == [1e3, 1e4, 1e5] and [r["t_cut"] for r in rows] == [1e3, 1e4, 1e5]
+    assert [r["n_collapsed"] for r in rows] == ["0 1 1 4", "0 2 2 4", "0 2 3 4"]
+    assert rows[-1]["is_t_end"] and not rows[0]["is_t_end"]
+    last = rows[-1]
+    assert 300 < last["N_half"] < 500 and last["N_half_lo"] < last["N_half"] < last["N_half_hi"]
+    assert last["paper_N_min"] == 599
+    # 0 1 1 4 at t = 1e3: no N with a mixed fraction on each side of 1/2 -> undefined fit
+    # is allowed; its bracket still holds
+    assert rows[0]["bracket_hi"] == 900
