@@ -190,12 +190,12 @@ scenes:
     engine: rigid
     observables: [temperature, com, profiles]
     params: {N: 100, L: 1.0, T0: 1.0, T_wall: 1.0, init: random, hist_bins: 100}
-    # paper, engine CPU per replica: a ~0.5 s and the variants ~0.6-1.2 s in one job per
-    # case; b, c (c: ~12 s) and the variant at e = 0.005 (~4.4 s) one job per replica.
+    # paper, engine CPU per replica: a ~0.5 s, the variants ~0.6-1.2 s and ~4.4 s at
+    # e = 0.005, each in one job per case; b and c (c: ~12 s) one job per replica.
     # The variant at e = 0.005 (the e of panels a and b) and at e = 1e-5: its slow state
     # evolves with e t (docs/validation.md, Fig. 4 variant), so e = 1e-5 over t = 5e4
     # shows what e = 1e-7 reaches only at t ~ 5e6.
-    one_job_per_case: [a_reflecting, variant, variant_e1e-5]
+    one_job_per_case: [a_reflecting, variant, variant_e0.005, variant_e1e-5]
     cases:
       a_reflecting: {e: 0.005, thermostat: reflecting}
       b_stochastic: {e: 0.005, thermostat: stochastic}
@@ -270,17 +270,17 @@ scenes:
 # Onset of inelastic collapse of the freely cooling rigid gas at e = 0.005 as N grows (the
 # paper quotes N_min = 599 below which e = 0.005 does not cluster: McNamara & Young's
 # ln(2/e) / (2e)), swept with snakemake.utils.Paramspace over the cartesian product of
-# `space` (rule onset, in `all`). collapse_tol is the detector's tolerance; the second value
-# checks that a detected collapse is not its artefact. The fraction collapsed grows with t
-# at fixed N (measured: N = 350, 8 of 16 before t = 1e6, 15 of 16 before 1e9), so every
-# estimate is "before t" (onset_nmin.csv: each decade up to t_end). Paper: ~45 s of engine
-# CPU in 18 jobs (a run costs 0.01-0.2 s; collapsed runs stop early).
+# `space` (rule onset, in `all`). collapse_tol is the detector's tolerance: with 1e-13 as
+# well (add it to the list to repeat) every N_half moved by < 20, the t_end one 320 -> 325
+# (docs/validation.md). The fraction collapsed grows with t at fixed N, so every estimate
+# is "before t" (onset_nmin.csv: each decade up to t_end). Paper: ~30 s of engine CPU in 9
+# jobs (a run costs 0.01-0.2 s; collapsed runs stop early).
 onset:
   params: {e: 0.005, L: 1.0, T0: 1.0, thermostat: reflecting, init: random}
   space:
     paper:
-      N: [100, 200, 250, 300, 350, 400, 500, 600, 1000]
-      collapse_tol: [1.0e-9, 1.0e-13]
+      N: [100, 250, 300, 325, 350, 400, 500, 600, 1000]
+      collapse_tol: [1.0e-9]
     quick:
       N: [100, 1000]
       collapse_tol: [1.0e-9]
