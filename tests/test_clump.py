@@ -108,3 +108,11 @@ def test_period_in_each_unit_of_collision_time():
     assert v.period_mean_free_times == pytest.approx(40.0, rel=0.05)
     assert v.period_wall_times == pytest.approx(1.6, rel=0.05)
     assert v.unit_nearest_paper == "period_mean_free_times" and v.T_steady
+
+
+def test_a_panel_without_a_claim_has_no_verdict_to_agree_with():
+    rng = np.random.default_rng(8)
+    reps = [run(rng, rng.normal(0, 0.01, 1001), uniform_counts(rng)) for _ in range(3)]
+    row = clump.panel_row("variant_e0.005", "X", clump.replica_summary(reps), reps, {})
+    assert row["paper_verdict"] == "" and np.isnan(row["agrees"]) and row["paper_reads"] == ""
+    assert np.isfinite(row["period_in_collision_times"])

@@ -159,7 +159,7 @@ def panel_row(panel, case, s, reps, paper):
         "T_drift": s["T_drift"], "T_drift_err": s["T_drift_err"],
         "T_steady": bool(abs(s["T_drift"]) <= N_SIGMA * s["T_drift_err"]),
         "collapse": params["collapse"], "n_replicas": len(reps),
-        "wall_s": wall_seconds(reps), "paper_reads": paper[case]["reads"],
+        "wall_s": wall_seconds(reps), "paper_reads": claim["reads"] if claim else "",
     }
 
 
