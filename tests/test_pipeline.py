@@ -307,6 +307,11 @@ def test_stability_cases_give_their_expected_outcome(results):
     assert done[["T_final", "event_rate", "cpu_s"]].notna().all().all()
     assert done.order_kept.astype(bool).all()
     assert table[table.status != "stable"].message.str.len().gt(0).all()
+    # "stable" states accuracy: every elastic soft case that is stable shows it
+    tol = CONFIG["stability"]["accuracy_tol"]
+    elastic = done[(done.engine == "soft") & done.energy_error_rate.notna()]
+    assert len(elastic) >= 10
+    assert (elastic.energy_error_rate.abs() + 2 * elastic.energy_error_err <= tol).all()
     meta = json.loads((results / "tables/stability.provenance.json").read_text())
     assert meta["fidelity"] == "quick" and meta["cases"] and meta["git_commit"]
 
