@@ -83,6 +83,15 @@ for (tol, group), marker in zip(table.groupby("collapse_tol", sort=False), "os^"
     pts = [(N, t) for N, tl, t in times if tl == tol]
     if pts:
         ax1.plot(*zip(*pts), marker, ms=3, alpha=0.6, label=f"tolerance {tol:g}")
+# the same runs before earlier times (default tolerance): the crossing moves with t
+early = nmin[(nmin.collapse_tol == nmin.collapse_tol.max()) & ~nmin.is_t_end]
+for shade, row in zip(np.linspace(0.8, 0.4, len(early)), early.itertuples()):
+    N = np.array(row.N_values.split(), dtype=float)
+    frac = np.array(row.n_collapsed.split(), dtype=float) / np.array(row.n_replicas.split(),
+                                                                      dtype=float)
+    ax0.plot(N, frac, color=str(shade), lw=0.8, marker=".",
+             label=f"before t = {row.t_cut:.0e}: 1/2 at "
+                   + (f"{row.N_half:.0f}" if np.isfinite(row.N_half) else "n/a"))
 if np.isfinite(onset["N_half"]):
     ax0.axvspan(onset["N_half_lo"], onset["N_half_hi"], color="C1", alpha=0.2, lw=0,
                 label=f"fraction 1/2 at N = {onset['N_half']:.0f} "
