@@ -35,6 +35,10 @@ for _name, _artifact in ARTIFACTS.items():
         raise WorkflowError(f"workflow/artifacts.yaml: {_name}.outputs differ from rule {_name}'s")
 
 
+# Scenes only the referee target runs (not in the default target).
+REFEREE_SCENES = ("cooling_referee",)
+
+
 rule all:
     # Every artifact of workflow/artifacts.yaml, and every run file: Snakemake looks for
     # missing files only among the targets' own inputs and outputs (a run file deleted after
@@ -43,4 +47,13 @@ rule all:
     default_target: True
     input:
         [out(path) for artifact in ARTIFACTS.values() for path in artifact["outputs"]],
-        [path for name in config["scenes"] for path in run_files(name)],
+        [path for name in config["scenes"] if name not in REFEREE_SCENES
+         for path in run_files(name)],
+
+
+rule referee:
+    # The referee's sensitivity checks, not in the default target (`snakemake referee`):
+    # the rho = 0.83 slope peak at N = 4000, fixed h = 0.001 and dissipation exponent 3/2.
+    input:
+        rules.table2_peak_referee.output,
+        run_files("cooling_referee"),

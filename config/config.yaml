@@ -75,9 +75,9 @@ scenes:
     engine: soft
     observables: [temperature, final_state]
     params: {N: 1000, T0: 1.0, h: 0.002, h_mode: adaptive, h_max: 0.01, thermostat: reflecting}
-    # gamma = 0.1 (paper: ~2 s of engine CPU per replica) in one job per case; the others
-    # (6-60 s per replica) one job per replica, spread over cores and cluster nodes.
-    one_job_per_case: [rho0.2_gamma0.1, rho0.83_gamma0.1]
+    # rho = 0.83, gamma = 0.1 (paper: ~2 s of engine CPU per replica) in one job; the
+    # others (6-60 s per replica) one job per replica, spread over cores and cluster nodes.
+    one_job_per_case: [rho0.83_gamma0.1]
     cases:
       rho0.2_gamma0.001: {rho: 0.2, gamma: 0.001}
       rho0.2_gamma0.01: {rho: 0.2, gamma: 0.01}
@@ -110,6 +110,9 @@ scenes:
         gamma_t_end: 1000.0
         per_case:
           rho0.2_gamma0.001: {gamma_t_end: 100.0}
+          # its local slope still rises at gamma t = 1000: followed to 4000 (peak ~1.40
+          # near gamma t ~ 1100; ~8 s of engine CPU per replica), in segments
+          rho0.2_gamma0.1: {gamma_t_end: 4000.0, segments: 4}
           rho0.83_gamma0.001: {gamma_t_end: 100.0}
           rho0.83_gamma0.01: {gamma_t_end: 300.0}
       quick:  # N = 500 (paper: 1000): the quick profile's largest cost, halved
@@ -120,6 +123,44 @@ scenes:
         per_case:
           rho0.2_gamma0.001: {gamma_t_end: 10.0}
           rho0.83_gamma0.001: {gamma_t_end: 10.0}
+
+  # Table II, rho = 0.83: the local slope's peak (~1.80 near gamma t ~ 3-10; the paper's
+  # 1.90 lies above it) against the system size and the step bound (rule table2_peak),
+  # beside cooling_soft's rho0.83_gamma0.1 (N = 1000, h_max = 0.01). At gamma = 0.1, the
+  # cheapest: the curves of every gamma collapse onto f(gamma t) and peak alike.
+  cooling_peak:
+    engine: soft
+    observables: [temperature]
+    one_job_per_case: true  # paper, engine CPU of 8 replicas: N100 ~1 s, h_max0.005 ~15 s
+    params: {N: 1000, rho: 0.83, gamma: 0.1, T0: 1.0, h: 0.002, h_mode: adaptive, h_max: 0.01,
+             thermostat: reflecting}
+    cases:
+      N100: {N: 100}
+      h_max0.005: {h_max: 0.005}
+    lengths:
+      paper: {replicas: 8, gamma_sample_dt: 0.01, gamma_t_end: 100.0}
+      quick: {replicas: 2, gamma_sample_dt: 0.01, gamma_t_end: 10.0}
+
+  # The referee's checks of the same peak, not in the default target (`snakemake referee`):
+  # N = 4000, a fixed step h = 0.001, and the dissipation exponent 3/2 (to gamma t = 1000:
+  # the weaker dissipation moves the curve).
+  cooling_referee:
+    engine: soft
+    observables: [temperature]
+    params: {N: 1000, rho: 0.83, gamma: 0.1, T0: 1.0, h: 0.002, h_mode: adaptive, h_max: 0.01,
+             thermostat: reflecting}
+    cases:
+      N4000: {N: 4000}
+      h_fixed0.001: {h_mode: fixed, h: 0.001}
+      p1.5: {dis_exponent: 1.5}
+    lengths:
+      paper:
+        replicas: 4
+        gamma_sample_dt: 0.01
+        gamma_t_end: 100.0
+        per_case:
+          p1.5: {gamma_t_end: 1000.0}
+      quick: {N: 200, replicas: 2, gamma_sample_dt: 0.01, gamma_t_end: 10.0}
 
   # Rigid cooling: Eq. (17) and alpha = 2 (N = 100 and 200: N = 400 collapses, see
   # docs/validation.md).
@@ -148,11 +189,14 @@ scenes:
   # Figs. 5 and 6 and the energy loading: soft, inelastic, rho = 0.2, from a T0 = 1 start,
   # wall particle + NH against the stochastic wall (SPEC). Runs go in checkpointed segments
   # (granular1d.segments: a killed job resumes); the steady window is found afterwards by
-  # the rule of granular1d.steady and only its segments are averaged.
-  # Quick: N = 100 (L = 500), t = 2000, 20 segments of 100 time units; most panels do not
-  # reach the steady state then, and the table and figure say so. Paper: N = 1000
-  # (L = 5000), segments of 1000 time units (500 at gamma = 0.1); the NH wall needs the
-  # longest (gamma = 0.01: T = 0.35 and still falling at t = 1.7e4).
+  # the rule of granular1d.steady on the replica-mean T(t) and only its segments are
+  # averaged; errors are replica errors (Student t, workflow/scripts/fig5.py).
+  # Quick: N = 100 (L = 500), t = 2000, 20 segments of 100 time units, 2 replicas; most
+  # panels do not reach the steady state then, and the table and figure say so. Paper:
+  # N = 1000 (L = 5000), segments of 1000 time units, 4 replicas (engine CPU per replica:
+  # gamma = 0.001 ~0.9 s per 1000 time units; gamma = 0.1 cools, ~0.3 s per 1000). The NH
+  # wall at gamma = 0.01 needs t = 1e5 (steady from ~5e4) at ~0.6 s per 1000: one replica
+  # (blocking error, flagged). At gamma = 0.1 both walls are followed to t = 1e5.
   fig5:
     engine: soft
     observables: [temperature, energy, profiles, boundary_energy, dissipation]
@@ -164,19 +208,42 @@ scenes:
       stochastic_gamma0.001: {thermostat: stochastic, gamma: 0.001}
       stochastic_gamma0.01: {thermostat: stochastic, gamma: 0.01}
       stochastic_gamma0.1: {thermostat: stochastic, gamma: 0.1}
-    # steady-state rule (granular1d.steady.steady_window) and the Fig. 6 fit range in X/L
-    fit: {z_max: 3.0, min_segments: 4, fig6_x_range: [0.0, 0.5]}
+    # steady-state rule (granular1d.steady.steady_window), the Fig. 6 fit range in X/L and
+    # the rules of the panel claims (workflow/scripts/fig5.py, granular1d.clump.soft_claims)
+    fit: {z_max: 3.0, min_segments: 4, fig6_x_range: [0.0, 0.5], late_fraction: 0.2}
     lengths:
       paper:
         sample_every: 500
-        n_steps: 25000000
-        segments: 50
+        replicas: 4
+        n_steps: 15000000
+        segments: 30
         per_case:
-          nh_gamma0.01: {n_steps: 50000000, segments: 100}
-          nh_gamma0.1: {n_steps: 5000000, segments: 20}
-          stochastic_gamma0.01: {n_steps: 15000000, segments: 30}
-          stochastic_gamma0.1: {n_steps: 5000000, segments: 20}
-      quick: {N: 100, n_steps: 1000000, sample_every: 100, segments: 20}
+          nh_gamma0.01: {n_steps: 50000000, segments: 100, replicas: 1}
+          nh_gamma0.1: {n_steps: 50000000, segments: 100}
+          stochastic_gamma0.01: {n_steps: 30000000, segments: 60}
+          stochastic_gamma0.1: {n_steps: 50000000, segments: 100}
+      quick:
+        N: 100
+        n_steps: 1000000
+        sample_every: 100
+        segments: 20
+        replicas: 2
+        per_case:
+          nh_gamma0.01: {replicas: 1}
+
+  # Fig. 5 (e) with the dissipation exponent 3/2 (F_dis = -gamma D^(3/2) dD/dt) beside the
+  # adopted 1/2 (docs/model.md, reading 1): the evidence for the reading, in
+  # tables/fig5_exponent.csv. Only what that table uses is recorded.
+  fig5_exponent:
+    engine: soft
+    observables: [temperature, profiles]
+    params: {N: 1000, rho: 0.2, h: 0.002, T0: 1.0, T_wall: 1.0, hist_bins: 50,
+             thermostat: stochastic, gamma: 0.01}
+    cases:
+      stochastic_gamma0.01_p1.5: {dis_exponent: 1.5}
+    lengths:
+      paper: {n_steps: 10000000, sample_every: 500, segments: 20, replicas: 4}
+      quick: {N: 100, n_steps: 500000, sample_every: 100, segments: 10, replicas: 2}
 
   # Fig. 4: rigid, inelastic, N = 100, box [-0.5, 0.5], t up to 5x10^4: <x>(t), the
   # density profile and T, averaged over t >= t_eq = t_end / 2 (a drift test on the

@@ -211,3 +211,16 @@ def test_pipeline_refuses_to_group_a_case_run_in_segments(tmp_path):
     assert re.search(r"config: scenes\.fig5\.one_job_per_case: needs runs in one segment; "
                      r"case nh_gamma0.1 has 20 \(paper\)", out.stdout), out.stdout[-2000:]
     assert "Job stats" not in out.stdout
+
+
+def test_a_case_may_set_its_own_replicas():
+    """lengths.per_case.<case>.replicas: that case's replica count (run files, the CLI's
+    range check), not a run parameter; the other cases keep the scene's."""
+    from granular1d import scenes
+    config = yaml.safe_load(Path("config/config.yaml").read_text())
+    assert scenes.case_replicas(config, "fig5", "nh_gamma0.01", "paper") == 1
+    assert scenes.case_replicas(config, "fig5", "stochastic_gamma0.1", "paper") == 4
+    assert "replicas" not in scenes.run_params(config, "fig5", "nh_gamma0.01", "paper")
+    with pytest.raises(ConfigError, match=r"replica = 1: case nh_gamma0.01 .* has 1 replicas"):
+        scenes.replica(config, "fig5", "nh_gamma0.01", 1, "paper")
+    assert scenes.replica(config, "fig5", "nh_gamma0.1", 3, "paper")["replica"] == 3

@@ -149,3 +149,53 @@ def test_loading_ratios_propagate_errors_and_read_the_claim_per_event():
     assert out.per_event_meets_claim and out.steady_both
     table.loc[0, "per_event"] = 0.5  # 50x: below the claim's factor 100
     assert not loading_ratios(table, {"claim": "", "min_ratio": 100}).iloc[0].per_event_meets_claim
+
+
+def fake_replica(rng, T_level, shape, n_seg=20, per_seg=200, nb=50, N=1000):
+    """A segmented run's series: T(t) stationary AR(1) noise about T_level, the density
+    profile `shape` (nb bins, mean 1) with Poisson counts, T(X) = T_level everywhere."""
+    t, starts = grid(n_seg, per_seg)
+    T = T_level + ar1(t.size, 0.5, 0.01, rng)
+    counts = rng.poisson(shape * N * per_seg / nb, size=(n_seg, nb)).astype(float)
+    return ({"t": t, "T": T, "segment_t_start": starts, "segment_t_end": starts + per_seg,
+             "segment_profile_counts": counts,
+             "segment_profile_T": np.full((n_seg, nb), T_level),
+             "segment_count_n_samples": np.full(n_seg, per_seg),
+             "segment_profile_x": np.tile((np.arange(nb) + 0.5) / nb, (n_seg, 1))},
+            {}, {"N": N, "T_wall": 1.0})
+
+
+def test_panel_statistics_over_replicas_and_the_claim_rules():
+    """Four replicas about 0.5: the steady rule holds, T_err is the Student-t half-width of
+    the replica means (1.20 sem for 4); a flat profile is uniform and no clump; 0.4 of the
+    particles in the right-most tenth is a wall clump and not uniform."""
+    from granular1d.panels import panel_stats, tenths
+    from granular1d.windows import t_quantile_err
+    rng = np.random.default_rng(1)
+    flat = np.ones(50)
+    reps = [fake_replica(rng, 0.5, flat) for _ in range(4)]
+    st = panel_stats(reps, late_fraction=0.25)
+    assert st["window"]["steady"] and st["n_replicas"] == 4
+    keep = reps[0][0]["t"] >= st["window"]["t_steady"]
+    means = [r[0]["T"][keep].mean() for r in reps]
+    sem = np.std(means, ddof=1) / 2
+    assert st["T_mean"] == pytest.approx(np.mean(means))
+    assert st["T_err"] == pytest.approx(t_quantile_err(sem, 4)) and st["T_err"] > 1.19 * sem
+    assert st["flat"] and abs(st["T_drop"]) < 1e-12
+    assert st["late_uniform"] and not st["late_clump"]
+    clumped = np.concatenate([np.full(45, 0.6 / 0.9), np.full(5, 4.0)])  # 0.4 in the last tenth
+    assert tenths(clumped)[-1] == pytest.approx(0.4)
+    st = panel_stats([fake_replica(rng, 0.5, clumped) for _ in range(4)], late_fraction=0.25)
+    assert st["late_clump"] and not st["late_uniform"]
+    assert st["late_frac_right"] == pytest.approx(0.4, abs=0.01)
+
+
+def test_replica_loading_rows_combine_into_means_with_the_larger_error():
+    from granular1d.steady import combine_loading_rows
+    from granular1d.windows import t_quantile_err
+    rows = [{"case": "x", "steady": True, "rate": r, "rate_err": 0.01, "n_hits": 10}
+            for r in (1.0, 1.2, 1.1, 1.3)]
+    out = combine_loading_rows(rows)
+    assert out["rate"] == pytest.approx(1.15) and out["n_hits"] == 40 and out["n_replicas"] == 4
+    spread = t_quantile_err(np.std([1.0, 1.2, 1.1, 1.3], ddof=1) / 2, 4)
+    assert out["rate_err"] == pytest.approx(max(spread, 0.01 / 2))

@@ -38,14 +38,27 @@ table2_windows:
   outputs: [tables/table2_windows.csv, tables/table2_windows.provenance.json,
             tables/table2_slope.csv, tables/table2_slope.provenance.json]
   shows: "Table II on common gamma t windows and where the local slope crosses the paper's alpha"
+table2_master:
+  outputs: [tables/table2_master.csv, tables/table2_master.provenance.json,
+            tables/table2_crossings.csv, tables/table2_crossings.provenance.json,
+            figures/table2_master.png, figures/table2_master.pdf]
+  shows: "Table II on its master curve: the local slope against gamma t of all gamma together, every crossing of the paper's alphas"
+table2_peak:
+  outputs: [tables/table2_peak.csv, tables/table2_peak.provenance.json]
+  shows: "Table II, rho = 0.83: the local slope's peak against N and the step bound (the referee target adds N = 4000, fixed h, exponent 3/2)"
 fig4:
   outputs: [tables/fig4.csv, tables/fig4.provenance.json, figures/fig4.png, figures/fig4.pdf]
   shows: "Fig. 4: the rigid inelastic gas's centre of mass and profiles: clump (extraordinary state) or uniform"
 fig5:
   outputs: [tables/fig5.csv, tables/fig5.provenance.json, tables/fig5_profiles.csv,
-            tables/fig5_profiles.provenance.json, figures/fig5.png, figures/fig5.pdf,
+            tables/fig5_profiles.provenance.json, tables/fig5_claims.csv,
+            tables/fig5_claims.provenance.json, figures/fig5.png, figures/fig5.pdf,
             figures/fig5_running_T.png, figures/fig5_running_T.pdf]
-  shows: "Fig. 5: steady temperature profiles of the dissipative soft gas, exponential decay lengths"
+  shows: "Fig. 5: steady temperature profiles of the dissipative soft gas over replicas, and the table deciding each panel's claim"
+fig5_exponent:
+  outputs: [tables/fig5_exponent.csv, tables/fig5_exponent.provenance.json,
+            figures/fig5_exponent.png, figures/fig5_exponent.pdf]
+  shows: "Fig. 5 (e) with the dissipation exponent 3/2 beside the adopted 1/2: the evidence for the reading"
 fig6:
   outputs: [tables/fig6.csv, tables/fig6.provenance.json, figures/fig6.png, figures/fig6.pdf]
   shows: "Fig. 6: steady density profiles of the dissipative soft gas"

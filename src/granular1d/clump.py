@@ -37,6 +37,10 @@ Rules of the verdicts (`RULES`, stated in the provenance as well):
            snapshots (binomial, p = 0.1), which bounds that of time averages of a uniform
            gas: it guards against a small or zero replica spread (frozen cooling state,
            lattice start whose replicas agree) calling a chance deviation significant;
+  wall clump (soft gas, Fig. 5 (f), `wall_clump`): the right-most tenth holds at least
+           SOFT_CLUMP_SHARE = 0.3 of the particles (three times its uniform share) and is
+           the densest tenth. The rigid rule's majority cannot be met there: a tenth of the
+           soft box (rho-bar = 0.2) close packed at spacing ~1.1 sigma holds ~0.45 of them;
   larger oscillation (variant row): osc_ratio = com_rms(variant) / com_rms(c) exceeds 1
            by more than 3 standard errors of the ratio.
 """
@@ -48,10 +52,13 @@ from .analysis import replica_mean
 from .collect import wall_seconds
 
 CLUMP_FRACTION = 0.5
+SOFT_CLUMP_SHARE = 0.3
 N_SIGMA = 3.0
 RULES = {
     "clump": f"frac_right >= {CLUMP_FRACTION} (majority in the right-most tenth)",
     "uniform": f"every tenth's fraction within {N_SIGMA} x max(err, sqrt(0.09 / (N R))) of 0.1",
+    "wall_clump": f"soft: right-most tenth >= {SOFT_CLUMP_SHARE} of the particles and the "
+                  "densest tenth",
     "larger_oscillation": f"com_rms(variant) / com_rms(c) - 1 > {N_SIGMA} err of the ratio",
     "steady": f"|drift| <= {N_SIGMA} err: replica-mean <x> over the two halves of the window",
     "errors": "replica standard error (ddof = 1) of per-replica time averages over t >= t_eq",
@@ -114,6 +121,15 @@ def is_uniform(s, N, n_replicas):
     snapshot_sd = np.sqrt(0.09 / (N * n_replicas))
     tolerance = N_SIGMA * np.array([max(s[f"tenth{k}_err"], snapshot_sd) for k in range(10)])
     return bool(np.all(deviation <= tolerance)), float(deviation.max())
+
+
+def wall_clump(s):
+    """The soft `wall clump` rule on a summary with tenth0..tenth9 (fractions of the
+    particles per tenth of the box): dict(clump, rule)."""
+    share = np.array([s[f"tenth{k}"] for k in range(10)])
+    clump = bool(share[9] >= SOFT_CLUMP_SHARE and share[9] >= share.max())
+    return {"clump": clump, "rule": f"right-most tenth >= {SOFT_CLUMP_SHARE} of the particles "
+                                    "and the densest tenth"}
 
 
 def oscillation_ratio(variant, c):

@@ -46,6 +46,15 @@ def scene(config, name, fidelity):
     return {**block, "replicas": replicas, "run_lengths": lengths, "per_case": per_case}
 
 
+def case_replicas(config, name, case, fidelity):
+    """Replicas of one case: its `per_case` entry's `replicas`, else the scene's."""
+    s = scene(config, name, fidelity)
+    if case not in s["cases"]:
+        raise ConfigError(f"case: unknown {case!r} of scene {name}; allowed: "
+                          f"{', '.join(s['cases'])}")
+    return int(s["per_case"].get(case, {}).get("replicas", s["replicas"]))
+
+
 def grouped_cases(config, name):
     """Cases of a scene whose replicas run in one job, in the config's order:
     `one_job_per_case: true` every case, a list those cases, false or absent none."""
@@ -75,6 +84,7 @@ def run_params(config, name, case, fidelity):
     params = case_params(s, case)
     lengths = {**s["run_lengths"], **s["per_case"].get(case, {})}
     lengths.pop("segments", None)  # how the run is executed, not a parameter: run_segments
+    lengths.pop("replicas", None)  # how many runs, not a parameter: case_replicas
     for key in ("t_end", "sample_dt"):
         if f"gamma_{key}" in lengths:
             if not params.get("gamma", 0) > 0:
@@ -93,9 +103,10 @@ def replica(config, name, case, index, fidelity):
     """Everything runner.run_case needs to redo pipeline replica `index` of (scene, case):
     {engine, params, observables, base_seed, scene, case, replica, fidelity, segments}."""
     s = scene(config, name, fidelity)
-    if not 0 <= index < s["replicas"]:
-        raise ConfigError(f"replica = {index}: scene {name} ({fidelity}) has "
-                          f"{s['replicas']} replicas; allowed range [0, {s['replicas'] - 1}]")
+    n = case_replicas(config, name, case, fidelity)
+    if not 0 <= index < n:
+        raise ConfigError(f"replica = {index}: case {case} of scene {name} ({fidelity}) has "
+                          f"{n} replicas; allowed range [0, {n - 1}]")
     return {"engine": s["engine"], "params": run_params(config, name, case, fidelity),
             "observables": observables(config, name),
             "base_seed": int(config.get("seed", DEFAULT_SEED)), "scene": name, "case": case,

@@ -27,6 +27,7 @@ import numpy as np
 import pandas as pd
 
 from .analysis import NotEquilibratedError, block_average, equilibration_index
+from .windows import t_quantile_err
 
 __all__ = ["boundary_rates", "energy_balance", "steady_profiles", "steady_window"]
 
@@ -216,6 +217,31 @@ def loading_row(case, series, params, window):
         "input_per_time_balance": b["dissipation"] + b["dE_dt"],
         "input_per_time_balance_err": np.hypot(b["dissipation_err"], b["dE_dt_err"]),
     }
+
+
+def combine_loading_rows(rows):
+    """One energy_loading row from the rows of a case's replicas (same window): each
+    number the replica mean; each error (a column with an `_err` partner) the larger of
+    the Student-t 68 % error of that mean and sqrt(sum err_i^2) / R; counts summed."""
+    if len(rows) == 1:
+        return dict(rows[0])
+    R = len(rows)
+    frame = pd.DataFrame(rows)
+    out = dict(rows[0])
+    for col in frame.columns:
+        if col.endswith("_err") or not pd.api.types.is_numeric_dtype(frame[col]) \
+                or frame[col].dtype == bool:
+            continue
+        if col.startswith("n_"):
+            out[col] = int(frame[col].sum())
+            continue
+        out[col] = float(frame[col].mean())
+        if f"{col}_err" in frame:
+            spread = t_quantile_err(float(frame[col].std(ddof=1)) / math.sqrt(R), R)
+            within = float(np.sqrt(np.nansum(frame[f"{col}_err"] ** 2))) / R
+            out[f"{col}_err"] = max(spread, within)
+    out["n_replicas"] = R
+    return out
 
 
 def ratio(a, da, b, db):

@@ -23,7 +23,8 @@ from scipy import stats
 from .analysis import replica_mean
 from .fit import fit_power_law, local_slope
 
-__all__ = ["alpha_window_grid", "inverse_log_decay", "inverse_log_decay_replicas",
+__all__ = ["alpha_window_grid", "crossings", "inverse_log_decay", "inverse_log_decay_replicas",
+           "master_slope", "max_window_alpha", "secant_weights", "slope_grid",
            "slope_crossing", "t_quantile_err"]
 
 
@@ -138,4 +139,133 @@ def inverse_log_decay_replicas(curves, target, t_min):
     out.update(a_err=a_err, b_err=b_err, n_replicas=n,
                t_target_err=out["t_target"] * lt_err if np.isfinite(out["t_target"])
                else float("nan"))
+    return out
+
+
+def secant_weights(u):
+    """Weights w_j >= 0 (sum 1) with which the least-squares slope of f on u, over the
+    samples u_0 < ... < u_m, is the mean of the secant slopes (f_{j+1} - f_j) / (u_{j+1} -
+    u_j): w_j = (u_{j+1} - u_j) sum_{i > j} (u_i - u-bar) / sum_i (u_i - u-bar)^2.
+
+    Why: with f_i = f_0 + sum_{j < i} s_j du_j, the slope sum_i (u_i - u-bar) f_i / S
+    regroups into sum_j s_j du_j sum_{i > j} (u_i - u-bar) / S; the tail sums of centred
+    sorted values are >= 0, and the weights sum to sum_i (u_i - u-bar)(u_i - u_0) / S = 1.
+    So a fit of ln T on ln t over ANY window is a positively weighted mean of the local
+    slope inside it and can never exceed the local slope's largest value there."""
+    u = np.asarray(u, dtype=float)
+    if u.size < 2 or np.any(np.diff(u) <= 0):
+        raise ValueError("need at least 2 strictly increasing abscissae")
+    c = u - u.mean()
+    tails = np.cumsum(c[::-1])[::-1][1:]  # sum_{i > j} c_i for j = 0 .. m - 1
+    return np.diff(u) * tails / np.sum(c**2)
+
+
+def max_window_alpha(t, T, min_decades=0.5, points_per_decade=10):
+    """The largest least-squares exponent alpha = -slope of ln T on ln t over any window of
+    at least `min_decades`, windows on the log bins of ``fit.local_slope`` (a grid of
+    1 / points_per_decade decades). Returns dict(alpha, t_min, t_max)."""
+    t, T = np.asarray(t, dtype=float), np.asarray(T, dtype=float)
+    ok = (t > 0) & (T > 0)
+    u, f = np.log(t[ok]), np.log(T[ok])
+    edges = np.arange(math.floor(u[0] / math.log(10) * points_per_decade),
+                      math.ceil(u[-1] / math.log(10) * points_per_decade) + 1)
+    bins = edges * math.log(10) / points_per_decade
+    k = np.searchsorted(u, bins)
+    # prefix sums: every window's regression in O(1)
+    cs = [np.concatenate([[0.0], np.cumsum(a)]) for a in (np.ones_like(u), u, f, u * u, u * f)]
+    best = {"alpha": -math.inf, "t_min": math.nan, "t_max": math.nan}
+    span = int(round(min_decades * points_per_decade))
+    for i in range(k.size):
+        for j in range(i + span, k.size):
+            n, su, sf, suu, suf = (c[k[j]] - c[k[i]] for c in cs)
+            if n < 3:
+                continue
+            den = n * suu - su * su
+            if den <= 0:
+                continue
+            alpha = -(n * suf - su * sf) / den
+            if alpha > best["alpha"]:
+                best = {"alpha": float(alpha), "t_min": float(math.exp(bins[i])),
+                        "t_max": float(math.exp(bins[j]))}
+    return best
+
+
+def slope_grid(curves, gamma, points_per_decade=10, window_decades=0.5):
+    """Each replica's local slope (``fit.local_slope``) on a common grid of gamma t (the
+    points 10^(k / points_per_decade)), by linear interpolation in ln gamma t inside the
+    replica's own range (NaN outside). Returns (gamma_t grid, array replicas x grid)."""
+    per = []
+    for t, T in curves:
+        tc, s = local_slope(t, T, points_per_decade=points_per_decade,
+                            window_decades=window_decades)
+        per.append((np.log(gamma * tc), s))
+    lo = min(u[0] for u, _ in per)
+    hi = max(u[-1] for u, _ in per)
+    step = math.log(10) / points_per_decade
+    grid = np.arange(math.ceil(lo / step - 1e-9), math.floor(hi / step + 1e-9) + 1) * step
+    out = np.full((len(per), grid.size), np.nan)
+    for r, (u, s) in enumerate(per):
+        inside = (grid >= u[0] - 1e-12) & (grid <= u[-1] + 1e-12)
+        out[r, inside] = np.interp(grid[inside], u, s)
+    return np.exp(grid), out
+
+
+def master_slope(cases, **slope_kw):
+    """The local slope against gamma t of one density from every gamma together.
+
+    cases: {gamma: curves}. Per grid point (``slope_grid``): `slope` the mean over every
+    replica of every gamma that covers it, `slope_err` the Student-t 68 % half-width of
+    that mean, `n` replicas, `n_gamma` gammas, `gamma_spread` the largest minus the
+    smallest per-gamma mean (how well the curves collapse). Also one row set per gamma
+    (curve = its gamma) with its own replicas. Returns a DataFrame with columns curve,
+    gamma_t, slope, slope_err, n, n_gamma, gamma_spread."""
+    grids = {g: slope_grid(c, g, **slope_kw) for g, c in cases.items()}
+    step = {round(math.log10(x), 6) for gt, _ in grids.values() for x in gt}
+    keys = sorted(step)
+    rows = []
+    table = {g: dict(zip((round(math.log10(x), 6) for x in gt), s.T)) for g, (gt, s) in
+             grids.items()}
+    for key in keys:
+        per_gamma = {g: v[key][np.isfinite(v[key])] for g, v in table.items() if key in v}
+        per_gamma = {g: v for g, v in per_gamma.items() if v.size}
+        for g, v in per_gamma.items():
+            rows.append(_slope_row(f"gamma={g:g}", 10**key, v, 1, 0.0))
+        if per_gamma:
+            every = np.concatenate(list(per_gamma.values()))
+            means = [v.mean() for v in per_gamma.values()]
+            rows.append(_slope_row("all", 10**key, every, len(per_gamma),
+                                   float(max(means) - min(means))))
+    return pd.DataFrame(rows)
+
+
+def _slope_row(curve, gt, values, n_gamma, spread):
+    mean, sem, n = replica_mean(values)
+    return {"curve": curve, "gamma_t": float(gt), "slope": mean,
+            "slope_err": t_quantile_err(sem, n), "n": n, "n_gamma": n_gamma,
+            "gamma_spread": spread}
+
+
+def crossings(gt, s, err, target):
+    """Every crossing of a slope curve s(gamma t) with `target`.
+
+    Each crossing by linear interpolation in ln gamma t between the bracketing grid
+    points; its error by the delta method, d ln(gamma t) = err / |ds / d ln gamma t| (the
+    curve's replica error over its local steepness; large near a peak). Returns a list of
+    dicts (gt_cross, gt_cross_err, ln_gt_err, direction 'rising' / 'falling')."""
+    gt, s, err = (np.asarray(a, dtype=float) for a in (gt, s, err))
+    ok = np.isfinite(s)
+    gt, s, err = gt[ok], s[ok], err[ok]
+    u = np.log(gt)
+    d = s - target
+    out = []
+    for i in np.flatnonzero(np.sign(d[:-1]) * np.sign(d[1:]) < 0):
+        f = d[i] / (d[i] - d[i + 1])
+        lg = u[i] + f * (u[i + 1] - u[i])
+        deriv = (s[i + 1] - s[i]) / (u[i + 1] - u[i])
+        e = np.nanmax(err[i:i + 2])
+        ln_err = e / abs(deriv) if deriv else math.inf
+        out.append({"gt_cross": float(math.exp(lg)),
+                    "gt_cross_err": float(math.exp(lg) * ln_err),
+                    "ln_gt_err": float(ln_err),
+                    "direction": "rising" if deriv > 0 else "falling"})
     return out

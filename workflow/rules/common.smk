@@ -65,21 +65,20 @@ def case_of(name, case):
     return case
 
 
+def case_replicas(name, case, fidelity=FIDELITY):
+    """Replicas of one case (its per_case `replicas`, else the scene's)."""
+    return scenes.case_replicas(config, name, case, fidelity)
+
+
 def run_files(name):
     """Every replica file of a scene, all cases."""
-    s = scene(name)
-    return expand(
-        out("runs/{scene}/{case}/seed{seed}.h5"),
-        scene=name,
-        case=list(s["cases"]),
-        seed=range(s["replicas"]),
-    )
+    return [path for case in scene(name)["cases"] for path in case_files(name, case)]
 
 
 def case_files(name, case):
     """Every replica file of one case of a scene (the case checked against the config)."""
     return expand(out("runs/{scene}/{case}/seed{seed}.h5"), scene=name,
-                  case=case_of(name, case), seed=range(scene(name)["replicas"]))
+                  case=case_of(name, case), seed=range(case_replicas(name, case)))
 
 
 def check_all_runs():
@@ -162,6 +161,11 @@ PER_CASE = [name for name, cases in GROUPED.items() if cases]
 for _name in PER_CASE:
     for _fidelity in config["scenes"][_name]["lengths"]:
         for _case in GROUPED[_name]:
+            if case_replicas(_name, _case, _fidelity) != scene(_name, _fidelity)["replicas"]:
+                raise WorkflowError(
+                    f"config: scenes.{_name}.one_job_per_case: case {_case} sets its own "
+                    f"replicas ({_fidelity}); a grouped case runs the scene's "
+                    f"{scene(_name, _fidelity)['replicas']}")
             if run_segments(_name, _case, _fidelity) > 1:
                 raise WorkflowError(
                     f"config: scenes.{_name}.one_job_per_case: needs runs in one segment; "

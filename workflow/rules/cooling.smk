@@ -141,3 +141,82 @@ rule eq17:
         **AGGREGATE,
     script:
         "../scripts/eq17.py"
+
+
+rule table2_master:
+    # Table II on its master curve: the local slope against gamma t from every gamma of a
+    # density together, with replica bands, and every crossing of the paper's alphas.
+    input:
+        runs=run_files("cooling_soft"),
+    output:
+        master=out("tables/table2_master.csv"),
+        master_meta=out("tables/table2_master.provenance.json"),
+        crossings=out("tables/table2_crossings.csv"),
+        crossings_meta=out("tables/table2_crossings.provenance.json"),
+        png=report(out("figures/table2_master.png"), caption="../report/table2_master.rst",
+                   category="Figures"),
+        pdf=out("figures/table2_master.pdf"),
+    log:
+        out("logs/table2_master.log"),
+    benchmark:
+        out("benchmarks/table2_master.tsv")
+    params:
+        code=code_of("table2_master"),
+        paper=PAPER["table2"],
+        fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
+    script:
+        "../scripts/table2_master.py"
+
+
+RHO083_WEAK = next(r["alpha"] for r in PAPER["table2"] if r["rho"] == 0.83 and r["gamma"] < 0.01)
+RHO083_CASES = [c for c, v in config["scenes"]["cooling_soft"]["cases"].items()
+                if v.get("rho") == 0.83]
+
+
+rule table2_peak:
+    # rho = 0.83: the local slope's peak against N (100, 1000) and h_max (0.005, 0.01).
+    input:
+        reference=[f for c in RHO083_CASES for f in case_files("cooling_soft", c)],
+        variants=run_files("cooling_peak"),
+    output:
+        csv=out("tables/table2_peak.csv"),
+        meta=out("tables/table2_peak.provenance.json"),
+    log:
+        out("logs/table2_peak.log"),
+    benchmark:
+        out("benchmarks/table2_peak.tsv")
+    params:
+        code=code_of("table2_peak"),
+        paper_alpha=RHO083_WEAK,
+        fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
+    script:
+        "../scripts/table2_peak.py"
+
+
+rule table2_peak_referee:
+    # The same with the referee's expensive checks: N = 4000, fixed h = 0.001, exponent 3/2.
+    input:
+        reference=[f for c in RHO083_CASES for f in case_files("cooling_soft", c)],
+        variants=run_files("cooling_peak") + run_files("cooling_referee"),
+    output:
+        csv=out("tables/table2_peak_referee.csv"),
+        meta=out("tables/table2_peak_referee.provenance.json"),
+    log:
+        out("logs/table2_peak_referee.log"),
+    benchmark:
+        out("benchmarks/table2_peak_referee.tsv")
+    params:
+        code=code_of("table2_peak"),
+        paper_alpha=RHO083_WEAK,
+        fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
+    script:
+        "../scripts/table2_peak.py"

@@ -17,6 +17,8 @@ rule fig5:
         meta=out("tables/fig5.provenance.json"),
         profiles=out("tables/fig5_profiles.csv"),
         profiles_meta=out("tables/fig5_profiles.provenance.json"),
+        claims=out("tables/fig5_claims.csv"),
+        claims_meta=out("tables/fig5_claims.provenance.json"),
         png=report(out("figures/fig5.png"), caption="../report/fig5.rst", category="Figures"),
         pdf=out("figures/fig5.pdf"),
         running_png=report(out("figures/fig5_running_T.png"),
@@ -37,6 +39,34 @@ rule fig5:
         **AGGREGATE,
     script:
         "../scripts/fig5.py"
+
+
+rule fig5_exponent:
+    # Fig. 5 (e) with the dissipation exponent 3/2 beside the adopted 1/2 (the reading's
+    # evidence): mean T, profiles and their exponential decay lengths.
+    input:
+        half=case_files("fig5", "stochastic_gamma0.01"),
+        three_halves=run_files("fig5_exponent"),
+    output:
+        csv=out("tables/fig5_exponent.csv"),
+        meta=out("tables/fig5_exponent.provenance.json"),
+        png=report(out("figures/fig5_exponent.png"), caption="../report/fig5_exponent.rst",
+                   category="Figures"),
+        pdf=out("figures/fig5_exponent.pdf"),
+    log:
+        out("logs/fig5_exponent.log"),
+    benchmark:
+        out("benchmarks/fig5_exponent.tsv")
+    params:
+        code=code_of("fig5_exponent"),
+        steady=config["scenes"]["fig5"]["fit"],
+        paper=PAPER["fig5"]["stochastic_gamma_0.01_T"],
+        fidelity=FIDELITY,
+    threads: 1
+    resources:
+        **AGGREGATE,
+    script:
+        "../scripts/fig5_exponent.py"
 
 
 rule fig6:

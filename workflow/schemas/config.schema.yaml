@@ -168,6 +168,7 @@ $defs:
       n_boot: {type: integer, minimum: 1, description: "block bootstrap resamples"}
       z_max: {type: number, exclusiveMinimum: 0, description: "steady-state rule: halves of the window agree within z_max errors (granular1d.steady)"}
       min_segments: {type: integer, minimum: 1, description: "steady-state rule: segments the steady window needs at least"}
+      late_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, description: "Fig. 5 claims: the late state is the last late_fraction of the run (whole segments)"}
       fig6_x_range:
         type: array
         items: {type: number, minimum: 0, maximum: 1}

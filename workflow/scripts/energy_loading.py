@@ -8,7 +8,10 @@ segments, granular1d.steady.boundary_rates); events are counted over the same st
 the energy. The energy balance (input = dissipation + dE/dt, granular1d.steady.
 energy_balance) checks the bookkeeping; once it holds, dissipation + dE/dt is a second,
 less noisy measure of the input per unit time (input_per_time_balance). Ratios
-stochastic / NH with propagated errors.
+stochastic / NH with propagated errors. A case of several replicas: every number is the
+mean of the replicas' rows over the same window, its error the larger of the Student-t
+68 % error of that mean and the propagated within-replica errors
+(granular1d.steady.combine_loading_rows).
 """
 import sys
 
@@ -22,16 +25,16 @@ import pandas as pd  # noqa: E402
 
 from granular1d.collect import runs_by_case  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.steady import loading_ratios, loading_row  # noqa: E402
+from granular1d.steady import combine_loading_rows, loading_ratios, loading_row  # noqa: E402,E501
 
 sm = snakemake  # noqa: F821
 runs = runs_by_case(sm.input.runs, sm.config)
 windows = pd.read_csv(sm.input.fig5).set_index("case")
 rows, summaries = [], []
 for case, reps in runs.items():
-    (series, attrs, params), = reps
-    summaries.append(run_summary(attrs))
-    rows.append(loading_row(case, series, params, windows.loc[case]))
+    summaries += [run_summary(a) for _, a, _ in reps]
+    rows.append(combine_loading_rows([loading_row(case, series, params, windows.loc[case])
+                                      for series, _, params in reps]))
 table = pd.DataFrame(rows).sort_values(["gamma", "thermostat"])
 ratio_table = loading_ratios(table, sm.params.paper)
 

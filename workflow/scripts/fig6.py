@@ -1,7 +1,9 @@
 """Fig. 6: ln T against X/L at gamma = 0.01 for both thermostats, with least-squares lines
 over the left half (rule fig6).
 
-Profiles over each run's steady window as found for Fig. 5 (fig5.csv: t_steady, steady).
+Profiles over each case's steady window as found for Fig. 5 (fig5.csv: t_steady, steady),
+their mean over the case's replicas with the Student-t 68 % error of that mean
+(granular1d.panels; one replica: the sem over the window's segments).
 Fit: granular1d.fit.fit_exponential_profile, T(X) = T0 exp(-X / l) on x = X/L in the
 configured range, weighted by the per-bin errors (sem over the window's segments,
 absolute_sigma): l_err from those errors; l_err_scaled = l_err x sqrt(max(chi2_red, 1))
@@ -22,7 +24,7 @@ import pandas as pd  # noqa: E402
 from granular1d.collect import runs_by_case  # noqa: E402
 from granular1d.fit import fit_exponential_profile  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.steady import steady_profiles  # noqa: E402
+from granular1d.panels import replica_profiles  # noqa: E402
 
 sm = snakemake  # noqa: F821
 LABEL = {"wall_particle_nh": "wall particle + NH", "stochastic": "stochastic wall"}
@@ -33,15 +35,17 @@ x_range = tuple(sm.params.x_range)
 rows, summaries = [], []
 fig, ax = plt.subplots(figsize=(6.5, 4.5), constrained_layout=True)
 for i, case in enumerate(sm.params.cases):
-    (series, attrs, params), = runs[case]
-    summaries.append(run_summary(attrs))
+    reps = runs[case]
+    series, _, params = reps[0]
+    summaries += [run_summary(a) for _, a, _ in reps]
     w = windows.loc[case]
     first = int(np.searchsorted(series["segment_t_start"], w["t_steady"] * (1 - 1e-12)))
-    prof = steady_profiles(series, first, params["N"])
+    prof = replica_profiles(reps, first, params["N"])
     x, T, T_err = prof["x"], prof["T"], prof["T_err"]
     L = params["N"] / params["rho"]
     row = {"case": case, "thermostat": params["thermostat"], "gamma": params["gamma"],
-           "N": params["N"], "steady": bool(w["steady"]), "t_steady": w["t_steady"],
+           "N": params["N"], "n_replicas": len(reps), "steady": bool(w["steady"]),
+           "t_steady": w["t_steady"],
            "x_min": x_range[0], "x_max": x_range[1]}
     try:
         f = fit_exponential_profile(x, T, T_err, x_range=x_range)
