@@ -62,7 +62,8 @@ def units(config, scene, case, fidelity):
     s = scenes.scene(config, scene, fidelity)
     p = check_params(s["engine"], scenes.run_params(config, scene, case, fidelity),
                      s.get("observables", []))
-    return cost.work_estimate(s["engine"], p)[2], s["replicas"]
+    return cost.work_estimate(s["engine"], p)[2], scenes.case_replicas(config, scene, case,
+                                                                       fidelity)
 
 
 def predict(results, config, fidelity, jobs):

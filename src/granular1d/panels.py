@@ -14,9 +14,9 @@ Per panel (one case, R replicas on one sampling grid):
              replica), their replica mean and t-quantile error (R = 1: sem over segments).
   late state the last `late_fraction` of the run (whole segments, at least one): the
              same profiles, T_late (replica mean and t error), tenths of the density
-             (the fraction of particles per tenth of the box, uniform 0.1 each) and the
-             late exponent -d ln T / d ln t (least-squares slope over the late state,
-             per replica, replica mean and t error).
+             (the fraction of particles per tenth of the box, uniform 0.1 each); the
+             late exponent -d ln T / d ln t is the least-squares slope of ln T on ln t
+             over the run's second half (per replica; replica mean and t error).
   flatness   T_drop = (T of the left-most tenth - T of the right-most tenth) / T_mean over
              the window, per replica (replica mean and t error); mirror_corr the Pearson
              correlation of the mean T(X) and rho(X) profiles (-1: mirror images, constant
@@ -140,7 +140,8 @@ def panel_stats(reps, z_max=3.0, min_segments=4, late_fraction=0.2):
     late = replica_profiles(reps, first_late, N)
     in_late = t >= seg_start[first_late] - tol
     T_late, T_late_err, _, _ = _mean_err(T_reps[:, in_late].mean(axis=1))
-    slope, slope_err, _, _ = _mean_err([late_exponent(t[in_late], T[in_late]) for T in T_reps])
+    half = t >= 0.5 * t[-1]
+    slope, slope_err, _, _ = _mean_err([late_exponent(t[half], T[half]) for T in T_reps])
     drops = []
     for rho_k, T_k, Tm in zip(prof["rho_reps"], prof["T_reps"], T_reps[:, in_window].mean(1)):
         left, right, _ = _tenth_T(rho_k, T_k)
@@ -158,7 +159,8 @@ def panel_stats(reps, z_max=3.0, min_segments=4, late_fraction=0.2):
     clump = wall_clump(summary)
     rho_c = prof["rho"] - prof["rho"].mean()
     T_c = prof["T"] - np.nanmean(prof["T"])
-    mirror = float(np.nansum(rho_c * T_c) / math.sqrt(np.nansum(rho_c**2) * np.nansum(T_c**2)))
+    norm = math.sqrt(np.nansum(rho_c**2) * np.nansum(T_c**2))
+    mirror = float(np.nansum(rho_c * T_c) / norm) if norm > 0 else math.nan
     T_wall = params.get("T_wall", 1.0)
     still_cooling = bool(np.isfinite(slope_err) and slope > N_SIGMA * slope_err)
     cold = (T_mean if w["steady"] else T_late) <= COLD_T * T_wall

@@ -143,8 +143,9 @@ claims = [
           f"across the box; mirror_corr {d['mirror_corr']:.2f}"),
     claim("c_cools_to_zero", "c", "T_late", c["T_late"], c["T_late_err"], 0.0,
           c["cools_to_zero"], RULES["cools_to_zero"],
-          f"T = {c['T_late']:.4f} +- {c['T_late_err']:.4f} over t >= {c['t_late']:.3g}, still "
-          f"falling as t^-{c['late_exponent']:.2f} +- {c['late_exponent_err']:.2f}"),
+          f"T = {c['T_late']:.2g} +- {c['T_late_err']:.2g} over t >= {c['t_late']:.3g}; over the "
+          f"second half T ~ t^-a, a = {c['late_exponent']:.2f} +- {c['late_exponent_err']:.2f}"
+          f"; steady: {rows[2]['steady']}"),
     claim("c_uniform_density", "c", "late_max_tenth_deviation", c["late_max_tenth_deviation"],
           np.nan, 0.0, c["late_uniform"], RULES["uniform"],
           "late tenths " + ", ".join(f"{c[f'late_tenth{k}']:.3f}" for k in range(10))),
