@@ -199,3 +199,17 @@ def test_replica_loading_rows_combine_into_means_with_the_larger_error():
     assert out["rate"] == pytest.approx(1.15) and out["n_hits"] == 40 and out["n_replicas"] == 4
     spread = t_quantile_err(np.std([1.0, 1.2, 1.1, 1.3], ddof=1) / 2, 4)
     assert out["rate_err"] == pytest.approx(max(spread, 0.01 / 2))
+
+
+def test_replica_drift_test_allows_slow_fluctuations_and_catches_a_common_drift():
+    """Four stationary replicas with a correlation time of ~1/20 of the run: their halves
+    differ by chance in each replica, which the replicas' spread measures; a drift shared
+    by every replica (30 % over the run) is still rejected."""
+    rng = np.random.default_rng(4)
+    t, starts = grid(40, 500)
+    reps = np.array([1.0 + ar1(t.size, 0.999, 0.03, rng) for _ in range(4)])
+    w = steady_window(t, reps.mean(axis=0), starts, T_replicas=reps)
+    assert abs(w["drift_z"]) < 3.0
+    drifting = reps - 0.3 * t / t[-1]
+    w = steady_window(t, drifting.mean(axis=0), starts, T_replicas=drifting)
+    assert not w["steady"] and w["drift_z"] < -3.0 and "replicas" in w["reason"]

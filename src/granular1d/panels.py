@@ -3,9 +3,9 @@ replica error, the steady and late profiles, and the numbers that decide the pan
 claims (rule fig5 reads the runs, calls `panel_stats`, tabulates and plots).
 
 Per panel (one case, R replicas on one sampling grid):
-  window     the steady rule of ``steady.steady_window`` applied to the replica-mean T(t)
-             (R = 1: the run's own T(t)); n_steady_replicas counts the replicas that pass
-             the same rule alone.
+  window     the steady rule of ``steady.steady_window`` applied to the replica-mean T(t),
+             its drift test with replica errors (R = 1: the run's own T(t), blocking);
+             n_steady_replicas counts the replicas that pass the rule alone.
   T_mean     replica mean of each replica's time average over the window; T_err the
              Student-t 68 % half-width of that mean (``windows.t_quantile_err``: 1.20 sem
              for R = 4), T_sem the plain standard error. R = 1: Flyvbjerg-Petersen
@@ -120,7 +120,8 @@ def panel_stats(reps, z_max=3.0, min_segments=4, late_fraction=0.2):
     T_reps = _stack(reps, "T")
     seg_start = np.asarray(series0["segment_t_start"], dtype=float)
     T_bar = T_reps.mean(axis=0)
-    w = steady_window(t, T_bar, seg_start, z_max=z_max, min_segments=min_segments)
+    w = steady_window(t, T_bar, seg_start, z_max=z_max, min_segments=min_segments,
+                      T_replicas=T_reps)
     n_steady = sum(bool(steady_window(t, T, seg_start, z_max=z_max,
                                       min_segments=min_segments)["steady"]) for T in T_reps)
     tol = 1e-9 * max(1.0, float(seg_start[-1]))

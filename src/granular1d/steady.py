@@ -12,6 +12,11 @@ Steady-state rule (`steady_window`), on the running temperature T(t) of the whol
    (`analysis.block_average`, which allows for the correlation of T). MSER alone accepts
    a slow monotonic drift whose early part is far enough below the start; this catches it.
 steady = (1) and (2) and (3) passed; `reason` names the first that failed.
+With independent replicas (`T_replicas`, R >= 2 series on the grid of t, T their mean) the
+rule runs on the replica mean and the drift test of (3) takes its error from the replicas:
+each replica's second-half minus first-half mean, their mean against the Student-t 68 %
+half-width of that mean (blocking errors of a series whose correlation time approaches the
+window, as with the slow density modes of Fig. 5 at gamma = 0.001, are lower bounds).
 
 Errors: T over the window by blocking (`T_err`); profiles bin by bin and boundary rates from
 the spread of the window's segments (segments as blocks, sem over segments; valid when a
@@ -32,10 +37,11 @@ from .windows import t_quantile_err
 __all__ = ["boundary_rates", "energy_balance", "steady_profiles", "steady_window"]
 
 
-def steady_window(t, T, seg_start, z_max=3.0, min_segments=4):
+def steady_window(t, T, seg_start, z_max=3.0, min_segments=4, T_replicas=None):
     """Where the steady state starts (module docstring, rule 1-3).
 
-    t, T: the sampled temperature of the whole run; seg_start: start times of the segments.
+    t, T: the sampled temperature of the whole run; seg_start: start times of the segments;
+    T_replicas: optional (R, len(t)) replicas whose mean is T (module docstring).
     Returns dict(steady, reason, t_mser, t_steady, first_segment, n_segments, drift_z,
     drift_rel, T_mean, T_err, T_plateau, n_samples).
     """
@@ -53,15 +59,24 @@ def steady_window(t, T, seg_start, z_max=3.0, min_segments=4):
             reasons.append(f"fewer than {min_segments} segments after the transient")
         first = max(0, n_seg - min_segments)
     t_steady = float(seg_start[first])
-    window = T[t >= t_steady - 1e-9 * max(1.0, t_steady)]
+    in_window = t >= t_steady - 1e-9 * max(1.0, t_steady)
+    window = T[in_window]
     half = window.size // 2
-    a, b = block_average(window[:half]), block_average(window[half:])
-    drift = b["mean"] - a["mean"]
-    drift_z = drift / math.hypot(a["err"], b["err"]) if a["err"] or b["err"] else math.inf
-    if not abs(drift_z) < z_max:
+    reps = None if T_replicas is None else np.asarray(T_replicas, dtype=float)[:, in_window]
+    if reps is not None and reps.shape[0] >= 2:
+        drifts = reps[:, half:].mean(axis=1) - reps[:, :half].mean(axis=1)
+        drift = float(drifts.mean())
+        err = t_quantile_err(float(drifts.std(ddof=1)) / math.sqrt(drifts.size), drifts.size)
+        drift_z = drift / err if err > 0 else math.inf
+        short = f" ({drifts.size} replicas' halves)"
+    else:
+        a, b = block_average(window[:half]), block_average(window[half:])
+        drift = b["mean"] - a["mean"]
+        drift_z = drift / math.hypot(a["err"], b["err"]) if a["err"] or b["err"] else math.inf
         short = "" if a["plateau"] and b["plateau"] else (
             " (blocking errors without a plateau, lower bounds: the window is short for the"
             " correlation time of T)")
+    if not abs(drift_z) < z_max:
         reasons.append(f"drift: second-half mean differs by {drift_z:.1f} sigma{short}")
     whole = block_average(window)
     return {
