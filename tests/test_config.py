@@ -209,8 +209,18 @@ def test_pipeline_refuses_to_group_a_case_run_in_segments(tmp_path):
     out = snakemake_dry_run(tmp_path, config)
     assert out.returncode != 0
     assert re.search(r"config: scenes\.fig5\.one_job_per_case: needs runs in one segment; "
-                     r"case nh_gamma0.1 has 20 \(paper\)", out.stdout), out.stdout[-2000:]
+                     r"case nh_gamma0.1 has 100 \(paper\)", out.stdout), out.stdout[-2000:]
     assert "Job stats" not in out.stdout
+
+
+def test_pipeline_refuses_own_replicas_for_a_grouped_case(tmp_path):
+    """A grouped case runs the scene's replicas in one job; its own count is refused."""
+    config = copy.deepcopy(CONFIG)
+    config["scenes"]["cooling_peak"]["lengths"]["paper"]["per_case"] = {"N100": {"replicas": 3}}
+    out = snakemake_dry_run(tmp_path, config)
+    assert out.returncode != 0
+    assert re.search(r"config: scenes\.cooling_peak\.one_job_per_case: case N100 sets its own "
+                     r"replicas \(paper\)", out.stdout), out.stdout[-2000:]
 
 
 def test_a_case_may_set_its_own_replicas():
