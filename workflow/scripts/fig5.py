@@ -99,8 +99,8 @@ for ax, ax_t, (panel, case) in zip(axes.flat, axes_t.flat, sm.params.panels.item
         ax2.legend(fontsize=6, loc="upper center")
     ax2.set_ylim(bottom=0)
     ax2.set_ylabel("rho(X) / rho", color="C1")
-    status = (f"steady from t = {w['t_steady']:.3g}: T = {st['T_mean']:.3f} +- {st['T_err']:.3f}"
-              if w["steady"] else f"NOT STEADY (see fig5.csv); T = {st['T_mean']:.3f}")
+    status = (f"steady from t = {w['t_steady']:.3g}: T = {st['T_mean']:.3g} +- {st['T_err']:.2g}"
+              if w["steady"] else f"NOT STEADY (see fig5.csv); T = {st['T_mean']:.3g}")
     ax.set_title(f"{title}, {st['n_replicas']} replicas\n{status}", fontsize=8,
                  color="k" if w["steady"] else "red")
     for T_k in st["T_reps"]:
