@@ -1,13 +1,26 @@
 # granular1d: config scene -> runs -> aggregation and fits -> figures and tables -> report.
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import min_version, validate
 
+from granular1d import configcheck, snakemake_compat
+from granular1d.errors import ConfigError
+
 min_version("9.0")
+snakemake_compat.quote_script_interpreter()
 
 
 configfile: "config/config.yaml"
 
 
-validate(config, "workflow/schemas/config.schema.yaml")
+# Before any job: the config files read strictly (a key given twice), numbers as written
+# (5e1), the fidelity required (a --config on the command line replaces the profile's);
+# then the schema; then what the schema cannot say (granular1d.configcheck).
+try:
+    configcheck.prepare(config, workflow.configfiles)
+    validate(config, "workflow/schemas/config.schema.yaml")
+    configcheck.check(config)
+except ConfigError as err:
+    raise WorkflowError(f"config: {err}") from None
 
 
 report: "workflow/report/workflow.rst"

@@ -15,22 +15,24 @@ its checkpoints beside the output until it is done, and a rerun resumes). Parame
 checked before any work (the same ranges as the pipeline's); the HDF5 file has the
 pipeline's layout.
 
-Exit codes: 0 done, 2 bad input (the message names the key or file), 3 numerical
-failure (the message names the cause and a fix), 1 internal error (a bug: please report).
+Exit codes: 0 done, 2 bad input (the message names the key or file; an existing output
+file is bad input unless --force), 3 numerical failure (the message names the cause and a
+fix), 130 interrupted (nothing written), 141 the reader of the output left (`| head`),
+1 internal error (a bug: please report).
 """
 
 import argparse
 import io
 import math
+import os
 import sys
 import tempfile
 import traceback
 from pathlib import Path
 
-import yaml
-
-from . import __version__, cost, progress, scenes
+from . import __version__, cost, progress, scenes, yamlfile
 from . import params as param_tables
+from .params import SEED_MAX
 from .errors import ConfigError, RunFileError, SimulationError
 from .runner import ENGINES, check_params, check_segments, run_case
 from .segments import checkpoint_dir
@@ -38,6 +40,7 @@ from .store import git_commit, read_run
 from .units import OBSERVABLES, UNIT_SYSTEMS, dataset_attrs, parameter_unit
 
 EXIT_OK, EXIT_INTERNAL, EXIT_BAD_INPUT, EXIT_NUMERICAL = 0, 1, 2, 3
+EXIT_BROKEN_PIPE = 141  # 128 + SIGPIPE, what a shell reports for a reader that left
 
 TABLES = {
     "rigid": (param_tables.RIGID, param_tables.RIGID_CHOICES, param_tables.RIGID_OBSERVABLES),
@@ -60,9 +63,9 @@ def parse_assignments(items):
         key, sep, value = item.partition("=")
         if not sep or not key:
             raise ConfigError(f"--set {item!r}: expected KEY=VALUE")
-        try:
-            out[key] = yaml.safe_load(value)
-        except yaml.YAMLError:
+        try:  # 1e-7 and 1e9 read as numbers (YAML 1.2's rule; granular1d.yamlfile)
+            out[key] = yamlfile.loads(value)
+        except ConfigError:
             raise ConfigError(f"{key}: cannot read the value {value!r}") from None
     return out
 
@@ -94,14 +97,16 @@ def params_text(engine):
     return "\n".join(lines)
 
 
-def _nonnegative(name):
+def _nonnegative(name, hi=None, hi_text=None):
+    """argparse type: an integer in [0, hi] (hi None: no upper bound)."""
     def parse(text):
         try:
             value = int(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{name} = {text!r}: must be an integer") from None
-        if value < 0:
-            raise argparse.ArgumentTypeError(f"{name} = {value}: allowed range [0, inf)")
+        if value < 0 or (hi is not None and value > hi):
+            raise argparse.ArgumentTypeError(f"{name} = {value}: allowed range "
+                                             f"[0, {hi_text or 'inf)'}")
         return value
     return parse
 
@@ -139,10 +144,12 @@ def build_parser():
     run.add_argument("--observables", nargs="*", metavar="NAME",
                      help="what to record (default: the scene's, else temperature); "
                      "see the list below")
-    run.add_argument("--seed", type=_nonnegative("seed"),
-                     help="base seed >= 0 (default: the config's with --scene, else 0)")
+    run.add_argument("--seed", type=_nonnegative("seed", SEED_MAX, "2**64 - 1]"),
+                     help="base seed in [0, 2**64 - 1] (default: the config's with --scene, "
+                     "else 0)")
     run.add_argument("--force", action="store_true",
-                     help="run even when the cost estimate says hours to days")
+                     help="run even when the cost estimate says hours to days, and "
+                     "overwrite an existing output file")
     run.add_argument("--quiet", action="store_true", help="no start and summary lines")
 
     par = sub.add_parser("params", help="list an engine's parameters, units and observables",
@@ -157,11 +164,15 @@ def build_parser():
     return parser
 
 
-def _check_writable(out):
-    """Fail before any work if the output cannot be written; ConfigError naming it."""
+def _check_writable(out, force=False):
+    """Fail before any work if the output cannot be written, or exists and `force` is not
+    given; ConfigError naming it."""
     out = Path(out)
     if out.is_dir():
         raise ConfigError(f"out {out}: is a directory; give a file name")
+    if out.exists() and not force:
+        raise ConfigError(f"out {out}: exists; pass --force to overwrite it (a pipeline run "
+                          "file: delete it and let Snakemake remake it)")
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
         with tempfile.TemporaryFile(dir=out.parent):
@@ -207,7 +218,7 @@ def cmd_run(args):
     completed = check_params(engine, run_params, observables)
     check_segments(engine, run_params, segments, observables)
     cost.check_cost(engine, completed, force=args.force)
-    _check_writable(args.out)
+    _check_writable(args.out, force=args.force)
     stream = io.StringIO() if args.quiet else sys.stderr
     started = progress.start(engine, completed, observables, stream, scene=scene, case=case,
                              replica=replica, base_seed=seed, **extra)
@@ -221,6 +232,9 @@ def cmd_run(args):
 
 def show_text(path):
     """What `granular1d show FILE` prints."""
+    if Path(path).is_dir():
+        raise ConfigError(f"file {path}: is a directory; give a run file (.h5), e.g. "
+                          f"{Path(path) / 'seed0.h5'}")
     series, attrs, params = read_run(path)
     engine = attrs.get("engine")
     ident = ("engine", "scene", "case", "replica", "fidelity", "base_seed", "spawn_key",
@@ -255,6 +269,7 @@ def main(argv=None):
             print(params_text(args.engine))
         elif args.command == "show":
             print(show_text(args.file))
+            sys.stdout.flush()  # a closed pipe fails here, inside the try
         else:
             return cmd_run(args)
         return EXIT_OK
@@ -271,6 +286,10 @@ def main(argv=None):
                                              "command resumes" if kept else
                                              "nothing was written"), file=sys.stderr)
         return 130
+    except BrokenPipeError:  # `show f.h5 | head -1`: the reader left; no traceback
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # Python's exit flush must not fail again
+        return EXIT_BROKEN_PIPE
     except Exception:  # a bug, not a user mistake: keep the traceback for the report
         traceback.print_exc()
         print("granular1d: internal error (a bug; please report it with the lines above)",

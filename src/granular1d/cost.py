@@ -69,6 +69,17 @@ def check_cost(engine, params, force=False):
     `force`, would take more than MAX_WORK collisions or particle-steps."""
     need, have = memory_bytes(engine, params), physical_memory()
     if need > 0.5 * have:
+        n_samples = samples(engine, params)
+        if BYTES_PER_SAMPLE * n_samples > BYTES_PER_PARTICLE * params["N"]:
+            # the samples, not the particles, fill the memory: name the sampling keys
+            keys = ("n_steps / sample_every" if engine == "soft"
+                    and params.get("h_mode") != "adaptive" else "t_end / sample_dt")
+            s_max = int(0.5 * have / BYTES_PER_SAMPLE)
+            raise ConfigError(
+                f"{keys}: about {n_samples:.3g} samples need {need / 1e9:.3g} GB of memory "
+                f"({BYTES_PER_SAMPLE} B per sample), this machine has {have / 1e9:.3g} GB; "
+                f"allowed here: fewer than about {s_max:.2g} samples (a shorter run or a "
+                "longer sampling interval)")
         n_max = int(0.5 * have / BYTES_PER_PARTICLE)
         raise ConfigError(
             f"N = {params['N']}: the run needs about {need / 1e9:.3g} GB of memory "

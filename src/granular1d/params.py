@@ -8,6 +8,7 @@ imports an engine.
 """
 
 import math
+import numbers
 
 from .errors import ConfigError
 from . import observe, walls
@@ -98,9 +99,12 @@ def check(params, numeric, choices, observables=(), allowed_observables=()):
             raise ConfigError(f"{key}: required, allowed range {_range_text(lo, hi, lo_open)}")
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ConfigError(f"{key}: must be a number, got {value!r}")
+        if not math.isfinite(value):  # before int(): int(nan) is a ValueError
+            raise ConfigError(f"{key} = {value}: outside the allowed range "
+                              f"{_range_text(lo, hi, lo_open)} (not a finite number)")
         if key in INTEGER_KEYS and int(value) != value:
             raise ConfigError(f"{key}: must be an integer, got {value!r}")
-        bad = value < lo or value > hi or (lo_open and value == lo) or not math.isfinite(value)
+        bad = value < lo or value > hi or (lo_open and value == lo)
         if bad:
             raise ConfigError(
                 f"{key} = {value}: outside the allowed range {_range_text(lo, hi, lo_open)}"
@@ -219,6 +223,18 @@ def resolve_soft(params, observables=()):
     if q["t_eq"] >= q["t_end"]:
         raise ConfigError(f"t_eq = {q['t_eq']}: allowed range [0, t_end = {q['t_end']})")
     return q
+
+
+SEED_MAX = 2**64 - 1  # SeedSequence takes more; the run file stores it as a uint64
+
+
+def check_seed(seed, key="seed"):
+    """ConfigError unless `seed` is an integer in [0, 2**64 - 1] (before any work: a larger
+    one would fail only at the HDF5 write, after the run)."""
+    if (isinstance(seed, bool) or not isinstance(seed, numbers.Integral)
+            or not 0 <= seed <= SEED_MAX):
+        raise ConfigError(f"{key} = {seed!r}: must be an integer in [0, 2**64 - 1]")
+    return seed
 
 
 ENGINES = ("rigid", "soft")

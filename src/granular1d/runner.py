@@ -85,6 +85,7 @@ def run_case(engine, run_params, observables, base_seed, scene_name, case, repli
     the engine time summed over the segments, whichever invocation ran them (cpu_s counts
     this invocation only)."""
     check_params(engine, run_params, observables)
+    param_checks.check_seed(base_seed, "base_seed")
     seed_seq = replica_seed(base_seed, scene_name, case, replica)
     rng = np.random.default_rng(seed_seq)
     start, cpu_start = time.perf_counter(), time.process_time()

@@ -5,10 +5,7 @@ the CLI (`granular1d run --scene S --case C --replica K`) and the aggregation ch
 (granular1d.collect), so the three agree on what a replica's parameters are.
 """
 
-from pathlib import Path
-
-import yaml
-
+from . import configcheck, yamlfile
 from .errors import ConfigError
 from .runner import case_params
 
@@ -17,14 +14,18 @@ DEFAULT_OBSERVABLES = ("temperature",)
 
 
 def load_config(path):
-    """The config dict of a YAML file; ConfigError naming the file if it cannot be read."""
-    try:
-        config = yaml.safe_load(Path(path).read_text())
-    except (OSError, yaml.YAMLError) as err:
-        raise ConfigError(f"config {path}: cannot read: {err}") from None
+    """The config dict of a YAML file; ConfigError naming the file if it cannot be read,
+    gives a key twice or holds a NaN."""
+    try:  # a key given twice refused, 5e1 read as a number (granular1d.yamlfile)
+        config = yamlfile.load(path)
+    except ConfigError as err:
+        raise ConfigError(f"config {err}") from None
     if not isinstance(config, dict) or not isinstance(config.get("scenes"), dict):
         raise ConfigError(f"config {path}: no 'scenes' block")
-    return config
+    try:  # integral floats of integer keys as ints, NaN refused (as the pipeline does)
+        return configcheck.normalise(config, "config")
+    except ConfigError as err:
+        raise ConfigError(f"config {path}: {err}") from None
 
 
 def scene(config, name, fidelity):

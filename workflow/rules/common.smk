@@ -4,9 +4,8 @@ import math
 import re
 from pathlib import Path
 
-import yaml
 from snakemake.exceptions import WorkflowError
-from granular1d import cost
+from granular1d import cost, yamlfile
 from granular1d import params as param_checks
 from granular1d import scenes
 from granular1d.codehash import code_hash, script_hash
@@ -22,9 +21,12 @@ def out(path):
     """Path of a generated file under the chosen fidelity's results folder."""
     return f"{RESULTS}/{path}"
 
-PAPER = yaml.safe_load(Path(workflow.source_path("../../config/paper.yaml")).read_text())
-# The artifact registry: name (= rule) -> outputs, what it shows.
-ARTIFACTS = yaml.safe_load(Path(workflow.source_path("../artifacts.yaml")).read_text())
+try:  # read strictly: a key given twice is refused (granular1d.yamlfile)
+    PAPER = yamlfile.load(workflow.source_path("../../config/paper.yaml"))
+    # The artifact registry: name (= rule) -> outputs, what it shows.
+    ARTIFACTS = yamlfile.load(workflow.source_path("../artifacts.yaml"))
+except param_checks.ConfigError as err:
+    raise WorkflowError(str(err)) from None
 # What a result depends on, as hashes of code without docstrings and comments (rule params,
 # so Snakemake reruns a step exactly when the code it runs changed): each engine's
 # simulations its own modules, each aggregation step the package modules its script imports.

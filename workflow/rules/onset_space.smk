@@ -21,14 +21,15 @@ def onset_params(wildcards):
 
 
 def check_onset():
-    """Every point of both fidelities' spaces, checked before any job (as check_all_runs)."""
+    """Every point of both fidelities' spaces, checked before any job (as check_all_runs:
+    parameters, then the CLI's memory and work bound per run)."""
     for fidelity, space in ONSET["space"].items():
         for point in itertools.product(*space.values()):
             run = {**ONSET["params"], **dict(zip(space, point)),
                    "t_end": ONSET["lengths"][fidelity]["t_end"],
                    "sample_dt": ONSET["lengths"][fidelity]["t_end"]}
             try:
-                check_params("rigid", run)
+                cost.check_cost("rigid", check_params("rigid", run))  # the CLI's bound
             except param_checks.ConfigError as err:
                 raise WorkflowError(f"config: onset ({fidelity}, {dict(zip(space, point))}): "
                                     f"{err}") from None

@@ -5,16 +5,18 @@ description: >
   again by granular1d.params (cross-key rules such as sample_dt <= t_end).
 type: object
 additionalProperties: false
-required: [scenes]
+required: [scenes, onset, stability]
 properties:
   fidelity:
     type: string
     enum: [paper, quick]
-    default: paper
-    description: which `lengths` entry of every scene applies (run lengths and replicas only)
+    description: >
+      which `lengths` entry of every scene applies (run lengths and replicas only); no
+      default: a profile or --config sets it (granular1d.configcheck)
   seed:
     type: integer
     minimum: 0
+    maximum: 18446744073709551615  # 2**64 - 1: the run file stores it as a uint64
     default: 1998
     description: base seed; replicas get SeedSequence(seed, spawn_key=(crc32(scene/case), replica))
   scenes:
@@ -84,7 +86,7 @@ $defs:
     required: [t_end, replicas]
     properties:
       t_end: {type: number, exclusiveMinimum: 0, description: simulated time per replica}
-      replicas: {type: integer, minimum: 1, description: independent replicas per point}
+      replicas: {type: integer, minimum: 1, maximum: 1000, description: "independent replicas per point (run in the point's job)"}
   scene:
     type: object
     additionalProperties: false
@@ -93,7 +95,9 @@ $defs:
       engine: {type: string, enum: [rigid, soft], description: simulation engine}
       observables:
         type: array
-        description: recorders the run keeps (only these are computed)
+        description: recorders the run keeps (only these are computed); temperature among them
+        minItems: 1
+        uniqueItems: true
         items:
           type: string
           # granular1d.observe.OBSERVABLES, in its order (tests/test_registry.py)
@@ -181,7 +185,7 @@ $defs:
     description: run lengths, sampling and replica counts; never physics
     additionalProperties: false
     properties:
-      replicas: {type: integer, minimum: 1, description: "independent replicas (default 1)"}
+      replicas: {type: integer, minimum: 1, maximum: 1000, description: "independent replicas (default 1); at most 1000: each is a run file, and Snakemake's DAG grows with them"}
       N: {type: integer, minimum: 2, description: "particles, where a fidelity runs a smaller system (say so in the scene's comment)"}
       t_end: {type: number, exclusiveMinimum: 0, description: simulated time (rigid)}
       t_eq: {type: number, minimum: 0, description: start of the time averages (rigid)}

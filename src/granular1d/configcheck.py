@@ -1,0 +1,120 @@
+"""Checks of the pipeline config that its JSON schema cannot make, before any job.
+
+`prepare` runs before the schema (workflow/schemas/config.schema.yaml): the config files
+read again with granular1d.yamlfile (a key given twice is refused: Snakemake's loader
+keeps the last one), numbers written 5e1 read as numbers (YAML 1.1 reads them as
+strings), integral floats of integer keys made ints (1e9, 2.0: the schema's "integer"
+admits 2.0, range() does not), NaN and infinities refused, and the fidelity and the
+blocks the rules read required. `check` runs after it: ranges given as [start, end]
+ordered, and what every scene records. Each error names the key and the allowed range.
+The run parameters themselves are checked by granular1d.params (workflow/rules/common.smk).
+"""
+
+import math
+import re
+
+from . import yamlfile
+from .errors import ConfigError
+from .params import INTEGER_KEYS as RUN_INTEGER_KEYS
+from .params import check_seed
+
+FIDELITIES = ("quick", "paper")
+# keys whose values (or list items) are integers wherever they appear in the config
+INTEGER_KEYS = RUN_INTEGER_KEYS | {"seed", "replicas", "segments", "points_per_decade",
+                                   "min_replicas", "n_boot", "min_segments"}
+# YAML 1.2 floats without a dot, which YAML 1.1 (Snakemake's loader) leaves as strings
+_EXPONENT_FLOAT = re.compile(r"[-+]?[0-9][0-9_]*[eE][-+]?[0-9]+")
+# blocks of config/config.yaml the rules read at parse time, and who reads them
+REQUIRED_BLOCKS = {
+    "scenes": "every rule",
+    "onset": "rule onset and its sweep (workflow/rules/onset_space.smk)",
+    "stability": "rule stability and the report",
+}
+# [start, end] keys of the fit blocks: (key, is a list of such pairs)
+ORDERED_PAIRS = {"window_gamma_t": False, "window_grid_gamma_t": True, "fig6_x_range": False}
+NEEDED_OBSERVABLE = "temperature"  # every scene's aggregation reads T(t) and its times
+
+
+def fidelity_missing():
+    return ConfigError(
+        "fidelity: not set; allowed: quick, paper. A profile sets it (--profile "
+        "profiles/quick or profiles/paper), or --config fidelity=quick; a --config on the "
+        "command line replaces the profile's whole config list, so repeat the fidelity "
+        "there (e.g. --profile profiles/quick --config fidelity=quick seed=7)")
+
+
+def prepare(config, files=()):
+    """Make `config` (Snakemake's, changed in place) ready for the schema; ConfigError
+    naming the file or key. `files`: the config files Snakemake read (workflow.configfiles).
+    """
+    for path in files:
+        yamlfile.load(path)  # refuses a key given twice, naming the file and the lines
+    for key, reader in REQUIRED_BLOCKS.items():
+        if not isinstance(config.get(key), dict):
+            raise ConfigError(f"{key}: block missing or not a mapping; {reader} needs it "
+                              "(see the shipped config/config.yaml)")
+    for key, value in list(config.items()):
+        config[key] = normalise(value, key)
+    if "fidelity" not in config:
+        raise fidelity_missing()
+    if "seed" in config:
+        check_seed(config["seed"])
+    return config
+
+
+def normalise(value, path):
+    """`value` at config path `path` with 5e1-style strings read as floats, integral floats
+    of integer keys as ints; ConfigError on NaN, an infinity or a non-integral integer."""
+    if isinstance(value, dict):
+        for key in list(value):
+            value[key] = normalise(value[key], f"{path}.{key}")
+        return value
+    if isinstance(value, list):
+        return [normalise(item, f"{path}[{i}]") for i, item in enumerate(value)]
+    if isinstance(value, str) and _EXPONENT_FLOAT.fullmatch(value):
+        value = float(value)
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            raise ConfigError(f"{path} = {value}: must be a finite number")
+        if _key_of(path) in INTEGER_KEYS:
+            if not value.is_integer():
+                raise ConfigError(f"{path} = {value}: must be an integer")
+            return int(value)
+    return value
+
+
+def _key_of(path):
+    """The mapping key a path ends in (list indices dropped): onset.space.quick.N[1] -> N."""
+    return re.sub(r"(\[\d+\])+$", "", path).rsplit(".", 1)[-1]
+
+
+def check(config):
+    """After the schema: every [start, end] of the fit blocks ordered, and every scene
+    recording what its aggregation reads; ConfigError naming the key."""
+    for name, block in config["scenes"].items():
+        where = f"scenes.{name}"
+        if NEEDED_OBSERVABLE not in block.get("observables", [NEEDED_OBSERVABLE]):
+            raise ConfigError(f"{where}.observables = {block['observables']}: must include "
+                              f"{NEEDED_OBSERVABLE!r} (every scene's tables and figures read "
+                              "T(t) and its sample times)")
+        fit = block.get("fit", {})
+        for sub, settings in [("", fit)] + [(f".{f}", fit[f]) for f in FIDELITIES if f in fit]:
+            for key, is_list in ORDERED_PAIRS.items():
+                if key not in settings:
+                    continue
+                pairs = settings[key] if is_list else [settings[key]]
+                for i, pair in enumerate(pairs):
+                    label = f"{where}.fit{sub}.{key}" + (f"[{i}]" if is_list else "")
+                    check_ordered(label, pair)
+        for fidelity, cases in block.get("expect", {}).items():
+            for case in cases:
+                if case not in block["cases"]:
+                    raise ConfigError(f"{where}.expect.{fidelity}.{case}: no such case; "
+                                      f"allowed: {', '.join(block['cases'])}")
+
+
+def check_ordered(label, pair):
+    """ConfigError unless pair = [start, end] with start < end."""
+    start, end = pair
+    if not start < end:
+        raise ConfigError(f"{label} = {list(pair)}: must be [start, end] with start < end")
