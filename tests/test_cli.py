@@ -45,7 +45,7 @@ def test_cli_bad_parameter_is_one_clear_line(tmp_path):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--seed", "-1"], "argument --seed: seed = -1: allowed range [0, inf)"),
+    (["--seed", "-1"], "argument --seed: seed = -1: allowed range [0, 2**64 - 1]"),
     (["--replica", "-1"], "argument --replica: replica = -1: allowed range [0, inf)"),
     (["--seed", "x"], "argument --seed: seed = 'x': must be an integer"),
     (["--set", "N"], "granular1d: --set 'N': expected KEY=VALUE"),

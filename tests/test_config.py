@@ -87,7 +87,8 @@ def snakemake_dry_run(tmp_path, config):
     path = tmp_path / "bad.yaml"
     path.write_text(yaml.safe_dump(config))
     return subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--configfile", str(path)],
+        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--configfile", str(path),
+         "--config", "fidelity=paper"],
         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120,
     )
 
@@ -150,7 +151,7 @@ def dry_run_jobs(tmp_path, config, *targets):
     path.write_text(yaml.safe_dump(config))
     out = subprocess.run(
         [sys.executable, "-m", "snakemake", *targets, "-n", "--forceall", "--cores", "1",
-         "--configfile", str(path)],
+         "--configfile", str(path), "--config", "fidelity=paper"],
         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120)
     assert out.returncode == 0, out.stdout[-3000:]
     jobs = {}

@@ -44,7 +44,8 @@ def test_readme_lists_the_artifact_registry():
 @pytest.mark.pipeline
 def test_lint_is_clean_but_for_conda(workdir):
     """The only lint allowed: no conda env per rule (software comes from environment.lock)."""
-    out = snakemake(workdir, "--lint")
+    out = snakemake(workdir, "--lint", "--config", "fidelity=quick")  # no default fidelity
+    assert "Lints for" in out.stdout or "Congratulations" in out.stdout, out.stdout[-3000:]
     items = [line for line in out.stdout.splitlines() if line.startswith("    * ")]
     assert all("conda environment or container" in line for line in items), out.stdout
 

@@ -6,17 +6,21 @@ keeps the last one), numbers written 5e1 read as numbers (YAML 1.1 reads them as
 strings), integral floats of integer keys made ints (1e9, 2.0: the schema's "integer"
 admits 2.0, range() does not), NaN and infinities refused, and the fidelity and the
 blocks the rules read required. `check` runs after it: ranges given as [start, end]
-ordered, and what every scene records. Each error names the key and the allowed range.
-The run parameters themselves are checked by granular1d.params (workflow/rules/common.smk).
+ordered, what every scene records, and every run of both fidelities (scenes and the onset
+sweep) through granular1d.params and the CLI's memory and work bound (granular1d.cost).
+Each error names the key and the allowed range. The Snakefile calls both; so do the tests,
+in-process.
 """
 
+import itertools
 import math
 import re
 
-from . import yamlfile
+from . import cost, scenes, yamlfile
 from .errors import ConfigError
 from .params import INTEGER_KEYS as RUN_INTEGER_KEYS
 from .params import check_seed
+from .runner import check_params, check_segments
 
 FIDELITIES = ("quick", "paper")
 # keys whose values (or list items) are integers wherever they appear in the config
@@ -89,8 +93,15 @@ def _key_of(path):
 
 
 def check(config):
-    """After the schema: every [start, end] of the fit blocks ordered, and every scene
-    recording what its aggregation reads; ConfigError naming the key."""
+    """After the schema: every [start, end] of the fit blocks ordered, every scene
+    recording what its aggregation reads, every run checked; ConfigError naming the key."""
+    check_blocks(config)
+    check_runs(config)
+    check_onset(config)
+
+
+def check_blocks(config):
+    """Fit ranges ordered, observables, `expect` cases; ConfigError naming the key."""
     for name, block in config["scenes"].items():
         where = f"scenes.{name}"
         if NEEDED_OBSERVABLE not in block.get("observables", [NEEDED_OBSERVABLE]):
@@ -118,3 +129,40 @@ def check_ordered(label, pair):
     start, end = pair
     if not start < end:
         raise ConfigError(f"{label} = {list(pair)}: must be [start, end] with start < end")
+
+
+def check_runs(config):
+    """Every run of every scene, both fidelities (a broken quick block cannot hide behind a
+    paper run): parameters, segments, the CLI's memory and work bound."""
+    for name, block in config["scenes"].items():
+        for fidelity in block["lengths"]:
+            for case in block["cases"]:
+                observables = block.get("observables", [])
+                try:
+                    params = scenes.run_params(config, name, case, fidelity)
+                    check_segments(block["engine"], params,
+                                   scenes.run_segments(config, name, case, fidelity),
+                                   observables)
+                    cost.check_cost(block["engine"],
+                                    check_params(block["engine"], params, observables))
+                except ConfigError as err:
+                    raise ConfigError(f"scenes.{name}.cases.{case} ({fidelity}): {err}") from None
+
+
+def onset_run(block, point, fidelity):
+    """Run parameters of one point of the onset sweep (workflow/rules/onset_space.smk)."""
+    t_end = block["lengths"][fidelity]["t_end"]
+    return {**block["params"], **point, "t_end": t_end, "sample_dt": t_end}
+
+
+def check_onset(config):
+    """Every point of both fidelities' onset spaces, as check_runs: parameters, then the
+    CLI's memory and work bound per run."""
+    block = config["onset"]
+    for fidelity, space in block["space"].items():
+        for values in itertools.product(*space.values()):
+            point = dict(zip(space, values))
+            try:
+                cost.check_cost("rigid", check_params("rigid", onset_run(block, point, fidelity)))
+            except ConfigError as err:
+                raise ConfigError(f"onset ({fidelity}, {point}): {err}") from None

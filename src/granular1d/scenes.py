@@ -5,7 +5,7 @@ the CLI (`granular1d run --scene S --case C --replica K`) and the aggregation ch
 (granular1d.collect), so the three agree on what a replica's parameters are.
 """
 
-from . import configcheck, yamlfile
+from . import yamlfile
 from .errors import ConfigError
 from .runner import case_params
 
@@ -22,8 +22,10 @@ def load_config(path):
         raise ConfigError(f"config {err}") from None
     if not isinstance(config, dict) or not isinstance(config.get("scenes"), dict):
         raise ConfigError(f"config {path}: no 'scenes' block")
+    from .configcheck import normalise  # configcheck reads scenes
+
     try:  # integral floats of integer keys as ints, NaN refused (as the pipeline does)
-        return configcheck.normalise(config, "config")
+        return normalise(config, "config")
     except ConfigError as err:
         raise ConfigError(f"config {path}: {err}") from None
 

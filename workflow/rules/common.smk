@@ -1,5 +1,5 @@
 # Helpers shared by the rules: scenes with the chosen fidelity applied, run file lists,
-# and a check of every run's parameters before any job starts.
+# and a check of the fit windows against every run before any job starts.
 import math
 import re
 from pathlib import Path
@@ -10,7 +10,7 @@ from granular1d import params as param_checks
 from granular1d import scenes
 from granular1d.codehash import code_hash, script_hash
 from granular1d.fit import check_window
-from granular1d.runner import check_params, check_segments
+from granular1d.runner import check_params
 
 FIDELITY = config["fidelity"]
 # Results of each fidelity live side by side: a quick run never touches paper results.
@@ -83,24 +83,6 @@ def case_files(name, case):
                   case=case_of(name, case), seed=range(case_replicas(name, case)))
 
 
-def check_all_runs():
-    """Fail before any job with the first bad parameter, naming scene, case and key;
-    both fidelities, so a broken quick block cannot hide behind a paper run."""
-    for name, block in config["scenes"].items():
-        for fidelity in block["lengths"]:
-            for case in block["cases"]:
-                try:
-                    check_segments(block["engine"], run_params(name, case, fidelity),
-                                   run_segments(name, case, fidelity),
-                                   block.get("observables", []))
-                    q = check_params(block["engine"], run_params(name, case, fidelity),
-                                     block.get("observables", []))
-                    cost.check_cost(block["engine"], q)  # the CLI's memory and work bound
-                except param_checks.ConfigError as err:
-                    raise WorkflowError(f"config: scenes.{name}.cases.{case} ({fidelity}): "
-                                        f"{err}") from None
-
-
 def fit_settings(name, fidelity=FIDELITY):
     """A scene's fit block for a fidelity: its `quick`/`paper` entry, or the shared block."""
     fit = config["scenes"][name].get("fit", {})
@@ -132,8 +114,7 @@ def check_fit_blocks():
                                         f"{err}") from None
 
 
-check_all_runs()
-check_fit_blocks()
+check_fit_blocks()  # every run's parameters: the Snakefile's granular1d.configcheck.check
 
 
 wildcard_constraints:
