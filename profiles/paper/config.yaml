@@ -1,4 +1,4 @@
-# Paper profile: the paper's sizes and lengths (also what plain `snakemake --cores 2` runs).
+# Paper profile: the paper's sizes and lengths (a run names its fidelity: the config sets none).
 cores: 2
 config:
   - fidelity=paper

@@ -1,7 +1,7 @@
 # Onset of inelastic collapse of the freely cooling rigid gas against N (config `onset`),
 # swept with snakemake.utils.Paramspace (workflow/rules/onset_space.smk): the N_min the paper
 # quotes for e = 0.005. Part of `all` (~70 s of job time at paper fidelity); alone:
-# `snakemake --cores 2 onset`.
+# `snakemake --profile profiles/paper onset`.
 
 
 rule onset_run:
