@@ -78,7 +78,8 @@ CONFIG_CASES = [
      "scenes.cooling_soft.fit.window_grid_gamma_t[1] = [10, 3]: must be [start, end] with "
      "start < end"),
     ("4 window_gamma_t reversed", f"{FIT}.quick.window_gamma_t", [10.0, 3.0], 1,
-     "scenes.cooling_soft.fit.quick.window_gamma_t = [10.0, 3.0]: must be [start, end]"),
+     "scenes.cooling_soft.fit.quick (case rho0.2_gamma0.001): window_gamma_t = [10.0, 3.0]: "
+     "needs 0 <= start < end"),
     ("4 fig6_x_range reversed", "scenes.fig5.fit.fig6_x_range", [0.5, 0.0], 1,
      "scenes.fig5.fit.fig6_x_range = [0.5, 0.0]: must be [start, end] with start < end"),
     ("4 haff_window NaN", "scenes.cooling_rigid.fit.haff_window", math.nan, 1,

@@ -18,6 +18,7 @@ import re
 
 from . import cost, scenes, yamlfile
 from .errors import ConfigError
+from .fit import check_window
 from .params import INTEGER_KEYS as RUN_INTEGER_KEYS
 from .params import check_seed
 from .runner import check_params, check_segments
@@ -34,8 +35,9 @@ REQUIRED_BLOCKS = {
     "onset": "rule onset and its sweep (workflow/rules/onset_space.smk)",
     "stability": "rule stability and the report",
 }
-# [start, end] keys of the fit blocks: (key, is a list of such pairs)
-ORDERED_PAIRS = {"window_gamma_t": False, "window_grid_gamma_t": True, "fig6_x_range": False}
+# [start, end] keys of the fit blocks: (key, is a list of such pairs); window_gamma_t is
+# checked against every run as well (check_fit_windows)
+ORDERED_PAIRS = {"window_grid_gamma_t": True, "fig6_x_range": False}
 NEEDED_OBSERVABLE = "temperature"  # every scene's aggregation reads T(t) and its times
 
 
@@ -97,6 +99,7 @@ def check(config):
     recording what its aggregation reads, every run checked; ConfigError naming the key."""
     check_blocks(config)
     check_runs(config)
+    check_fit_windows(config)
     check_onset(config)
 
 
@@ -166,3 +169,34 @@ def check_onset(config):
                 cost.check_cost("rigid", check_params("rigid", onset_run(block, point, fidelity)))
             except ConfigError as err:
                 raise ConfigError(f"onset ({fidelity}, {point}): {err}") from None
+
+
+def fit_settings(config, name, fidelity):
+    """A scene's fit block for a fidelity: its `quick`/`paper` entry, or the shared block."""
+    fit = config["scenes"][name].get("fit", {})
+    per_fidelity = set(FIDELITIES) & set(fit)
+    if not per_fidelity:
+        return fit
+    if fidelity not in fit:
+        raise ConfigError(f"scenes.{name}.fit: has {', '.join(sorted(per_fidelity))} but no "
+                          f"{fidelity} block")
+    return fit[fidelity]
+
+
+def check_fit_windows(config):
+    """Fixed fit windows ordered and inside every case's run (in gamma t)."""
+    for name, block in config["scenes"].items():
+        if "fit" not in block:
+            continue
+        for fidelity in block["lengths"]:
+            window = fit_settings(config, name, fidelity).get("window_gamma_t")
+            if window is None:
+                continue
+            for case in block["cases"]:
+                p = scenes.run_params(config, name, case, fidelity)
+                end = p["gamma"] * p["t_end"] if p.get("gamma", 0) > 0 and "t_end" in p else None
+                try:
+                    check_window("window_gamma_t", window, end)
+                except ConfigError as err:
+                    raise ConfigError(f"scenes.{name}.fit.{fidelity} (case {case}): "
+                                      f"{err}") from None

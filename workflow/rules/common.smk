@@ -1,15 +1,14 @@
 # Helpers shared by the rules: scenes with the chosen fidelity applied, run file lists,
-# and a check of the fit windows against every run before any job starts.
+# fit settings, job resources (the config itself is checked by the Snakefile).
 import math
 import re
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
-from granular1d import cost, yamlfile
+from granular1d import configcheck, cost, yamlfile
 from granular1d import params as param_checks
 from granular1d import scenes
 from granular1d.codehash import code_hash, script_hash
-from granular1d.fit import check_window
 from granular1d.runner import check_params
 
 FIDELITY = config["fidelity"]
@@ -84,37 +83,12 @@ def case_files(name, case):
 
 
 def fit_settings(name, fidelity=FIDELITY):
-    """A scene's fit block for a fidelity: its `quick`/`paper` entry, or the shared block."""
-    fit = config["scenes"][name].get("fit", {})
-    per_fidelity = {"quick", "paper"} & set(fit)
-    if not per_fidelity:
-        return fit
-    if fidelity not in fit:
-        raise WorkflowError(f"config: scenes.{name}.fit: has {', '.join(sorted(per_fidelity))} "
-                            f"but no {fidelity} block")
-    return fit[fidelity]
-
-
-def check_fit_blocks():
-    """Fit windows ordered and inside every case's run (schema: known keys and types)."""
-    for name, block in config["scenes"].items():
-        if "fit" not in block:
-            continue
-        for fidelity in block["lengths"]:
-            window = fit_settings(name, fidelity).get("window_gamma_t")
-            if window is None:
-                continue
-            for case in block["cases"]:
-                p = run_params(name, case, fidelity)
-                end = p["gamma"] * p["t_end"] if p.get("gamma", 0) > 0 and "t_end" in p else None
-                try:
-                    check_window("window_gamma_t", window, end)
-                except param_checks.ConfigError as err:
-                    raise WorkflowError(f"config: scenes.{name}.fit.{fidelity} (case {case}): "
-                                        f"{err}") from None
-
-
-check_fit_blocks()  # every run's parameters: the Snakefile's granular1d.configcheck.check
+    """A scene's fit block for a fidelity (granular1d.configcheck.fit_settings; the
+    Snakefile has checked every window against every run)."""
+    try:
+        return configcheck.fit_settings(config, name, fidelity)
+    except param_checks.ConfigError as err:
+        raise WorkflowError(f"config: {err}") from None
 
 
 wildcard_constraints:
