@@ -134,7 +134,8 @@ def build_parser():
                      help="replica index K >= 0 (with --scene: a replica of the config, "
                      "seed{K}.h5); it selects the random stream (default 0)")
     run.add_argument("--fidelity", choices=("quick", "paper"),
-                     help="with --scene: lengths of which profile (default: the config's)")
+                     help="with --scene: lengths of which profile (default: the config's "
+                     "fidelity if it sets one, else paper)")
     run.add_argument("--config", default="config/config.yaml", metavar="PATH",
                      help="with --scene: the pipeline config (default config/config.yaml)")
     run.add_argument("--set", nargs="+", action="extend", default=[], metavar="KEY=VALUE",
