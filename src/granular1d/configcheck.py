@@ -4,7 +4,8 @@
 read again with granular1d.yamlfile (a key given twice is refused: Snakemake's loader
 keeps the last one), numbers written 5e1 read as numbers (YAML 1.1 reads them as
 strings), integral floats of integer keys made ints (1e9, 2.0: the schema's "integer"
-admits 2.0, range() does not), NaN and infinities refused, and the fidelity and the
+admits 2.0, range() does not), NaN and infinities refused (scenes.normalise, which the
+CLI's --scene shares), and the fidelity and the
 blocks the rules read required. `check` runs after it: ranges given as [start, end]
 ordered, what every scene records, and every run of both fidelities (scenes and the onset
 sweep) through granular1d.params and the CLI's memory and work bound (granular1d.cost).
@@ -13,22 +14,15 @@ in-process.
 """
 
 import itertools
-import math
-import re
 
 from . import cost, scenes, yamlfile
+from .scenes import normalise
 from .errors import ConfigError
 from .fit import check_window
-from .params import INTEGER_KEYS as RUN_INTEGER_KEYS
 from .params import check_seed
 from .runner import check_params, check_segments
 
 FIDELITIES = ("quick", "paper")
-# keys whose values (or list items) are integers wherever they appear in the config
-INTEGER_KEYS = RUN_INTEGER_KEYS | {"seed", "replicas", "segments", "points_per_decade",
-                                   "min_replicas", "n_boot", "min_segments"}
-# YAML 1.2 floats without a dot, which YAML 1.1 (Snakemake's loader) leaves as strings
-_EXPONENT_FLOAT = re.compile(r"[-+]?[0-9][0-9_]*[eE][-+]?[0-9]+")
 # blocks of config/config.yaml the rules read at parse time, and who reads them
 REQUIRED_BLOCKS = {
     "scenes": "every rule",
@@ -66,32 +60,6 @@ def prepare(config, files=()):
     if "seed" in config:
         check_seed(config["seed"])
     return config
-
-
-def normalise(value, path):
-    """`value` at config path `path` with 5e1-style strings read as floats, integral floats
-    of integer keys as ints; ConfigError on NaN, an infinity or a non-integral integer."""
-    if isinstance(value, dict):
-        for key in list(value):
-            value[key] = normalise(value[key], f"{path}.{key}")
-        return value
-    if isinstance(value, list):
-        return [normalise(item, f"{path}[{i}]") for i, item in enumerate(value)]
-    if isinstance(value, str) and _EXPONENT_FLOAT.fullmatch(value):
-        value = float(value)
-    if isinstance(value, float):
-        if not math.isfinite(value):
-            raise ConfigError(f"{path} = {value}: must be a finite number")
-        if _key_of(path) in INTEGER_KEYS:
-            if not value.is_integer():
-                raise ConfigError(f"{path} = {value}: must be an integer")
-            return int(value)
-    return value
-
-
-def _key_of(path):
-    """The mapping key a path ends in (list indices dropped): onset.space.quick.N[1] -> N."""
-    return re.sub(r"(\[\d+\])+$", "", path).rsplit(".", 1)[-1]
 
 
 def check(config):

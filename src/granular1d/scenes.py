@@ -5,12 +5,21 @@ the CLI (`granular1d run --scene S --case C --replica K`) and the aggregation ch
 (granular1d.collect), so the three agree on what a replica's parameters are.
 """
 
+import math
+import re
+
 from . import yamlfile
 from .errors import ConfigError
+from .params import INTEGER_KEYS as RUN_INTEGER_KEYS
 from .runner import case_params
 
 DEFAULT_SEED = 1998  # the schema's defaults (workflow/schemas/config.schema.yaml)
 DEFAULT_OBSERVABLES = ("temperature",)
+# keys whose values (or list items) are integers wherever they appear in the config
+INTEGER_KEYS = RUN_INTEGER_KEYS | {"seed", "replicas", "segments", "points_per_decade",
+                                   "min_replicas", "n_boot", "min_segments"}
+# YAML 1.2 floats without a dot, which YAML 1.1 (Snakemake's loader) leaves as strings
+_EXPONENT_FLOAT = re.compile(r"[-+]?[0-9][0-9_]*[eE][-+]?[0-9]+")
 
 
 def load_config(path):
@@ -22,12 +31,36 @@ def load_config(path):
         raise ConfigError(f"config {err}") from None
     if not isinstance(config, dict) or not isinstance(config.get("scenes"), dict):
         raise ConfigError(f"config {path}: no 'scenes' block")
-    from .configcheck import normalise  # configcheck reads scenes
-
     try:  # integral floats of integer keys as ints, NaN refused (as the pipeline does)
         return normalise(config, "config")
     except ConfigError as err:
         raise ConfigError(f"config {path}: {err}") from None
+
+
+def normalise(value, path):
+    """`value` at config path `path` with 5e1-style strings read as floats, integral floats
+    of integer keys as ints; ConfigError on NaN, an infinity or a non-integral integer."""
+    if isinstance(value, dict):
+        for key in list(value):
+            value[key] = normalise(value[key], f"{path}.{key}")
+        return value
+    if isinstance(value, list):
+        return [normalise(item, f"{path}[{i}]") for i, item in enumerate(value)]
+    if isinstance(value, str) and _EXPONENT_FLOAT.fullmatch(value):
+        value = float(value)
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            raise ConfigError(f"{path} = {value}: must be a finite number")
+        if _key_of(path) in INTEGER_KEYS:
+            if not value.is_integer():
+                raise ConfigError(f"{path} = {value}: must be an integer")
+            return int(value)
+    return value
+
+
+def _key_of(path):
+    """The mapping key a path ends in (list indices dropped): onset.space.quick.N[1] -> N."""
+    return re.sub(r"(\[\d+\])+$", "", path).rsplit(".", 1)[-1]
 
 
 def scene(config, name, fidelity):
