@@ -1,11 +1,13 @@
 # granular1d: one block per scene. A scene is a set of cases (thermostats, parameters)
 # run as independent replicas; `params` are the physics shared by its cases, each case
 # adds its own. `lengths` holds run lengths and replica counts per fidelity: a profile
-# picks the fidelity (profiles/quick sets fidelity=quick) and changes nothing else. The
-# fidelity is not set here: a run names it (a profile, or --config fidelity=...), since a
-# --config on the command line replaces the profile's and a default would hide that.
+# picks the fidelity and changes nothing else. Plain `snakemake` runs the paper fidelity set
+# here; each profile sets its own in a config file (profiles/*/fidelity.yaml), not with
+# `config:`, because a --config on the command line replaces a profile's `config:` whole,
+# while it only adds to its config files: `--profile profiles/quick --config seed=7` stays quick.
 # Rigid units: L = 1, velocities in sqrt(T_wall), time in L sqrt(m / kB T_wall) (docs/model.md).
 
+fidelity: paper
 seed: 1998
 
 scenes:

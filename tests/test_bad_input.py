@@ -70,9 +70,8 @@ ONSET_ELASTIC_1E5 = {**CONFIG["onset"], "params": {**CONFIG["onset"]["params"], 
 
 # (case, config path, value, exit code, message fragment); exit 0: accepted
 CONFIG_CASES = [
-    # 2: `--profile profiles/quick --config seed=7`: the command line's config replaces the
-    # profile's, so the fidelity is missing (config.yaml sets none)
-    ("2 fidelity replaced by --config", "fidelity", DELETE, 1, "fidelity: not set"),
+    # 2: a config without any fidelity (config.yaml sets paper, each profile its own)
+    ("2 no fidelity anywhere", "fidelity", DELETE, 1, "fidelity: not set"),
     # 4: ranges
     ("4 window_grid entry reversed", f"{FIT}.window_grid_gamma_t[1]", [10, 3], 1,
      "scenes.cooling_soft.fit.window_grid_gamma_t[1] = [10, 3]: must be [start, end] with "
@@ -136,9 +135,9 @@ DUPLICATES = [
     ("3 a param twice", "config.yaml", ("params: {N: 100, L: 1.0, e: 0.0, T0: 1.0, T_wall: 1.0, "
                                         "init: random}", "params: {N: 100, L: 1.0, e: 0.0, T0: "
                                         "1.0, T_wall: 1.0, init: random, N: 7}"),
-     "key 'N' given twice (line 15 column 14 and line 15 column 74)"),
+     "key 'N' given twice (line 17 column 14 and line 17 column 74)"),
     ("3 a scene twice", "config.yaml", ("  table1_rigid:\n", "  fig1: {}\n  table1_rigid:\n"),
-     "key 'fig1' given twice (line 12 column 3 and line 25 column 3)"),
+     "key 'fig1' given twice (line 14 column 3 and line 27 column 3)"),
     ("3 paper.yaml number twice", "paper.yaml", ("table1:\n", "table1:\n  rigid: {}\n"),
      "key 'rigid' given twice"),
 ]
@@ -254,10 +253,11 @@ def dry_run(*args):
 
 
 def test_snakemake_config_under_a_profile_never_changes_the_fidelity():
-    """Item 2, the issue's command: exit 1 naming the fidelity, and no results/paper job."""
-    out = dry_run("--profile", "profiles/quick", "fig1", "--config", "seed=7")
-    assert out.returncode == PIPELINE_ERROR and "fidelity: not set" in out.stdout, out.stdout
-    assert "results/paper" not in out.stdout and "Job stats" not in out.stdout
+    """Item 2, the issue's command: the profile's fidelity survives a --config (it is a
+    config file of the profile's, which --config adds to rather than replaces)."""
+    out = dry_run("--profile", "profiles/quick", "fig1", "--config", "seed=7", "-p")
+    assert out.returncode == 0, out.stdout[-3000:]
+    assert "results/quick/" in out.stdout and "results/paper" not in out.stdout, out.stdout
 
 
 def test_snakemake_configfile_with_a_key_twice(tmp_path):

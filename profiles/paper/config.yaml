@@ -1,5 +1,5 @@
-# Paper profile: the paper's sizes and lengths (a run names its fidelity: the config sets none).
+# Paper profile: the paper's sizes and lengths (also what plain `snakemake --cores 2` runs).
 cores: 2
-config:
-  - fidelity=paper
+configfile:
+  - profiles/paper/fidelity.yaml
 rerun-incomplete: true

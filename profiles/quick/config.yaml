@@ -2,7 +2,7 @@
 # Shorter runs and fewer replicas only; the physics is the config's.
 cores: 2
 # The scheduler (greedy) comes from the workflow profile, profiles/default.
-config:
-  - fidelity=quick
+configfile:
+  - profiles/quick/fidelity.yaml
 printshellcmds: true
 rerun-incomplete: true

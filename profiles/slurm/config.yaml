@@ -1,11 +1,9 @@
 # SLURM profile: every job goes to the cluster through snakemake-executor-plugin-slurm
 # (pinned in environment.lock), with the threads, runtime (minutes) and mem_mb its rule
-# declares (workflow/rules/common.smk). Fidelity: paper, or `--config fidelity=quick` (a
-# --config on the command line replaces this one: name the fidelity in it).
+# declares (workflow/rules/common.smk). Fidelity: the config's (paper), or `--config
+# fidelity=quick`.
 # The same file serves the local test cluster (bin/slurm-local) and a real site.
 executor: slurm
-config:
-  - fidelity=paper
 jobs: 50
 rerun-incomplete: true
 printshellcmds: true

@@ -37,10 +37,9 @@ NEEDED_OBSERVABLE = "temperature"  # every scene's aggregation reads T(t) and it
 
 def fidelity_missing():
     return ConfigError(
-        "fidelity: not set; allowed: quick, paper. A profile sets it (--profile "
-        "profiles/quick or profiles/paper), or --config fidelity=quick; a --config on the "
-        "command line replaces the profile's whole config list, so repeat the fidelity "
-        "there (e.g. --profile profiles/quick --config fidelity=quick seed=7)")
+        "fidelity: not set; allowed: quick, paper. config/config.yaml sets paper and each "
+        "profile its own (profiles/*/fidelity.yaml); a --configfile on the command line "
+        "replaces the profile's: set fidelity in it, or add --config fidelity=quick")
 
 
 def prepare(config, files=()):

@@ -11,8 +11,8 @@ properties:
     type: string
     enum: [paper, quick]
     description: >
-      which `lengths` entry of every scene applies (run lengths and replicas only); no
-      default: a profile or --config sets it (granular1d.configcheck)
+      which `lengths` entry of every scene applies (run lengths and replicas only);
+      config.yaml sets paper, each profile its own in profiles/*/fidelity.yaml
   seed:
     type: integer
     minimum: 0
