@@ -1,0 +1,91 @@
+"""What one results folder holds, for the report: its tables (``None`` when the file is
+missing), their provenance, its figures and the Snakemake benchmark TSVs (job wall and CPU
+seconds), and the cost of an artifact from those. Reads files, judges nothing."""
+
+import json
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pandas as pd
+
+@dataclass
+class Results:
+    """What one results folder holds: tables (absent when the file is), provenance,
+    figures, benchmark TSVs."""
+    folder: Path
+    tables: dict = field(default_factory=dict)
+    provenance: dict = field(default_factory=dict)
+    figures: dict = field(default_factory=dict)
+    benchmarks: pd.DataFrame = field(default_factory=pd.DataFrame)
+    fidelity: str = ""
+
+    def table(self, name):
+        """The table `name` as a DataFrame, None when its file is missing."""
+        return self.tables.get(name)
+
+
+def benchmark_table(folder):
+    """Every Snakemake benchmark TSV under `folder`/benchmarks as one DataFrame: rule,
+    scene, case, seed (simulate jobs), s (wall seconds), cpu_time. A job that ran a case's
+    replicas a..b (simulate/{scene}/{case}/seeds{a}-{b}.tsv, one_job_per_case) counts as
+    one row per replica, each with an equal share of the job's time."""
+    rows = []
+    root = Path(folder) / "benchmarks"
+    for path in sorted(root.rglob("*.tsv")) if root.is_dir() else []:
+        try:
+            bench = pd.read_csv(path, sep="\t")
+        except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError):
+            continue
+        rel = path.relative_to(root).with_suffix("").parts
+        row = {"rule": rel[0], "scene": None, "case": None, "seed": None, "file": str(path)}
+        seeds = [None]
+        if rel[0] == "simulate" and len(rel) == 4:
+            row.update(scene=rel[1], case=rel[2])
+            span = re.fullmatch(r"seeds(\d+)-(\d+)", rel[3])
+            seeds = (range(int(span[1]), int(span[2]) + 1) if span
+                     else [int(re.sub(r"\D", "", rel[3]) or -1)])
+        elif len(rel) > 1:
+            row["rule"] = "/".join(rel)
+        for seed in seeds:
+            row = dict(row, seed=seed)
+            for col in ("s", "cpu_time"):
+                row[col] = float(bench[col].sum()) / len(seeds) if col in bench else math.nan
+            rows.append(row)
+    cols = ["rule", "scene", "case", "seed", "file", "s", "cpu_time"]
+    return pd.DataFrame(rows, columns=cols)
+
+
+def load_results(folder):
+    """Read one results folder (results/{fidelity}). A missing table is absent; one that
+    exists but does not parse raises (a broken file is not a step not yet run)."""
+    folder = Path(folder)
+    res = Results(folder=folder, benchmarks=benchmark_table(folder), fidelity=folder.name)
+    for name in sorted(p.stem for p in (folder / "tables").glob("*.csv")):
+        res.tables[name] = pd.read_csv(folder / "tables" / f"{name}.csv")
+        try:
+            res.provenance[name] = json.loads((folder / "tables" / f"{name}.provenance.json")
+                                              .read_text())
+        except (OSError, ValueError):
+            res.provenance[name] = None
+    for png in sorted((folder / "figures").glob("*.png")):
+        res.figures[png.stem] = png
+    return res
+
+
+def cost_seconds(res, artifact, case=None, scene=None):
+    """Wall seconds an artifact cost: its rule's benchmark plus the simulate jobs of the
+    runs its provenance lists (only `case` / `scene` when given). NaN when not run."""
+    bench = res.benchmarks
+    if bench.empty:
+        return math.nan
+    own = bench.loc[bench["rule"] == artifact, "s"]
+    runs = (res.provenance.get(artifact) or {}).get("runs", [])
+    keys = {(r.get("scene"), r.get("case"), int(r.get("replica", -1))) for r in runs
+            if (case is None or r.get("case") == case)
+            and (scene is None or r.get("scene") == scene)}
+    sim = bench[bench["rule"] == "simulate"]
+    mask = [(s, c, int(d)) in keys for s, c, d in zip(sim["scene"], sim["case"], sim["seed"])]
+    total = float(own.sum()) + float(sim.loc[mask, "s"].sum()) if len(sim) else float(own.sum())
+    return total if (len(own) or any(mask)) else math.nan
