@@ -231,7 +231,7 @@ velocity_dist:
     pm: claim
     rule: unimodal
     from: {ours: {table: velocity_dist, row: {system: soft}}}
-    args: {max_dip: 0.1}  # adopted reading: two modes with a dip deeper than 10 %
+    args: {max_dip: 0.1, min_z: 3.0}  # adopted reading: a dip of > 10 %, 3 Poisson errors
 fig4:
   # Fig. 4 and its text print no numbers but the variant's period; `clump` is the paper's
   # reading of each panel (the fig4 step writes it beside its own verdict).

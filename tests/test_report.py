@@ -1,5 +1,6 @@
-"""The comparison report (granular1d.report): verdicts follow from their numbers, every
-published number is listed, and missing artifacts are reported as missing."""
+"""The comparison report: claims parsed and checked as data, the rules that judge them, and
+the rows and pages made from a results folder (granular1d.claims, verdicts, report_rows,
+report)."""
 import math
 from pathlib import Path
 
@@ -7,162 +8,263 @@ import pandas as pd
 import pytest
 import yaml
 
-from granular1d import report
-from granular1d.report import AGREES, AMBIGUOUS, DISAGREES, MISSING, claim_verdict, verdict
+from granular1d import claims, report, report_inputs, report_rows, verdicts
+from granular1d.verdicts import AGREES, EXPLAINED, NOT_RUN, PROVISIONAL, UNEXPLAINED
 
 ROOT = Path(__file__).resolve().parents[1]
-PAPER = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
+PAPER = ROOT / "config/paper.yaml"
+TABLES = ROOT / "workflow/tables.yaml"
+ARTIFACTS = ROOT / "workflow/artifacts.yaml"
+SCHEMA = yaml.safe_load(TABLES.read_text())
+CLAIMS = claims.load(PAPER, TABLES, sections=set(yaml.safe_load(ARTIFACTS.read_text())))
+BY_KEY = {c.key: c for c in CLAIMS}
+META = {"git_commit": "abc", "versions": {}}
 
 
-def leaf_keys(node, prefix=""):
-    """Every published number of paper.yaml as a dotted key, walked independently of the
-    report: an entry is a dict with a value (clump, claim), a list item is a Table II row."""
-    if isinstance(node, list):
-        return [f"{prefix}.rho{r['rho']}_gamma{r['gamma']}" for r in node]
-    if isinstance(node, dict) and not ({"value", "clump", "claim"} & node.keys()):
-        return [k for name, sub in node.items()
-                for k in leaf_keys(sub, f"{prefix}.{name}" if prefix else name)]
-    return [] if isinstance(node, str) else [prefix]  # a string: the paper's words, no number
+# --------------------------------------------------------------------------- claims data
+
+def test_every_claim_names_a_rule_a_kind_and_its_tables():
+    assert len(CLAIMS) == len(BY_KEY) >= 40
+    for c in CLAIMS:
+        assert c.rule in verdicts.RULES and c.pm in claims.PM_KINDS
+        assert all(spec["table"] in SCHEMA for spec in c.inputs.values())
+    # the claims that had no row before
+    for key in ("fig5.a_equals_d", "fig5.c_cools", "fig5.f_clump", "fig3.power_law",
+                "table2_windows.alpha_depends_on_gamma", "eq17.soft_alpha_to_2"):
+        assert key in BY_KEY
+    assert "table1.soft_average_steps" not in BY_KEY  # a run setting, not a claim
 
 
-def test_z_within_two_sigma_agrees_and_beyond_disagrees():
-    assert verdict(1.0, 0.01, 1.015, 0.0)["verdict"] == AGREES
-    assert verdict(1.0, 0.01, 1.025, 0.0)["verdict"] == DISAGREES
-    v = verdict(0.5, 0.003, 0.507, 0.005, "mean")  # z = -0.007 / hypot(0.003, 0.005) = -1.2
-    assert v["verdict"] == AGREES and v["z"] == pytest.approx(-0.007 / math.hypot(0.003, 0.005))
+def test_the_aggregation_steps_read_the_numbers_as_before():
+    """claims.numbers strips the report's fields: the steps' params stay as they were."""
+    tree = claims.numbers(claims.read_tree(PAPER))
+    assert tree["table1"]["rigid"]["stochastic"] == {
+        "value": 1.08, "err": 0.14, "doubtful": "1.08 may be 1.00 or 1.03 misread",
+        "alternatives": [1.00, 1.03]}
+    assert tree["table2"][2] == {"rho": 0.83, "gamma": 0.001, "alpha": 1.90}
+    assert tree["fig2"] == {"mean_ke_T": 0.62}
+    assert tree["fig4"]["variant_period_collision_times"] == 16
+    assert tree["fig4"]["b_stochastic"] == {
+        "clump": True, "reads": "moves to the right and stays: the extraordinary state"}
+    assert set(tree["fig5"]) == {"stochastic_gamma_0.01_T", "nh_gamma_0.01_T", "panels"}
+    assert tree["energy_loading"] == {
+        "claim": "stochastic wall several orders of magnitude above the NH wall particle",
+        "min_ratio": 100}
 
 
-def test_a_spread_type_pm_does_not_enter_the_z_score():
-    """Rigid Table I: the printed 0.14 is an rms, so 1.000 +- 0.003 against 1.08 +- 0.14
-    is no agreement (z = -27 with our error), although the rms would make z = -0.6."""
-    as_error = verdict(1.0, 0.003, 1.08, 0.14, "mean")
-    as_spread = verdict(1.0, 0.003, 1.08, 0.14, "spread")
-    assert as_error["verdict"] == AGREES
-    assert as_spread["verdict"] == DISAGREES
-    assert as_spread["z"] == pytest.approx(-0.08 / 0.003)
+def parse_text(text):
+    return claims.parse(yaml.load(text, Loader=claims._UniqueKeyLoader), SCHEMA,  # noqa: S506
+                        verdicts.RULES)
 
 
-def test_a_match_with_a_doubtful_reading_is_ambiguous_in_scan():
-    v = verdict(1.001, 0.003, 1.08, 0.14, "spread", alternatives=[1.00, 1.03])
-    assert v["verdict"] == AMBIGUOUS and "1" in v["reason"]
-    assert verdict(0.95, 0.003, 1.08, 0.14, "spread", [1.00, 1.03])["verdict"] == DISAGREES
+GOOD = """
+fig2:
+  x:
+    where: "Fig. 2"
+    says: "the particle at the wall below the mean"
+    pm: claim
+    rule: first_below_mean
+    from: {ours: {table: fig2}}
+"""
 
 
-def test_no_value_or_no_error_gives_no_verdict():
-    assert verdict(float("nan"), 0.1, 1.0)["verdict"] == MISSING
-    assert verdict(1.0, float("nan"), 1.0, None, "none")["verdict"] == MISSING
-    with pytest.raises(ValueError, match="no z-score"):
-        verdict(1.0, 0.1, 1.0, kind="window")
+@pytest.mark.parametrize("edit, message", [
+    (("rule: first_below_mean", "rule: no_such_rule"), "fig2.x: unknown rule 'no_such_rule'"),
+    (("pm: claim", "pm: sigma"), "fig2.x: unknown \"+-\" kind pm: 'sigma'"),
+    (("table: fig2}", "table: fig9}"), "fig2.x: from.ours: no pipeline step writes table 'fig9'"),
+    (("table: fig2}", "table: fig2, row: {colour: red}}"), "fig2.x: from.ours: table fig2 has "
+                                                           "no column 'colour'"),
+    (("from: {ours: {table: fig2}}", "from: {ours: {table: fig2}}\n    args: {limit: 1}"),
+     "fig2.x: rule first_below_mean takes no argument limit"),
+    (("  x:\n", "  x:\n    where: again\n"), "duplicate key 'where'"),
+])
+def test_bad_claim_data_stops_at_parse_time_naming_the_entry(edit, message):
+    assert len(parse_text(GOOD)) == 1
+    with pytest.raises(claims.ClaimError, match=message.replace("(", r"\(").replace(")", r"\)")
+                       .replace("+", r"\+")):
+        parse_text(GOOD.replace(*edit))
 
 
-def test_claim_verdicts():
-    assert claim_verdict(True, "x")["verdict"] == AGREES
-    assert claim_verdict(False, "x")["verdict"] == DISAGREES
-    assert claim_verdict(None, "x")["verdict"] == MISSING
+def test_a_duplicate_claim_key_stops_the_parse():
+    with pytest.raises(claims.ClaimError, match="duplicate key 'x'"):
+        parse_text(GOOD + GOOD.split("\n", 2)[2])
 
 
-def test_pm_rounds_to_the_error():
-    assert report.pm(1.23456, 0.0123) == "1.235 ± 0.012"
-    assert report.pm(float("nan")) == "-"
+def test_a_missing_column_of_a_rule_is_named(monkeypatch):
+    schema = {**SCHEMA, "fig2": [c for c in SCHEMA["fig2"] if c != "first_T"]}
+    with pytest.raises(claims.ClaimError, match="table fig2 has no column 'first_T'"):
+        claims.parse(yaml.safe_load(GOOD), schema, verdicts.RULES)
 
 
-def test_report_on_an_empty_folder_lists_every_key_as_not_yet_run(tmp_path):
-    md, html = report.build(tmp_path, PAPER, {"git_commit": "abc", "versions": {}})
-    rows = report.report_rows(report.load_results(tmp_path), PAPER)
-    assert set(leaf_keys(PAPER)) <= set(rows.key)
-    assert (rows.verdict == MISSING).all()
-    for key in leaf_keys(PAPER):
-        assert f"| {key} " in md, key
-    assert "not yet run" in html and "<img" not in html
+# --------------------------------------------------------------------------- the paper's error
+
+def test_the_papers_error_follows_what_its_pm_is():
+    assert verdicts.half_unit("0.62") == 0.005 and verdicts.half_unit("16") == 0.5
+    assert verdicts.half_unit("1.90") == 0.005 and verdicts.half_unit("5e5") == 0.5e5
+    c = BY_KEY["table1.rigid.frequency_b"]
+    # an rms of 0.09 over a run with our one-run error 0.004 at our rms 0.1: 0.0036
+    err, how = verdicts.paper_error(c, one_run_err=0.004, our_rms=0.1)
+    assert err == pytest.approx(0.09 * 0.004 / 0.1) and "correlation time" in how
+    assert verdicts.paper_error(BY_KEY["fig2.mean_ke_T"])[0] == 0.005
+    assert verdicts.paper_error(BY_KEY["table1.soft.constant"])[0] == 0.005
 
 
-def write_table1(folder, rows):
+def test_few_replicas_widen_our_error_by_the_t_quantile():
+    assert verdicts.t_widen(4) == pytest.approx(1.1966, rel=1e-3)  # t_3(0.8413)
+    assert verdicts.t_widen(1000) == pytest.approx(1.0, abs=2e-3)
+    assert verdicts.t_widen(None) == 1.0
+
+
+# --------------------------------------------------------------------------- rules
+
+def frames(**tables):
+    return {name: pd.DataFrame(rows) for name, rows in tables.items()}
+
+
+def test_a_spread_entry_is_judged_with_the_papers_error_of_its_mean():
+    """Table I rigid frequency (b): z = 3.3 on our error alone; the paper's single run has an
+    error of its mean of about our one-run error, which makes it agree."""
+    c = BY_KEY["table1.rigid.frequency_b"]
+    row = {"ours": 1.00, "ours_err": 0.006, "n_replicas": 8, "rms": 0.09, "block_err": 0.0055}
+    v = verdicts.rms_spread_mean(c, frames(ours=[row]))
+    assert v.verdict == AGREES, v.reason
+    far = verdicts.rms_spread_mean(c, frames(ours=[{**row, "ours": 0.90}]))
+    assert far.verdict == UNEXPLAINED
+
+
+def test_a_match_with_a_doubtful_reading_is_explained_by_the_scan():
+    c = BY_KEY["table1.rigid.stochastic"]
+    row = {"ours": 1.001, "ours_err": 0.002, "n_replicas": 8, "rms": 0.14, "block_err": 0.002}
+    v = verdicts.rms_spread_mean(c, frames(ours=[row]))
+    assert v.verdict == EXPLAINED and v.evidence == "the scan" and "1" in v.reason
+
+
+def test_a_match_on_a_run_that_is_not_steady_is_provisional():
+    c = BY_KEY["fig5.stochastic_gamma_0.01_T"]
+    row = {"T_mean": 0.43, "T_err": 0.004, "steady": False, "T_err_plateau": True,
+           "t_end": 2e4}
+    v = verdicts.number(c, frames(ours=[row]), **c.args)
+    assert v.verdict == PROVISIONAL and "not steady" in v.reason
+    assert verdicts.number(c, frames(ours=[{**row, "steady": True}]), **c.args).verdict == AGREES
+
+
+def test_no_steady_state_is_a_time_dependent_quantity():
+    c = BY_KEY["table1.rigid.gaussian"]
+    ours = {"ours": 0.25, "ours_err": 0.003, "n_replicas": 8, "rms": 0.05, "block_err": 0.003}
+    decay = {"b": 0.5, "b_err": 0.05, "t_target": 379.0, "observed": True, "t_max": 1000.0}
+    v = verdicts.no_steady_state(c, frames(ours=[ours], decay=[decay]))
+    assert v.verdict == EXPLAINED and v.evidence == "a time-dependent quantity"
+    assert "t = 379" in v.reason
+    flat = verdicts.no_steady_state(c, frames(ours=[ours], decay=[{**decay, "b": 0.01}]))
+    assert flat.verdict == UNEXPLAINED
+
+
+def test_fig2_takes_the_larger_error_of_the_same_system():
+    c = BY_KEY["fig2.mean_ke_T"]
+    data = frames(ours=[{"mean_T": 0.64, "mean_T_err": 0.002, "n_replicas": 4}],
+                  same_system=[{"ours": 0.635, "ours_err": 0.010, "n_replicas": 8}])
+    assert verdicts.mean_of_replicas_or_same_system(c, data).verdict == AGREES
+    data["same_system"]["ours_err"] = 0.002
+    assert verdicts.mean_of_replicas_or_same_system(c, data).verdict == UNEXPLAINED
+
+
+def test_the_printed_rate_of_eq17_is_explained_by_the_haff_rate():
+    c = BY_KEY["eq17.prefactor_N100"]
+    row = {"N": 100, "e": 0.005, "ratio_to_eq17": 1.36, "ratio_err": 0.01, "C": 0.967,
+           "C_err": 0.008, "C_haff": 1.0, "n_replicas": 16}
+    v = verdicts.rate_prefactor(c, frames(ours=[row]), **c.args)
+    assert v.verdict == EXPLAINED and v.evidence == "the paper's formula"
+    v = verdicts.rate_prefactor(c, frames(ours=[{**row, "C": 0.8}]), **c.args)
+    assert v.verdict == UNEXPLAINED
+
+
+def test_a_flat_top_is_not_two_modes(rng):
+    """Sarle's coefficient of a uniform sample exceeds 5/9 about half the time; the dip
+    test tells it from two modes."""
+    from granular1d.analysis import two_mode_dip
+    c = BY_KEY["velocity_dist.no_bimodal"]
+    flat = two_mode_dip(rng.uniform(-1, 1, 4000))
+    two = two_mode_dip(pd.concat([pd.Series(rng.normal(-1, 0.6, 2000)),
+                                  pd.Series(rng.normal(1, 0.6, 2000))]).to_numpy())
+    rows = [{"system": "soft", "case": "flat", "bimodality_coefficient": 0.556, **flat}]
+    assert verdicts.unimodal(c, frames(ours=rows), **c.args).verdict == AGREES
+    rows.append({"system": "soft", "case": "two", "bimodality_coefficient": 0.7, **two})
+    assert verdicts.unimodal(c, frames(ours=rows), **c.args).verdict == UNEXPLAINED
+
+
+def test_energy_loading_follows_its_table_and_states_the_step():
+    c = BY_KEY["energy_loading"]
+    ratio = [{"gamma": g, "ratio_per_event": r, "ratio_per_event_err": e,
+              "ratio_hit_per_contact": 2.0, "ratio_hit_per_contact_err": 0.3,
+              "ratio_per_time": 1.5, "ratio_per_time_err": 0.2,
+              "per_event_meets_claim": r >= 100, "steady_both": True}
+             for g, r, e in ((0.001, 136.0, 32.0), (0.01, 158.0, 11.0), (0.1, 731.0, 263.0))]
+    nh = [{"gamma": g, "n_events": 700.0 * k, "n_contacts": 10.0 * k}
+          for k, g in enumerate((0.001, 0.01, 0.1), 1)]
+    v = verdicts.energy_per_step(c, frames(ratio=ratio, nh=nh))
+    assert v.verdict == AGREES and "1/h" in v.reason and "70 steps per contact" in v.reason
+    ratio[0]["per_event_meets_claim"] = False
+    assert verdicts.energy_per_step(c, frames(ratio=ratio, nh=nh)).verdict == UNEXPLAINED
+
+
+def test_a_verdict_names_evidence_exactly_when_explained():
+    with pytest.raises(ValueError):
+        verdicts.Verdict(EXPLAINED, "x")
+    with pytest.raises(ValueError):
+        verdicts.Verdict(AGREES, "x", evidence="the scan")
+    with pytest.raises(ValueError):
+        verdicts.Verdict("disagrees", "x")
+
+
+# --------------------------------------------------------------------------- rows and pages
+
+def write(folder, name, rows):
     (folder / "tables").mkdir(parents=True, exist_ok=True)
-    pd.DataFrame(rows).to_csv(folder / "tables" / "table1.csv", index=False)
+    pd.DataFrame(rows).to_csv(folder / "tables" / f"{name}.csv", index=False)
 
 
-def test_table1_verdicts_follow_their_numbers(tmp_path):
+def test_an_empty_folder_gives_every_claim_not_run(tmp_path):
+    rows = report_rows.report_rows(CLAIMS, report_inputs.load_results(tmp_path))
+    assert list(rows.key) == [c.key for c in CLAIMS]
+    assert (rows.verdict == NOT_RUN).all()
+    md, html = report.build(tmp_path, PAPER, TABLES, ARTIFACTS, META)
+    assert f"{len(CLAIMS)} published numbers and claims" in md
+    assert "<img" not in html and html.count("<tr class=\"not-run\"") >= len(CLAIMS)
+
+
+def test_a_table_without_a_column_the_rule_reads_fails_naming_it(tmp_path):
+    write(tmp_path, "fig2", [{"mean_T": 0.6, "mean_T_err": 0.01, "n_replicas": 4}])
+    with pytest.raises(report_rows.ReportError, match="fig2.no_equipartition: fig2.csv has no "
+                                                      "column first_T"):
+        report_rows.report_rows(CLAIMS, report_inputs.load_results(tmp_path))
+
+
+def test_a_missing_row_is_not_run_and_other_rows_are_judged(tmp_path):
     rigid = [{"system": "rigid", "thermostat": th, "ours": o, "ours_err": 0.003, "rms": r,
-              "unit_speed_fraction": u}
-             for th, o, r, u in [("gaussian", 0.25, 0.05, float("nan")),
-                                 ("stochastic", 1.001, 0.140, float("nan")),
-                                 ("constant", 1.0, 0.0, 1.0),
-                                 ("frequency_a", 1.002, 0.138, float("nan")),
-                                 ("frequency_b", 1.02, 0.09, float("nan"))]]
-    soft = [{"system": "soft", "thermostat": "constant", "ours": 0.55, "ours_err": 0.005,
-             "rms": 0.1, "avg_steps_min": 500000}]
-    write_table1(tmp_path, rigid + soft)
-    rows = report.report_rows(report.load_results(tmp_path), PAPER).set_index("key")
-    assert rows.loc["table1.rigid.stochastic", "verdict"] == AMBIGUOUS
-    assert rows.loc["table1.rigid.stochastic", "our rms"] == "0.14"
+              "block_err": 0.002, "n_replicas": 8, "unit_speed_fraction": u,
+              "all_equilibrated": True}
+             for th, o, r, u in [("gaussian", 0.25, 0.05, math.nan),
+                                 ("stochastic", 1.001, 0.140, math.nan),
+                                 ("constant", 1.0, 0.002, 1.0),
+                                 ("frequency_a", 1.002, 0.138, math.nan),
+                                 ("frequency_b", 1.02, 0.09, math.nan)]]
+    write(tmp_path, "table1", rigid)
+    rows = report_rows.report_rows(CLAIMS, report_inputs.load_results(tmp_path))
+    rows = rows.set_index("key")
+    assert rows.loc["table1.soft.gaussian", "verdict"] == NOT_RUN
+    assert "no row" in rows.loc["table1.soft.gaussian", "why"]
+    assert rows.loc["table1.rigid.gaussian", "verdict"] == NOT_RUN  # gaussian_wall.csv
     assert rows.loc["table1.rigid.frequency_b", "verdict"] == AGREES
-    assert rows.loc["table1.rigid.gaussian", "verdict"] == DISAGREES
-    assert "not yet run" in rows.loc["table1.rigid.gaussian", "why"]  # gaussian_wall.csv
-    assert rows.loc["table1.soft.constant", "verdict"] == DISAGREES  # z = 6.4
-    assert rows.loc["table1.soft.gaussian", "verdict"] == MISSING  # no row in the table
-    assert rows.loc["table1.soft_average_steps", "verdict"] == AGREES
+    assert rows.loc["table1.rigid.constant", "verdict"] == EXPLAINED
     assert rows.loc["fig1.constant_unit_speed", "verdict"] == AGREES
     assert rows.loc["fig1.gaussian_cools", "verdict"] == AGREES
-    assert rows.loc["fig2.mean_ke_T", "verdict"] == MISSING
 
 
-def test_a_table_without_an_expected_column_is_not_yet_run(tmp_path):
-    write_table1(tmp_path, [{"system": "rigid", "thermostat": "gaussian", "value": 1.0}])
-    rows = report.report_rows(report.load_results(tmp_path), PAPER)
-    t1 = rows[rows.key.str.startswith("table1.")]
-    assert (t1.verdict == MISSING).all()
-    assert t1.why.str.contains("ours").any()
-
-
-def test_benchmarks_sum_into_the_cost_of_their_artifact(tmp_path):
-    bench = tmp_path / "benchmarks"
-    (bench / "simulate" / "fig2" / "gaussian").mkdir(parents=True)
-    header = "s\th:m:s\tmax_rss\tcpu_time\n"
-    (bench / "fig2.tsv").write_text(header + "1.5\t0:00:01\t10\t1.0\n")
-    for seed, s in ((0, 10.0), (1, 12.0)):
-        (bench / "simulate" / "fig2" / "gaussian" / f"seed{seed}.tsv").write_text(
-            header + f"{s}\t0:00:10\t10\t{s}\n")
-    (tmp_path / "tables").mkdir()
-    (tmp_path / "tables" / "fig2.provenance.json").write_text(
-        '{"runs": [{"scene": "fig2", "case": "gaussian", "replica": 0}]}')
-    res = report.load_results(tmp_path)
-    assert res.benchmarks.s.sum() == pytest.approx(23.5)
-    assert report.cost_seconds(res, "fig2") == pytest.approx(11.5)  # replica 1 not listed
-    assert math.isnan(report.cost_seconds(res, "table1"))
-
-
-def test_a_job_of_every_replica_shares_its_time_among_them(tmp_path):
-    bench = tmp_path / "benchmarks"
-    (bench / "simulate" / "table1_rigid" / "constant").mkdir(parents=True)
-    header = "s\th:m:s\tmax_rss\tcpu_time\n"
-    (bench / "simulate" / "table1_rigid" / "constant" / "seeds0-3.tsv").write_text(
-        header + "20.0\t0:00:20\t10\t18.0\n")
-    (tmp_path / "tables").mkdir()
-    (tmp_path / "tables" / "table1.provenance.json").write_text(
-        '{"runs": [{"scene": "table1_rigid", "case": "constant", "replica": 2}]}')
-    res = report.load_results(tmp_path)
-    assert sorted(res.benchmarks.seed) == [0, 1, 2, 3]
-    assert res.benchmarks.s.sum() == pytest.approx(20.0)
-    assert report.cost_seconds(res, "table1") == pytest.approx(5.0)  # one of four replicas
-
-
-def test_fig4_claims_follow_the_table_verdicts(tmp_path):
-    (tmp_path / "tables").mkdir()
-    base = {"frac_right": 0.1, "frac_right_err": 0.01, "com_mean": 0.0, "com_err": 0.01,
-            "osc_ratio_to_c": float("nan"), "osc_ratio_err": float("nan"),
-            "larger_oscillation": "", "period": float("nan"), "period_err": float("nan"),
-            "period_in_collision_times": float("nan")}
-    rows = [{**base, "case": "a_reflecting", "verdict": "no clump"},
-            {**base, "case": "b_stochastic", "verdict": "no clump"},  # paper: clump
-            {**base, "case": "c_stochastic", "verdict": "no clump"},
-            {**base, "case": "variant", "verdict": "no clump", "larger_oscillation": "yes",
-             "osc_ratio_to_c": 2.0, "osc_ratio_err": 0.2, "period": 10.0, "period_err": 1.0,
-             "period_in_collision_times": 15.0}]
-    pd.DataFrame(rows).to_csv(tmp_path / "tables" / "fig4.csv", index=False)
-    paper = {**PAPER, "fig4": {**report.FIG4_PANELS, "variant_period_collision_times": 16}}
-    got = report.report_rows(report.load_results(tmp_path), paper).set_index("key")
-    assert got.loc["fig4.a_reflecting", "verdict"] == AGREES
-    assert got.loc["fig4.b_stochastic", "verdict"] == DISAGREES
-    assert got.loc["fig4.variant", "verdict"] == AGREES
-    # 15 +- 1.5 collision times against the printed 16 (no error printed): z = -0.67
-    assert got.loc["fig4.variant_period_collision_times", "verdict"] == AGREES
+def test_no_published_number_lives_in_the_code():
+    """Claims are data: the numbers the issue found retyped in code are in paper.yaml only."""
+    import re
+    pattern = re.compile(r"0\.427|0\.62\b|1\.90|1\.16")
+    for path in [*(ROOT / "src").rglob("*.py"), *(ROOT / "src").rglob("*.j2"),
+                 *(ROOT / "workflow").rglob("*")]:
+        if path.is_file():
+            assert not pattern.search(path.read_text(errors="replace")), path

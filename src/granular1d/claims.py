@@ -28,6 +28,9 @@ from pathlib import Path
 
 import yaml
 
+from . import yamlfile
+from .errors import ConfigError
+
 PM_KINDS = {
     "mean": "error of the mean",
     "spread": "rms spread of the instantaneous value, not an error of the mean",
@@ -69,25 +72,13 @@ class Claim:
         return f"{text} ± {self.err:g}" if self.err is not None else text
 
 
-class _UniqueKeyLoader(yaml.SafeLoader):
-    """yaml.safe_load keeps the last of two equal keys silently; this refuses them."""
-
-    def construct_mapping(self, node, deep=False):
-        seen = set()
-        for key_node, _ in node.value:
-            if key_node.tag == "tag:yaml.org,2002:merge":  # `<<: *anchor`, overridden below
-                continue
-            key = self.construct_object(key_node, deep=deep)
-            if key in seen:
-                raise ClaimError(f"config/paper.yaml line {key_node.start_mark.line + 1}: "
-                                 f"duplicate key {key!r}")
-            seen.add(key)
-        return super().construct_mapping(node, deep=deep)
-
-
 def read_tree(path):
-    """The paper.yaml tree, refusing duplicate keys."""
-    return yaml.load(Path(path).read_text(), Loader=_UniqueKeyLoader)  # noqa: S506
+    """The paper.yaml tree, read strictly (granular1d.yamlfile: a key given twice is
+    refused); ClaimError naming the file and line."""
+    try:
+        return yamlfile.load(path)
+    except ConfigError as err:
+        raise ClaimError(str(err)) from None
 
 
 def _entries(node, prefix=""):
@@ -171,7 +162,7 @@ def load(path, tables_path, sections=None):
     """Claims of a paper.yaml file against the table schema of a workflow/tables.yaml."""
     from .verdicts import RULES  # the rules know the claims, not the other way round
 
-    tables = yaml.safe_load(Path(tables_path).read_text())
+    tables = yamlfile.load(tables_path)
     return parse(read_tree(path), tables, RULES, sections)
 
 

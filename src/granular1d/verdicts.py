@@ -434,20 +434,21 @@ def law_exponent(claim, data, *, value, err):
     return Verdict(AGREES if ok else UNEXPLAINED, why, pm(x, e), x, e)
 
 
-@rule({"ours": ["system", "case", "bimodality_coefficient", "n_modes", "dip_depth"]})
-def unimodal(claim, data, *, max_dip):
-    """No bimodal distribution: bimodal means two modes of the kernel density estimate
-    (Silverman bandwidth) separated by a dip deeper than `max_dip` of the lower mode.
-    Sarle's coefficient alone (> 5/9) also trips on a flat top (uniform: 0.555), so it is
-    shown, not judged."""
+@rule({"ours": ["system", "case", "bimodality_coefficient", "dip_depth", "dip_z"]})
+def unimodal(claim, data, *, max_dip, min_z):
+    """No bimodal distribution: bimodal means a histogram dip between a mode on either side
+    of the mean deeper than `max_dip` of the lower mode and significant by more than `min_z`
+    Poisson errors (analysis.two_mode_dip). Sarle's coefficient (> 5/9) also trips on a
+    flat top (uniform: 0.555), so it is shown, not judged."""
     rows = data["ours"]
-    bimodal = (rows["n_modes"] >= 2) & (rows["dip_depth"] > max_dip)
-    parts = "; ".join(f"{r.case}: {int(r.n_modes)} mode(s), dip {r.dip_depth:.2f}, BC "
+    bimodal = (rows["dip_depth"] > max_dip) & (rows["dip_z"] > min_z)
+    parts = "; ".join(f"{r.case}: dip {r.dip_depth:.2f} (z = {r.dip_z:.1f}), BC "
                       f"{r.bimodality_coefficient:.2f}" for r in rows.itertuples())
     ok = not bool(bimodal.any())
     return Verdict(AGREES if ok else UNEXPLAINED,
-                   f"{'no' if ok else 'a'} KDE with two modes and a dip > {max_dip:g} ({parts})",
-                   f"max dip {rows['dip_depth'].max():.2f}", float(rows["dip_depth"].max()))
+                   f"{'no' if ok else 'a'} dip deeper than {max_dip:g} at z > {min_z:g} between "
+                   f"two modes ({parts})", f"max dip {rows['dip_depth'].max():.2f}",
+                   float(rows["dip_depth"].max()))
 
 
 @rule({"ours": ["verdict", "frac_right", "frac_right_err", "com_mean", "com_err", "steady"]})

@@ -5,7 +5,7 @@ import re
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
-from granular1d import configcheck, cost, yamlfile
+from granular1d import claims, configcheck, cost, yamlfile
 from granular1d import params as param_checks
 from granular1d import scenes
 from granular1d.codehash import code_hash, script_hash
@@ -21,10 +21,19 @@ def out(path):
     return f"{RESULTS}/{path}"
 
 try:  # read strictly: a key given twice is refused (granular1d.yamlfile)
-    PAPER = yamlfile.load(workflow.source_path("../../config/paper.yaml"))
     # The artifact registry: name (= rule) -> outputs, what it shows.
     ARTIFACTS = yamlfile.load(workflow.source_path("../artifacts.yaml"))
 except param_checks.ConfigError as err:
+    raise WorkflowError(str(err)) from None
+# The paper's numbers and claims, each once (config/paper.yaml), checked against the rules
+# and the table columns of workflow/tables.yaml before any job starts; the aggregation
+# steps get the numbers only (claims.numbers), so the report's fields rerun none of them.
+PAPER_YAML = workflow.source_path("../../config/paper.yaml")
+TABLES_YAML = workflow.source_path("../tables.yaml")
+try:
+    CLAIMS = claims.load(PAPER_YAML, TABLES_YAML, sections=set(ARTIFACTS))
+    PAPER = claims.numbers(claims.read_tree(PAPER_YAML))
+except claims.ClaimError as err:
     raise WorkflowError(str(err)) from None
 # What a result depends on, as hashes of code without docstrings and comments (rule params,
 # so Snakemake reruns a step exactly when the code it runs changed): each engine's

@@ -1,10 +1,15 @@
-# The comparison report: every published number beside ours with a verdict, from the
-# result files only (granular1d.report). Artifacts whose rules are not in the workflow yet
-# are shown as "not yet run".
+# The comparison report: every published number and claim of config/paper.yaml beside ours
+# with a verdict, from the result files only (granular1d.report). A claim whose table is
+# not made yet is "not run"; the onset sweep's table is read when `snakemake onset` made it.
 
 rule report:
     input:
         report_inputs,
+        paper=PAPER_YAML,
+        tables=TABLES_YAML,
+        artifacts=workflow.source_path("../artifacts.yaml"),
+        templates=[workflow.source_path(f"../../src/granular1d/templates/report.{kind}.j2")
+                   for kind in ("md", "html")],
     output:
         md=out("report/report.md"),
         html=report(out("report/report.html"), caption="../report/report.rst",
@@ -15,7 +20,6 @@ rule report:
         out("benchmarks/report.tsv")
     params:
         code=code_of("report"),
-        paper=PAPER,
         fidelity=FIDELITY,
     threads: 1
     resources:

@@ -3,7 +3,9 @@
 v / sqrt(<v^2>) of every particle at the last time, pooled over replicas, against the
 unit Gaussian; the excess kurtosis and a bimodality coefficient quantify the shape
 (McNamara & Young predict a bimodal distribution for rigid inelastic particles; the
-paper finds none for soft ones).
+paper finds none for soft ones). Sarle's coefficient passes 5/9 for a flat top too (a
+uniform sample: 0.555), so the dip between a mode either side of the mean
+(analysis.two_mode_dip) is the test of two modes.
 """
 import sys
 
@@ -17,6 +19,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from scipy import stats  # noqa: E402
 
+from granular1d.analysis import two_mode_dip  # noqa: E402
 from granular1d.collect import runs_by_case  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 
@@ -44,6 +47,7 @@ for ax, (system, case, reps) in zip(axes[0], shown):
     ax.set_xlabel(r"$v / \sqrt{\langle v^2 \rangle}$")
     rows.append({"system": system, "case": case, "n_values": n, "excess_kurtosis": kurt,
                  "bimodality_coefficient": bc, "bimodal": bool(bc > 5 / 9),
+                 **two_mode_dip(scaled),
                  "T_final_mean": float(np.mean([np.mean(s["v_final"] ** 2) for s, _, _ in reps]))})
 axes[0, 0].set_ylabel(r"probability density [1 / $\sqrt{\langle v^2 \rangle}$]")
 axes[0, 0].legend(fontsize=7)

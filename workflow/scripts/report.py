@@ -1,5 +1,5 @@
 """The comparison report (rule report): Markdown and a self-contained HTML page built by
-granular1d.report from the fidelity's results folder and config/paper.yaml."""
+granular1d.report from the fidelity's results folder and the claims of config/paper.yaml."""
 import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
@@ -15,10 +15,10 @@ sm = snakemake  # noqa: F821
 prov = provenance()
 versions = {"granular1d": prov["package_version"], "python": prov["python"]}
 versions.update({name: version(name) for name in ("numpy", "scipy", "numba", "h5py", "pandas",
-                                                  "matplotlib", "snakemake")})
+                                                  "matplotlib", "snakemake", "jinja2")})
 folder = Path(sm.output.md).parents[1]
-md, html = build(folder, sm.params.paper, {"git_commit": prov["git_commit"],
-                                           "versions": versions})
+md, html = build(folder, sm.input.paper, sm.input.tables, sm.input.artifacts,
+                 {"git_commit": prov["git_commit"], "versions": versions})
 write_text(md, sm.output.md)
 write_text(html, sm.output.html)
 print(md)
