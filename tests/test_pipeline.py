@@ -15,7 +15,7 @@ import pytest
 import yaml
 from conftest import snakemake
 
-from granular1d import report
+from granular1d import claims, report_inputs, report_rows, verdicts
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "config/config.yaml").read_text())
@@ -250,42 +250,55 @@ def test_onset_sweep_collapses_above_and_not_below(workdir, results):
     assert round(last.mcnamara_young_N) == 599
 
 
-def paper_keys(node, prefix=""):
-    """Every published number of config/paper.yaml as a dotted key (walked here, not by
-    the report): an entry is a dict with a value (clump, claim), a list item a Table II row."""
-    if isinstance(node, list):
-        return [f"{prefix}.rho{r['rho']}_gamma{r['gamma']}" for r in node]
-    if isinstance(node, dict) and not ({"value", "clump", "claim"} & node.keys()):
-        return [k for name, sub in node.items()
-                for k in paper_keys(sub, f"{prefix}.{name}" if prefix else name)]
-    return [] if isinstance(node, str) else [prefix]  # a string: the paper's words, no number
+def report_claims():
+    return claims.load(ROOT / "config/paper.yaml", ROOT / "workflow/tables.yaml",
+                       sections=set(REGISTRY))
 
 
 @pytest.mark.pipeline
-def test_report_lists_every_published_number_with_a_verdict(results):
+def test_every_table_has_the_columns_it_declares(results):
+    """workflow/tables.yaml is what claims are checked against at parse time: every table
+    the quick run writes holds at least the columns declared there."""
+    schema = yaml.safe_load((ROOT / "workflow/tables.yaml").read_text())
+    for name, columns in schema.items():
+        csv = results / "tables" / f"{name}.csv"
+        if name == "onset" and not csv.exists():  # `snakemake onset`, not in `all`
+            continue
+        missing = set(columns) - set(pd.read_csv(csv, nrows=0).columns)
+        assert not missing, (name, missing)
+
+
+@pytest.mark.pipeline
+def test_every_verdict_of_the_report_is_recomputed_from_its_table(results):
+    """The summary table of report.md holds one row per claim, each verdict the one its
+    rule gives on the CSVs the claim names: a report that contradicts its own tables
+    cannot pass."""
+    cl = report_claims()
+    rows = report_rows.report_rows(cl, report_inputs.load_results(results))
     md = (results / "report/report.md").read_text()
-    paper = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
-    verdicts = "|".join(map(re.escape, (report.AGREES, report.DISAGREES, report.AMBIGUOUS,
-                                        report.MISSING)))
-    for key in paper_keys(paper):
-        assert re.search(rf"^\| {re.escape(key)} .*\| ({verdicts}) +\|", md, re.M), key
+    summary = re.findall(r"^\| \[([^\]]+)\]\(#[^)]*\) \|.*\| ([a-z ,]+) \| [^|]*\|$", md, re.M)
+    assert [k for k, _ in summary] == [c.key for c in cl]
+    assert dict(summary) == dict(zip(rows.key, rows.verdict))
+    assert set(rows.verdict) <= set(verdicts.VERDICTS)
+    assert report_rows.summary_line(rows) in md
     assert "profile: quick" in md and "git commit:" in md and "total wall time" in md
     html = (results / "report/report.html").read_text()
     assert html.count("data:image/png;base64,") >= 8 and "../figures" not in html
+    assert "data:text/csv;base64," in html
 
 
 @pytest.mark.pipeline
-def test_report_marks_a_removed_table_as_not_yet_run(results, tmp_path):
+def test_report_marks_a_removed_table_as_not_run(results, tmp_path):
     copy = tmp_path / "quick"
     shutil.copytree(results, copy, ignore=shutil.ignore_patterns("runs"))
-    paper = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
-    full = report.report_rows(report.load_results(copy), paper).set_index("key")
+    cl = report_claims()
+    full = report_rows.report_rows(cl, report_inputs.load_results(copy)).set_index("key")
     (copy / "tables/table2_slope.csv").unlink()
-    rows = report.report_rows(report.load_results(copy), paper).set_index("key")
-    table2 = rows[rows.index.str.startswith("table2.")]
-    assert len(table2) == 4 and (table2.verdict == report.MISSING).all()
-    assert (full.loc[table2.index, "verdict"] != report.MISSING).all()
-    others = rows.drop(table2.index)
+    rows = report_rows.report_rows(cl, report_inputs.load_results(copy)).set_index("key")
+    reads = {c.key for c in cl if any(s["table"] == "table2_slope" for s in c.inputs.values())}
+    assert len(reads) >= 6 and (rows.loc[sorted(reads), "verdict"] == verdicts.NOT_RUN).all()
+    assert (full.loc[sorted(reads), "verdict"] != verdicts.NOT_RUN).all()
+    others = rows.drop(sorted(reads))
     assert (others.verdict == full.loc[others.index, "verdict"]).all()
 
 

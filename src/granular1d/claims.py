@@ -26,7 +26,6 @@ exactly as before claims became data (their Snakemake params, and so their outpu
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
 
 from . import yamlfile
 from .errors import ConfigError
@@ -65,7 +64,7 @@ class Claim:
 
     @property
     def printed(self):
-        """The paper's number as printed ("0.15 +- 0.05", "0.62", "holds")."""
+        """The paper's number as printed ("0.15 ± 0.05", "16", "claim")."""
         if self.value is None:
             return self.entry.get("printed", "claim")
         text = self.entry.get("printed", f"{self.value:g}")

@@ -12,11 +12,12 @@ Taxonomy (``VERDICTS``):
 
 The paper's error of the mean (``paper_error``), by what its "+-" is:
   mean    the printed error;
-  digits  the rounding half-unit of the last printed digit (0.62 -> 0.005);
+  digits  the rounding half-unit of the last printed digit (0.25 -> 0.005);
   spread  an rms of the instantaneous value, sigma: the error of a mean over a run of
           length t_run is sigma sqrt(2 tau / t_run); with our own correlation time tau and,
           the paper not stating its run length, one run as long as one of ours, that is
-          sigma x (our one-run error of the mean / our rms);
+          sigma x (our one-run error of the mean / our rms), at most sigma (a run shorter
+          than a correlation time);
   law     exact (0).
 Our error: a replica standard error of n replicas is widened by the t-quantile
 t_{n-1}(0.841) (``t_widen``) so that |z| <= 2 keeps its ~95 % meaning for few replicas;
@@ -77,7 +78,7 @@ def pm(x, err=None, digits=2):
 
 
 def half_unit(printed):
-    """The rounding half-unit of a number as printed: '0.62' -> 0.005, '16' -> 0.5."""
+    """The rounding half-unit of a number as printed: '0.25' -> 0.005, '16' -> 0.5."""
     text = str(printed).strip().lower()
     mantissa, _, exponent = text.partition("e")
     decimals = len(mantissa.split(".")[1]) if "." in mantissa else 0
@@ -107,7 +108,9 @@ def paper_error(claim, one_run_err=None, our_rms=None):
     if claim.pm == "spread":
         if one_run_err is None or not our_rms > 0:
             return math.nan, "an rms with no correlation time of ours to convert it"
-        e = claim.err * one_run_err / our_rms
+        # one run of fewer than ~1 correlation time: its mean is as uncertain as one value
+        ratio = min(1.0, one_run_err / our_rms)
+        e = claim.err * ratio
         return e, (f"{e:.2g} from its rms {claim.err:g} and our correlation time, for one run "
                    "as long as one of ours (its run length is not stated)")
     raise ValueError(f"{claim.key}: a '{claim.pm}' +- has no error of the mean")

@@ -96,7 +96,8 @@ for panel in ("c", "variant"):
     ax.axvline(1.0 / stats[panel]["period"], color=colors[panel], ls=":", lw=0.8)
 paper_period = PAPER["variant_period_collision_times"] * variant["t_coll"]
 ax.axvline(1.0 / paper_period, color="k", ls="--", lw=0.8,
-           label=f"paper: 16 collision times of the variant ({paper_period:.2f})")
+           label=f"paper: {PAPER['variant_period_collision_times']:g} collision times of the "
+                 f"variant ({paper_period:.2f})")
 ax.set_xlabel(r"frequency [1 / $t_0$]")
 ax.set_ylabel(r"PSD of $\langle x \rangle$ [$L^2 t_0$] (Welch, replica mean)")
 ax.legend(fontsize=6)

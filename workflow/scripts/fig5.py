@@ -9,8 +9,8 @@ replica: blocking); the late state (the run's last `late_fraction`) for the clai
 where the gas ends (c: cools to T ~ 0 with uniform density; f: a clump at the right wall).
 A panel that fails the steady rule is marked in the figure and in the table (`steady`,
 `reason`), and its window averages are not steady-state values.
-z against the paper's 0.427(6) and 0.28(1) at gamma = 0.01 uses T_err and the paper's
-error as errors of means.
+z against the paper's mean T at gamma = 0.01 (config/paper.yaml, fig5) uses T_err and the
+paper's error as errors of means.
 """
 import sys
 

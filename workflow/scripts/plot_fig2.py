@@ -1,6 +1,7 @@
 """Fig. 2: 2<KE_i> = <v_i^2> of each particle (soft, rho = 0.83, Gaussian wall).
 
-Plotted as the per-particle temperature 2<KE_i>, so the system mean is T (paper: 0.62).
+Plotted as the per-particle temperature 2<KE_i>, so the system mean is T (the paper's:
+config/paper.yaml, fig2.mean_ke_T).
 Averages start at eq_steps; MSER checks that the transient ended before that.
 fig2.csv: the system mean T and the wall particle's T_1, each replica mean +- standard error.
 """
