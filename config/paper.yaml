@@ -161,6 +161,7 @@ table2:
     key: rho0.83_gamma0.001
     rho: 0.83
     alpha: 1.90
+    printed: "1.90"
     where: "Table II, rho = 0.83, weak inelasticity"
     from:
       slope: {table: table2_slope, row: {rho: 0.83, gamma: 0.001}}

@@ -181,7 +181,7 @@ def test_the_printed_rate_of_eq17_is_explained_by_the_haff_rate():
 def test_a_flat_top_is_not_two_modes(rng):
     """Sarle's coefficient of a uniform sample exceeds 5/9 about half the time; the dip
     test tells it from two modes."""
-    from granular1d.analysis import two_mode_dip
+    from granular1d.modes import two_mode_dip
     c = BY_KEY["velocity_dist.no_bimodal"]
     flat = two_mode_dip(rng.uniform(-1, 1, 4000))
     two = two_mode_dip(pd.concat([pd.Series(rng.normal(-1, 0.6, 2000)),
@@ -268,3 +268,15 @@ def test_no_published_number_lives_in_the_code():
                  *(ROOT / "workflow").rglob("*")]:
         if path.is_file():
             assert not pattern.search(path.read_text(errors="replace")), path
+
+
+@pytest.mark.pipeline
+def test_bad_claim_data_stops_the_pipeline_before_any_job(tmp_path):
+    from conftest import copy_workflow, snakemake
+    work = copy_workflow(tmp_path)
+    paper = work / "config/paper.yaml"
+    paper.write_text(paper.read_text().replace("table: gaussian_wall}", "table: gaussian_walls}"))
+    out = snakemake(work, "-n", "--profile", "profiles/quick")
+    assert out.returncode != 0
+    assert ("claim table1.rigid.gaussian: from.decay: no pipeline step writes table "
+            "'gaussian_walls'") in out.stdout

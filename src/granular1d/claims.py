@@ -39,7 +39,7 @@ PM_KINDS = {
     "claim": "a qualitative claim",
 }
 # Fields of a claim entry that only the report reads (stripped by ``numbers``).
-REPORT_FIELDS = {"where", "says", "pm", "rule", "from", "args", "section", "key"}
+REPORT_FIELDS = {"where", "says", "pm", "rule", "from", "args", "section", "key", "printed"}
 
 
 class ClaimError(ValueError):
@@ -64,9 +64,9 @@ class Claim:
 
     @property
     def printed(self):
-        """The paper's number as printed ("0.15 ± 0.05", "16", "claim")."""
+        """The paper's number as printed ("0.15 ± 0.05", "16", or its words)."""
         if self.value is None:
-            return self.entry.get("printed", "claim")
+            return self.entry.get("printed", self.says)
         text = self.entry.get("printed", f"{self.value:g}")
         return f"{text} ± {self.err:g}" if self.err is not None else text
 

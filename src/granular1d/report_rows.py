@@ -85,8 +85,14 @@ def counts(rows):
     return {v: int(c.get(v, 0)) for v in VERDICTS}
 
 
+# The headline's words for each verdict (a count before it).
+PLURAL = {"agrees": "agree", "differs, explained": "differ (explained)",
+          "differs, unexplained": "differ (unexplained)", "provisional": "provisional",
+          "not comparable": "not comparable", "not run": "not run"}
+
+
 def summary_line(rows):
     """'n published numbers and claims: a agree, ...' (the report's headline)."""
     c = counts(rows)
     return (f"{len(rows)} published numbers and claims: "
-            + ", ".join(f"{n} {v}" for v, n in c.items()) + ".")
+            + ", ".join(f"{n} {PLURAL[v]}" for v, n in c.items()) + ".")

@@ -337,6 +337,10 @@ def power_law(claim, data, *, max_spread):
     f = _one(data["fit"])
     s = data["slope"]
     spread = float(f["slope_spread"])
+    if not np.isfinite(spread):
+        return Verdict(NOT_COMPARABLE, "no local slope over the fit window gamma t "
+                       f"[{f['fit_gt_min']:.3g}, {f['fit_gt_max']:.3g}] (the run is too short "
+                       "for it)", f"alpha = {pm(f['alpha'], f['alpha_err'])}")
     window = f"gamma t [{f['fit_gt_min']:.3g}, {f['fit_gt_max']:.3g}]"
     peaks = "; ".join(f"rho {r.rho:g}, gamma {r.gamma:g}: max {r.slope_max:.2f} at gamma t = "
                       f"{r.gt_at_max:.3g} of {r.gt_end:.3g}" for r in s.itertuples())
@@ -441,7 +445,7 @@ def law_exponent(claim, data, *, value, err):
 def unimodal(claim, data, *, max_dip, min_z):
     """No bimodal distribution: bimodal means a histogram dip between a mode on either side
     of the mean deeper than `max_dip` of the lower mode and significant by more than `min_z`
-    Poisson errors (analysis.two_mode_dip). Sarle's coefficient (> 5/9) also trips on a
+    Poisson errors (modes.two_mode_dip). Sarle's coefficient (> 5/9) also trips on a
     flat top (uniform: 0.555), so it is shown, not judged."""
     rows = data["ours"]
     bimodal = (rows["dip_depth"] > max_dip) & (rows["dip_z"] > min_z)

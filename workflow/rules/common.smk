@@ -9,6 +9,7 @@ from granular1d import claims, configcheck, cost, yamlfile
 from granular1d import params as param_checks
 from granular1d import scenes
 from granular1d.codehash import code_hash, script_hash
+from granular1d.report import TEMPLATES
 from granular1d.runner import check_params
 
 FIDELITY = config["fidelity"]

@@ -5,7 +5,7 @@ unit Gaussian; the excess kurtosis and a bimodality coefficient quantify the sha
 (McNamara & Young predict a bimodal distribution for rigid inelastic particles; the
 paper finds none for soft ones). Sarle's coefficient passes 5/9 for a flat top too (a
 uniform sample: 0.555), so the dip between a mode either side of the mean
-(analysis.two_mode_dip) is the test of two modes.
+(modes.two_mode_dip) is the test of two modes.
 """
 import sys
 
@@ -19,7 +19,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from scipy import stats  # noqa: E402
 
-from granular1d.analysis import two_mode_dip  # noqa: E402
+from granular1d.modes import two_mode_dip  # noqa: E402
 from granular1d.collect import runs_by_case  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 
