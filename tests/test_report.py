@@ -280,3 +280,19 @@ def test_bad_claim_data_stops_the_pipeline_before_any_job(tmp_path):
     assert out.returncode != 0
     assert ("claim table1.rigid.gaussian: from.decay: no pipeline step writes table "
             "'gaussian_walls'") in out.stdout
+
+
+def test_cpu_to_reach_the_papers_error_follows_the_measured_law(tmp_path):
+    assert report_rows.cpu_to_reach(10.0, 0.02, 0.01, -0.5) == pytest.approx(40.0)
+    assert math.isnan(report_rows.cpu_to_reach(10.0, 0.02, math.nan, -0.5))
+    rows = [{"study": "statistical", "quantity": q, "cpu_s": c, "err": k * c ** -0.5,
+             "value": 1.0} for q, k in (("a", 1.0), ("b", 3.0)) for c in (1.0, 4.0, 16.0)]
+    write(tmp_path, "error_vs_cost", rows)
+    p, how = report_inputs.error_cost_exponent(report_inputs.load_results(tmp_path))
+    assert p == pytest.approx(-0.5) and "6 points" in how
+
+
+def test_the_summary_reason_is_one_clause():
+    assert report.short_reason("|z| = 3.1 > 2 (ours; theirs); the scan") == \
+        "|z| = 3.1 > 2 (ours; theirs)"
+    assert report.short_reason("cut (open; never closed") == "cut"

@@ -16,7 +16,7 @@ import jinja2
 import yaml
 
 from . import claims as claims_mod
-from .report_inputs import load_results
+from .report_inputs import error_cost_exponent, load_results
 from .report_rows import counts, report_rows, summary_line
 from .verdicts import AGREES, EVIDENCE, VERDICTS
 
@@ -39,8 +39,20 @@ def data_uri(path, mime):
 
 
 def short_reason(text, limit=110):
-    """The first clause of a reason, for the one-line summary (the section has it all)."""
-    first = text.split("; ")[0]
+    """The first clause of a reason, for the one-line summary (the section has it all):
+    up to the first "; " outside parentheses, without a parenthesis it leaves open."""
+    depth, opened, end = 0, [], len(text)
+    for i, ch in enumerate(text):
+        if ch == "(":
+            depth += 1
+            opened.append(i)
+        elif ch == ")" and depth:
+            depth -= 1
+            opened.pop()
+        elif text.startswith("; ", i) and depth == 0:
+            end = i
+            break
+    first = text[:end] if end < len(text) or not opened else text[:opened[0]].rstrip()
     return first if len(first) <= limit else first[: limit - 1].rstrip() + "…"
 
 
@@ -80,6 +92,7 @@ def document(claims, res, meta, artifacts, readings=()):
             "n_claims": len(rows), "rows": records, "sections": sections,
             "taxonomy": TAXONOMY, "meta": meta, "commits": commits, "total_s": total,
             "cpu_s": cpu, "n_benchmarks": len(res.benchmarks), "readings": list(readings),
+            "cost_law": error_cost_exponent(res)[1],
             "agrees": AGREES}
 
 

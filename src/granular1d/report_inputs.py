@@ -8,6 +8,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 @dataclass
@@ -74,18 +75,39 @@ def load_results(folder):
     return res
 
 
-def cost_seconds(res, artifact, case=None, scene=None):
-    """Wall seconds an artifact cost: its rule's benchmark plus the simulate jobs of the
-    runs its provenance lists (only `case` / `scene` when given). NaN when not run."""
+def cost_seconds(res, artifact, case=None, scene=None, column="s"):
+    """Seconds an artifact cost (`column`: "s" wall, "cpu_time" CPU): its rule's benchmark
+    plus the simulate jobs of the runs its provenance lists (only `case` / `scene` when
+    given). NaN when not run."""
     bench = res.benchmarks
     if bench.empty:
         return math.nan
-    own = bench.loc[bench["rule"] == artifact, "s"]
+    own = bench.loc[bench["rule"] == artifact, column]
     runs = (res.provenance.get(artifact) or {}).get("runs", [])
     keys = {(r.get("scene"), r.get("case"), int(r.get("replica", -1))) for r in runs
             if (case is None or r.get("case") == case)
             and (scene is None or r.get("scene") == scene)}
     sim = bench[bench["rule"] == "simulate"]
     mask = [(s, c, int(d)) in keys for s, c, d in zip(sim["scene"], sim["case"], sim["seed"])]
-    total = float(own.sum()) + float(sim.loc[mask, "s"].sum()) if len(sim) else float(own.sum())
+    total = (float(own.sum()) + float(sim.loc[mask, column].sum()) if len(sim)
+             else float(own.sum()))
     return total if (len(own) or any(mask)) else math.nan
+
+
+def error_cost_exponent(res):
+    """p of the measured law err ~ CPU^p: one slope of ln err against ln CPU seconds over the
+    statistical study of error_vs_cost.csv (each quantity its own intercept); (p, how), with
+    the random-sampling -1/2 when the table is missing or too short."""
+    t = res.table("error_vs_cost")
+    if t is None or not {"study", "quantity", "err", "cpu_s"} <= set(t.columns):
+        return -0.5, "err ~ CPU^-1/2 (error_vs_cost.csv not made)"
+    t = t[(t["study"] == "statistical") & (t["err"] > 0) & (t["cpu_s"] > 0)]
+    x = np.log(t["cpu_s"].to_numpy(float))
+    y = np.log(t["err"].to_numpy(float))
+    for q in t["quantity"].unique():
+        m = (t["quantity"] == q).to_numpy()
+        x[m], y[m] = x[m] - x[m].mean(), y[m] - y[m].mean()
+    if len(x) < 3 or not np.any(x):
+        return -0.5, "err ~ CPU^-1/2 (error_vs_cost.csv too short)"
+    p = float(np.dot(x, y) / np.dot(x, x))
+    return p, f"err ~ CPU^{p:.2f}, measured over {len(x)} points of error_vs_cost.csv"

@@ -12,11 +12,12 @@ import numpy as np
 import pandas as pd
 
 from .claims import PM_KINDS
-from .report_inputs import cost_seconds
+from .report_inputs import cost_seconds, error_cost_exponent
 from .verdicts import RULES, VERDICTS, not_run
 
 COLUMNS = ["key", "section", "where", "says", "paper", "paper ± means", "ours", "verdict",
-           "why", "evidence", "cost [s]"]
+           "why", "evidence", "cost [s]", "CPU [s]", "paper's error",
+           "CPU to the paper's error [s]"]
 
 
 class ReportError(RuntimeError):
@@ -55,27 +56,39 @@ def judge(claim, res):
     return rule(claim, data, **claim.args)
 
 
-def _cost(claim, res, artifact_of):
-    """Wall seconds of the artifact behind the claim's first input, its case when the row
+def _cost(claim, res, artifact_of, column):
+    """Seconds of the artifact behind the claim's first input, its case when the row
     filter names one."""
     spec = next(iter(claim.inputs.values()))
     row = spec.get("row") or {}
     case = row.get("case", row.get("thermostat"))
     return cost_seconds(res, artifact_of.get(spec["table"], spec["table"]),
-                        case=case if isinstance(case, str) else None)
+                        case=case if isinstance(case, str) else None, column=column)
+
+
+def cpu_to_reach(cpu, err, target, exponent):
+    """CPU seconds that bring our error `err` (at `cpu` seconds) to `target` along
+    err ~ CPU^exponent; NaN when a number is missing."""
+    if not (cpu > 0 and err > 0 and target > 0 and exponent < 0):
+        return math.nan
+    return cpu * (target / err) ** (1.0 / exponent)
 
 
 def report_rows(claims, res, artifact_of=None):
     """One row per claim, in paper.yaml's order (``COLUMNS``)."""
     rows = []
+    exponent, _ = error_cost_exponent(res)
     for claim in claims:
         v = judge(claim, res)
+        ran = v.verdict != "not run"
+        cpu = _cost(claim, res, artifact_of or {}, "cpu_time") if ran else math.nan
         rows.append({
             "key": claim.key, "section": claim.section, "where": claim.where,
             "says": claim.says, "paper": claim.printed, "paper ± means": PM_KINDS[claim.pm],
             "ours": v.ours, "verdict": v.verdict, "why": v.reason, "evidence": v.evidence,
-            "cost [s]": _cost(claim, res, artifact_of or {}) if v.verdict != "not run"
-            else math.nan})
+            "cost [s]": _cost(claim, res, artifact_of or {}, "s") if ran else math.nan,
+            "CPU [s]": cpu, "paper's error": v.target_err,
+            "CPU to the paper's error [s]": cpu_to_reach(cpu, v.err, v.target_err, exponent)})
     return pd.DataFrame(rows, columns=COLUMNS)
 
 

@@ -51,6 +51,7 @@ class Verdict:
     value: float = math.nan  # our number and its error, where there is one (cost, tests)
     err: float = math.nan
     evidence: str = ""  # for differs, explained: one of EVIDENCE
+    target_err: float = math.nan  # the paper's error of the mean: the precision to reach
 
     def __post_init__(self):
         if self.verdict not in VERDICTS:
@@ -177,9 +178,10 @@ def number(claim, data, *, value, err, n=None, steady=None, plateau=None, t_end=
         length = f" (run to t = {float(r[t_end]):.3g})" if t_end else ""
         return Verdict(PROVISIONAL, f"{'matches' if ok else 'differs'} at z = {z:.1f}, but our "
                        f"run is not steady{length}: a run that passes the steady-state test "
-                       f"would settle it ({errs})", ours, x, e)
+                       f"would settle it ({errs})", ours, x, e, target_err=pe)
     if ok:
-        return Verdict(AGREES, f"|z| = {abs(z):.1f} <= {N_SIGMA:g} ({errs})", ours, x, e)
+        return Verdict(AGREES, f"|z| = {abs(z):.1f} <= {N_SIGMA:g} ({errs})", ours, x, e,
+                       target_err=pe)
     return _alternative(claim, x, e, pe, z, errs, ours)
 
 
@@ -189,8 +191,9 @@ def _alternative(claim, x, e, pe, z, errs, ours):
         if abs(z_alt) <= N_SIGMA:
             return Verdict(EXPLAINED, f"|z| = {abs(z):.1f} against the printed {claim.value:g}, "
                            f"{abs(z_alt):.1f} against the reading {alt:g}: {claim.doubtful} "
-                           f"({errs})", ours, x, e, "the scan")
-    return Verdict(UNEXPLAINED, f"|z| = {abs(z):.1f} > {N_SIGMA:g} ({errs})", ours, x, e)
+                           f"({errs})", ours, x, e, "the scan", pe)
+    return Verdict(UNEXPLAINED, f"|z| = {abs(z):.1f} > {N_SIGMA:g} ({errs})", ours, x, e,
+                   target_err=pe)
 
 
 T1 = ["ours", "ours_err", "n_replicas", "rms", "block_err"]
@@ -209,7 +212,8 @@ def rms_spread_mean(claim, data):
             f"the mean {how}; ours t-widened, n = {n:.0f}")
     ours = pm(x, e)
     if ok:
-        return Verdict(AGREES, f"|z| = {abs(z):.1f} <= {N_SIGMA:g} ({errs})", ours, x, e)
+        return Verdict(AGREES, f"|z| = {abs(z):.1f} <= {N_SIGMA:g} ({errs})", ours, x, e,
+                       target_err=pe)
     return _alternative(claim, x, e, pe, z, errs, ours)
 
 
@@ -225,11 +229,12 @@ def no_steady_state(claim, data):
              f"{claim.value:g} at t = {float(d['t_target']):.3g} ({when}; our run to t = "
              f"{float(d['t_max']):.3g})")
     if v.verdict == AGREES:
-        return Verdict(AGREES, f"{v.reason}; {drift}", v.ours, v.value, v.err)
+        return Verdict(AGREES, f"{v.reason}; {drift}", v.ours, v.value, v.err,
+                       target_err=v.target_err)
     if drifts:
         return Verdict(EXPLAINED, f"{drift}: the paper's number is the temperature of one "
                        f"moment ({v.reason})", v.ours, v.value, v.err,
-                       "a time-dependent quantity")
+                       "a time-dependent quantity", v.target_err)
     return v
 
 
@@ -287,7 +292,7 @@ def mean_of_replicas_or_same_system(claim, data):
             f"Table I, {s['ours']:.3f} ± {e_same:.2g}; the paper's: {how}")
     v = AGREES if ok else UNEXPLAINED
     return Verdict(v, f"|z| = {abs(z):.1f} {'<=' if ok else '>'} {N_SIGMA:g} ({errs})",
-                   pm(x, e), x, e)
+                   pm(x, e), x, e, target_err=pe)
 
 
 @rule({"ours": ["mean_T", "mean_T_err", "first_T", "first_T_err", "n_replicas"]})
@@ -497,7 +502,8 @@ def period(claim, data):
     pe, how = paper_error(claim)
     ok, z, _ = compare(x, e, claim.value, pe)
     return Verdict(AGREES if ok else UNEXPLAINED,
-                   f"|z| = {abs(z):.1f} (the paper's error: {how})", pm(x, e), x, e)
+                   f"|z| = {abs(z):.1f} (the paper's error: {how})", pm(x, e), x, e,
+                   target_err=pe)
 
 
 @rule({"ours": ["N", "collapse_tol", "n_replicas", "n_collapsed", "fraction", "t_end"]})
