@@ -193,6 +193,7 @@ table2_windows:
     rule: gamma_dependence
     section: table2
     from: {windows: {table: table2_windows}}
+    args: {max_diff: 0.05}  # adopted: a collapse leaves differences far below the paper's 0.2-0.3
 eq17:
   prefactor_N100: &eq17_rate
     where: "Eq. (17), rigid, N = 100"

@@ -313,7 +313,8 @@ def first_below_mean(claim, data):
 def local_slope_reaches(claim, data):
     """A value read from a fit window the paper does not state: agrees when our local slope
     -d ln T / d ln t takes the paper's value somewhere in our run (at the gamma t named);
-    a slope still rising at the end of the run is provisional."""
+    a slope whose maximum lies in the run's last half-decade of gamma t (the local slope's
+    smoothing span: it may still be rising) is provisional."""
     s, f = _one(data["slope"]), _one(data["fit"])
     e = float(f["alpha_err"]) * t_widen(float(f["n_replicas"]))
     fixed = (f"config window gamma t [{f['fit_gt_min']:.3g}, {f['fit_gt_max']:.3g}]: alpha = "
@@ -323,8 +324,8 @@ def local_slope_reaches(claim, data):
                        f"{s['gt_cross']:.3g}; {fixed}", f"reached at gamma t = "
                        f"{s['gt_cross']:.3g}", float(f["alpha"]), e)
     peak = f"max {s['slope_max']:.3f} at gamma t = {s['gt_at_max']:.3g}"
-    if s["gt_at_max"] >= 0.5 * s["gt_end"]:
-        return Verdict(PROVISIONAL, f"not reached, the slope still rising at the run's end "
+    if s["gt_at_max"] >= s["gt_end"] / math.sqrt(10.0):
+        return Verdict(PROVISIONAL, f"not reached, the slope may still rise at the run's end "
                        f"({peak}, run to gamma t = {s['gt_end']:.3g}): a run several times "
                        f"longer in gamma t would settle it; {fixed}", f"never reached: {peak}",
                        float(f["alpha"]), e)
@@ -359,32 +360,36 @@ def power_law(claim, data, *, max_spread):
 
 
 @rule({"windows": ["rho", "gamma", "gt_min", "gt_max", "covered", "alpha", "alpha_ci68"]})
-def gamma_dependence(claim, data):
+def gamma_dependence(claim, data, *, max_diff):
     """The paper's alpha depends on gamma at fixed density. Ours over common windows in
-    gamma t: if the gammas' alphas agree there (|difference| <= N_SIGMA combined 68 %
-    half-widths), the cooling curve collapses on gamma t and the paper's dependence is
-    that of its fit windows (a definition); otherwise the dependence is real."""
+    gamma t: if the gammas' alphas agree there (|difference| within N_SIGMA combined 68 %
+    half-widths or `max_diff`, far below the paper's differences), the cooling curve
+    collapses on gamma t and the paper's dependence is that of its fit windows (a
+    definition); otherwise the dependence is real."""
     w = data["windows"]
     w = w[w["covered"].map(_flag)]
-    parts, worst = [], 0.0
+    parts, collapse, worst = [], True, 0.0
     for (rho, lo, hi), g in w.groupby(["rho", "gt_min", "gt_max"]):
         if g["gamma"].nunique() < 2:
             continue
         a, e = g["alpha"].to_numpy(float), g["alpha_ci68"].to_numpy(float)
         i, j = int(np.argmax(a)), int(np.argmin(a))
         z = (a[i] - a[j]) / math.hypot(e[i], e[j])
-        worst = max(worst, z)
+        worst = max(worst, a[i] - a[j])
+        collapse &= bool(z <= N_SIGMA or a[i] - a[j] <= max_diff)
         parts.append(f"rho {rho:g}, gamma t [{lo:g}, {hi:g}]: alpha "
                      + " / ".join(f"{x:.2f}" for x in a) + f" (z = {z:.1f})")
     if not parts:
         return Verdict(NOT_COMPARABLE, "no window in gamma t is covered by two gammas' runs")
     text = "; ".join(parts)
-    if worst <= N_SIGMA:
-        return Verdict(EXPLAINED, f"on common windows in gamma t the gammas agree: {text}; the "
-                       "paper's dependence on gamma is that of fit windows at different gamma t",
-                       f"collapse on gamma t (max z = {worst:.1f})", evidence="a definition")
-    return Verdict(AGREES, f"alpha depends on gamma at equal gamma t: {text}",
-                   f"max z = {worst:.1f}")
+    if collapse:
+        return Verdict(EXPLAINED, f"on common windows in gamma t the gammas' alphas differ by "
+                       f"at most {worst:.3f} (within errors or {max_diff:g}): the paper's "
+                       f"dependence on gamma is that of fit windows at different gamma t; {text}",
+                       f"collapse on gamma t (max difference {worst:.3f})",
+                       evidence="a definition")
+    return Verdict(AGREES, f"alpha depends on gamma at equal gamma t (a difference up to "
+                   f"{worst:.3f}): {text}", f"max difference {worst:.3f}")
 
 
 @rule({"slope": ["rho", "gamma", "slope_max", "gt_at_max", "gt_end"]})
