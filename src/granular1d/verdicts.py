@@ -524,7 +524,7 @@ def onset_brackets(claim, data):
     span = (f"N = {int(t.N.min())}..{int(t.N.max())}, {int(t.n_replicas.iloc[0])} replicas per "
             f"point, free cooling to t = {float(t.t_end.iloc[0]):.3g}")
     ours = f"no collapse up to N = {lo}, half collapse from N = {hi}"
-    if lo is None or hi is None or not (lo < claim.value or hi >= claim.value):
+    if lo is None or hi is None or not t.N.min() < claim.value <= t.N.max():
         return Verdict(NOT_COMPARABLE, f"the sweep does not bracket {claim.value:g} ({span}; "
                        f"{ours})", ours)
     ok = lo < claim.value <= hi
