@@ -17,7 +17,7 @@ import yaml
 
 from . import claims as claims_mod
 from .report_inputs import error_cost_exponent, load_results
-from .report_rows import counts, report_rows, summary_line
+from .report_rows import PLURAL, counts, report_rows, summary_line
 from .verdicts import AGREES, EVIDENCE, VERDICTS
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
@@ -93,7 +93,7 @@ def document(claims, res, meta, artifacts, readings=()):
             "taxonomy": TAXONOMY, "meta": meta, "commits": commits, "total_s": total,
             "cpu_s": cpu, "n_benchmarks": len(res.benchmarks), "readings": list(readings),
             "cost_law": error_cost_exponent(res)[1],
-            "agrees": AGREES}
+            "agrees": AGREES, "plural": PLURAL}
 
 
 def _environment():
