@@ -329,3 +329,10 @@ def test_n_min_needs_a_sweep_that_brackets_it():
     assert verdicts.onset_brackets(c, frames(ours=sweep)).verdict == AGREES
     low = [{**r, "N": r["N"] / 10} for r in sweep]
     assert verdicts.onset_brackets(c, frames(ours=low)).verdict == verdicts.NOT_COMPARABLE
+
+
+def test_no_error_of_ours_is_provisional_not_a_difference():
+    c = BY_KEY["table1.soft.constant"]
+    row = {"ours": 0.6, "ours_err": math.nan, "n_replicas": 1, "all_equilibrated": True}
+    v = verdicts.number(c, frames(ours=[row]), **c.args)
+    assert v.verdict == PROVISIONAL and "replicas" in v.reason

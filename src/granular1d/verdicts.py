@@ -122,7 +122,7 @@ def compare(ours, ours_err, paper, paper_err, n=None):
     ours_err, paper_err)."""
     e = ours_err * t_widen(n)
     den = math.hypot(e, paper_err)
-    z = (ours - paper) / den if den > 0 else math.inf * np.sign(ours - paper)
+    z = (ours - paper) / den if den > 0 else math.nan
     return bool(abs(z) <= N_SIGMA), z, e
 
 
@@ -186,6 +186,10 @@ def number(claim, data, *, value, err, n=None, steady=None, plateau=None, t_end=
 
 
 def _alternative(claim, x, e, pe, z, errs, ours):
+    if not np.isfinite(z):
+        return Verdict(PROVISIONAL, f"no error of ours to judge by (one replica?): a run with "
+                       f"independent replicas would settle it ({errs})", ours, x, e,
+                       target_err=pe)
     for alt in claim.alternatives:
         z_alt = (x - alt) / math.hypot(e, pe)
         if abs(z_alt) <= N_SIGMA:
