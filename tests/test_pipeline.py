@@ -276,7 +276,9 @@ def test_every_verdict_of_the_report_is_recomputed_from_its_table(results):
     cl = report_claims()
     rows = report_rows.report_rows(cl, report_inputs.load_results(results))
     md = (results / "report/report.md").read_text()
-    summary = re.findall(r"^\| \[([^\]]+)\]\(#[^)]*\) \|.*\| ([a-z ,]+) \| [^|]*\|$", md, re.M)
+    cells = [[c.strip() for c in re.split(r"(?<!\\)\|", line)[1:-1]]
+             for line in md.splitlines() if line.startswith("| [")]
+    summary = [(re.match(r"\[([^\]]+)\]", row[0])[1], row[3]) for row in cells]
     assert [k for k, _ in summary] == [c.key for c in cl]
     assert dict(summary) == dict(zip(rows.key, rows.verdict))
     assert set(rows.verdict) <= set(verdicts.VERDICTS)
