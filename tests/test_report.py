@@ -52,9 +52,10 @@ def test_the_aggregation_steps_read_the_numbers_as_before():
         "min_ratio": 100}
 
 
-def parse_text(text):
-    return claims.parse(yaml.load(text, Loader=claims._UniqueKeyLoader), SCHEMA,  # noqa: S506
-                        verdicts.RULES)
+def parse_text(text, tmp_path):
+    path = tmp_path / "paper.yaml"
+    path.write_text(text)
+    return claims.parse(claims.read_tree(path), SCHEMA, verdicts.RULES)
 
 
 GOOD = """
@@ -76,18 +77,18 @@ fig2:
                                                            "no column 'colour'"),
     (("from: {ours: {table: fig2}}", "from: {ours: {table: fig2}}\n    args: {limit: 1}"),
      "fig2.x: rule first_below_mean takes no argument limit"),
-    (("  x:\n", "  x:\n    where: again\n"), "duplicate key 'where'"),
+    (("  x:\n", "  x:\n    where: again\n"), "key 'where' given twice"),
 ])
-def test_bad_claim_data_stops_at_parse_time_naming_the_entry(edit, message):
-    assert len(parse_text(GOOD)) == 1
+def test_bad_claim_data_stops_at_parse_time_naming_the_entry(edit, message, tmp_path):
+    assert len(parse_text(GOOD, tmp_path)) == 1
     with pytest.raises(claims.ClaimError, match=message.replace("(", r"\(").replace(")", r"\)")
                        .replace("+", r"\+")):
-        parse_text(GOOD.replace(*edit))
+        parse_text(GOOD.replace(*edit), tmp_path)
 
 
-def test_a_duplicate_claim_key_stops_the_parse():
-    with pytest.raises(claims.ClaimError, match="duplicate key 'x'"):
-        parse_text(GOOD + GOOD.split("\n", 2)[2])
+def test_a_duplicate_claim_key_stops_the_parse(tmp_path):
+    with pytest.raises(claims.ClaimError, match="key 'x' given twice"):
+        parse_text(GOOD + GOOD.split("\n", 2)[2], tmp_path)
 
 
 def test_a_missing_column_of_a_rule_is_named(monkeypatch):

@@ -24,7 +24,6 @@ exactly as before claims became data (their Snakemake params, and so their outpu
 """
 
 from dataclasses import dataclass, field
-from pathlib import Path
 
 
 from . import yamlfile

@@ -4,7 +4,7 @@ the evidence for reading the scan's garbled exponent as 1/2.
 Both cases: stochastic wall, rho = 0.2, gamma = 0.01, replicas recorded in segments; the
 statistics of granular1d.panels (steady window on the replica-mean T(t), replica errors),
 the exponential decay length of T(X) over the left half (granular1d.fit.
-fit_exponential_profile, as Fig. 6) and z of the mean T against the paper's 0.427(6).
+fit_exponential_profile, as Fig. 6) and z of the mean T against the paper's (config/paper.yaml).
 """
 import sys
 

@@ -1,10 +1,11 @@
 """Table II, rho = 0.83: the peak of the local slope against the system size, the step and
 the dissipation exponent (rules table2_peak and table2_peak_referee).
 
-The paper's 1.90 (weak inelasticity) lies above our local slope's peak (~1.80), and no fit
-window can exceed a curve's peak (a least-squares slope is a positively weighted mean of
-the local slope, granular1d.windows.secant_weights). So the question is whether the peak
-itself moves with N, h or the exponent. Per case: each replica's local slope on a grid of
+The paper's rho = 0.83 weak-inelasticity alpha (config/paper.yaml) lies above our local
+slope's peak (~1.80), and no fit window can exceed a curve's peak (a least-squares slope
+is a positively weighted mean of the local slope, granular1d.windows.secant_weights).
+So the question is whether the peak itself moves with N, h or the exponent. Per case:
+each replica's local slope on a grid of
 gamma t (``windows.slope_grid``), their mean; `peak` its largest value with the Student-t
 68 % half-width of the mean there, `gt_at_max` where; `max_window_alpha` the largest
 least-squares alpha over any window of at least half a decade of the replica-mean curve
