@@ -145,9 +145,9 @@ table2:
     where: "Table II, rho = 0.2, weak inelasticity"
     says: "cooling exponent alpha of T ~ t^-alpha"
     pm: window
-    rule: local_slope_reaches
+    rule: master_curve_reaches
     from:
-      slope: {table: table2_slope, row: {rho: 0.2, gamma: 0.001}}
+      master: {table: table2_crossings, row: {rho: 0.2, paper_gamma: 0.001, curve: all}}
       fit: {table: table2, row: {rho: 0.2, gamma: 0.001}}
   - <<: *table2_alpha
     key: rho0.2_gamma0.1
@@ -155,7 +155,7 @@ table2:
     alpha: 1.39
     where: "Table II, rho = 0.2, strong inelasticity"
     from:
-      slope: {table: table2_slope, row: {rho: 0.2, gamma: 0.1}}
+      master: {table: table2_crossings, row: {rho: 0.2, paper_gamma: 0.1, curve: all}}
       fit: {table: table2, row: {rho: 0.2, gamma: 0.1}}
   - <<: *table2_alpha
     key: rho0.83_gamma0.001
@@ -164,7 +164,7 @@ table2:
     printed: "1.90"
     where: "Table II, rho = 0.83, weak inelasticity"
     from:
-      slope: {table: table2_slope, row: {rho: 0.83, gamma: 0.001}}
+      master: {table: table2_crossings, row: {rho: 0.83, paper_gamma: 0.001, curve: all}}
       fit: {table: table2, row: {rho: 0.83, gamma: 0.001}}
   - <<: *table2_alpha
     key: rho0.83_gamma0.1
@@ -173,7 +173,7 @@ table2:
     alpha: 1.59
     where: "Table II, rho = 0.83, strong inelasticity"
     from:
-      slope: {table: table2_slope, row: {rho: 0.83, gamma: 0.1}}
+      master: {table: table2_crossings, row: {rho: 0.83, paper_gamma: 0.1, curve: all}}
       fit: {table: table2, row: {rho: 0.83, gamma: 0.1}}
 fig3:
   power_law:
@@ -280,8 +280,8 @@ fig4:
     where: "text, Sec. V B (quoting McNamara & Young)"
     says: "clustering sets in above N_min = 599 particles at e = 0.005"
     pm: digits
-    rule: onset_brackets
-    from: {ours: {table: onset}}
+    rule: onset_crossing
+    from: {ours: {table: onset_nmin}}
 fig5:
   # mean steady-state T at gamma = 0.01, rho = 0.2, N = 1000; the "(6)" and "(1)" read as
   # errors of the mean (as the soft Table I column)

@@ -295,10 +295,10 @@ def test_report_marks_a_removed_table_as_not_run(results, tmp_path):
     shutil.copytree(results, copy, ignore=shutil.ignore_patterns("runs"))
     cl = report_claims()
     full = report_rows.report_rows(cl, report_inputs.load_results(copy)).set_index("key")
-    (copy / "tables/table2_slope.csv").unlink()
+    (copy / "tables/table2.csv").unlink()
     rows = report_rows.report_rows(cl, report_inputs.load_results(copy)).set_index("key")
-    reads = {c.key for c in cl if any(s["table"] == "table2_slope" for s in c.inputs.values())}
-    assert len(reads) >= 6 and (rows.loc[sorted(reads), "verdict"] == verdicts.NOT_RUN).all()
+    reads = {c.key for c in cl if any(s["table"] == "table2" for s in c.inputs.values())}
+    assert len(reads) >= 4 and (rows.loc[sorted(reads), "verdict"] == verdicts.NOT_RUN).all()
     assert (full.loc[sorted(reads), "verdict"] != verdicts.NOT_RUN).all()
     others = rows.drop(sorted(reads))
     assert (others.verdict == full.loc[others.index, "verdict"]).all()

@@ -337,3 +337,39 @@ def test_no_error_of_ours_is_provisional_not_a_difference():
     row = {"ours": 0.6, "ours_err": math.nan, "n_replicas": 1, "all_equilibrated": True}
     v = verdicts.number(c, frames(ours=[row]), **c.args)
     assert v.verdict == PROVISIONAL and "replicas" in v.reason
+
+
+def test_onset_crossing_reads_the_paper_formula_value_as_explained():
+    c = BY_KEY["fig4.clustering_N_min_e0.005"]
+    row = {"collapse_tol": 1e-9, "t_cut": 1e8, "is_t_end": True, "N_half": 316.0,
+           "N_half_lo": 313.0, "N_half_hi": 319.0, "bracket_lo": 300, "bracket_hi": 325,
+           "mcnamara_young_N": 599.146}
+    early = {**row, "t_cut": 1e3, "is_t_end": False, "N_half": 484.0}
+    v = verdicts.onset_crossing(c, frames(ours=[early, row]))
+    assert v.verdict == EXPLAINED and v.evidence == "the paper's formula" and "484" in v.reason
+    inside = {**row, "bracket_lo": 500, "bracket_hi": 600}
+    assert verdicts.onset_crossing(c, frames(ours=[inside])).verdict == AGREES
+    other = {**row, "mcnamara_young_N": 700.0}
+    assert verdicts.onset_crossing(c, frames(ours=[other])).verdict == UNEXPLAINED
+    unresolved = {**row, "N_half": math.nan}  # a sweep too small (the quick profile's)
+    assert verdicts.onset_crossing(c, frames(ours=[unresolved])).verdict == \
+        verdicts.NOT_COMPARABLE
+
+
+def test_master_curve_reaches_names_every_crossing_and_bounds_the_windows():
+    c = BY_KEY["table2.rho0.83_gamma0.1"]
+    fit = [{"alpha": 1.775, "alpha_err": 0.001, "fit_gt_min": 22.5, "fit_gt_max": 113,
+            "n_replicas": 8}]
+    base = {"curve_max": 1.793, "curve_max_err": 0.002, "gt_at_max": 40.0,
+            "gt_covered_max": 400.0, "max_window_alpha": 1.797}
+    up = {**base, "reached": True, "gt_cross": 15.5, "gt_cross_err": 0.1, "direction": "rising"}
+    down = {**up, "gt_cross": 198.0, "gt_cross_err": 3.0, "direction": "falling"}
+    v = verdicts.master_curve_reaches(c, frames(master=[down, up], fit=fit))
+    assert v.verdict == AGREES and "rising" in v.reason and "falling" in v.reason
+    never = {**base, "reached": False, "gt_cross": math.nan, "gt_cross_err": math.nan,
+             "direction": ""}
+    v = verdicts.master_curve_reaches(c, frames(master=[never], fit=fit))
+    assert v.verdict == UNEXPLAINED and "1.797" in v.reason
+    at_end = {**never, "gt_at_max": 300.0}  # the peak in the curve's last half-decade
+    assert verdicts.master_curve_reaches(c, frames(master=[at_end], fit=fit)).verdict == \
+        PROVISIONAL

@@ -13,6 +13,8 @@ table2: [system, rho, gamma, paper_alpha, alpha, alpha_err, z, fit_t_min, fit_t_
          err_method, window_source, case]
 table2_windows: [case, rho, gamma, gt_min, gt_max, covered, alpha, alpha_err, alpha_ci68,
                  n_replicas]
+table2_crossings: [rho, paper_gamma, paper_alpha, curve, curve_max, curve_max_err, gt_at_max,
+                   gt_covered_max, max_window_alpha, reached, gt_cross, gt_cross_err, direction]
 table2_slope: [case, rho, gamma, paper_alpha, slope_max, gt_at_max, gt_end, reached, gt_cross,
                n_replicas]
 eq17: [system, N, e, alpha, alpha_err, alpha_sys, z_alpha, alpha_expected, alpha_line,
@@ -45,3 +47,5 @@ error_vs_cost: [study, quantity, value, err]
 stability: [case]
 onset: [N, e, collapse_tol, n_replicas, n_collapsed, fraction, fraction_lo, fraction_hi,
         t_collapse_median, t_end, above_paper_N_min, wall_s]
+onset_nmin: [collapse_tol, t_cut, is_t_end, N_half, N_half_lo, N_half_hi, bracket_lo,
+             bracket_hi, mcnamara_young_N]

@@ -338,6 +338,40 @@ def local_slope_reaches(claim, data):
                    float(f["alpha"]), e)
 
 
+@rule({"master": ["curve_max", "curve_max_err", "gt_at_max", "gt_covered_max",
+                   "max_window_alpha", "reached", "gt_cross", "gt_cross_err", "direction"],
+       "fit": ["alpha", "alpha_err", "fit_gt_min", "fit_gt_max", "n_replicas"]})
+def master_curve_reaches(claim, data):
+    """As local_slope_reaches, on the master curve: the local slope against gamma t of all
+    gamma of one density together (table2_crossings.csv, curve = all), every crossing of the
+    paper's value with its replica error. Never reached: no least-squares window of ln T on
+    ln t can exceed the curve's peak (a positively weighted mean of the local slope), so it
+    differs, unless the peak lies in the curve's last half-decade (provisional)."""
+    m, f = data["master"].sort_values("gt_cross"), _one(data["fit"])
+    e = float(f["alpha_err"]) * t_widen(float(f["n_replicas"]))
+    fixed = (f"config window gamma t [{f['fit_gt_min']:.3g}, {f['fit_gt_max']:.3g}]: alpha = "
+             f"{pm(f['alpha'], e)}")
+    top = m.iloc[0]
+    peak = (f"master curve max {pm(top['curve_max'], top['curve_max_err'])} at gamma t = "
+            f"{top['gt_at_max']:.3g}")
+    crossings = m[m["reached"].map(_flag)]
+    if len(crossings):
+        where = "; ".join(f"{r['direction']} through it at gamma t = "
+                          f"{pm(r['gt_cross'], r['gt_cross_err'])}"
+                          for _, r in crossings.iterrows())
+        return Verdict(AGREES, f"the local slope of all gamma together takes {claim.value:g}: "
+                       f"{where}; {fixed}", where.split(";")[0], float(f["alpha"]), e)
+    if top["gt_at_max"] >= top["gt_covered_max"] / math.sqrt(10.0):
+        return Verdict(PROVISIONAL, f"not reached, the master curve may still rise at its end "
+                       f"({peak}, covered to gamma t = {top['gt_covered_max']:.3g}): a longer "
+                       f"run would settle it; {fixed}", f"never reached: {peak}",
+                       float(f["alpha"]), e)
+    return Verdict(UNEXPLAINED, f"never reached: {peak}, falling after (covered to gamma t = "
+                   f"{top['gt_covered_max']:.3g}); no fit window can exceed the peak (largest "
+                   f"window alpha {top['max_window_alpha']:.3f}); {fixed}",
+                   f"never reached: {peak}", float(f["alpha"]), e)
+
+
 @rule({"fit": ["alpha", "alpha_err", "slope_spread", "fit_gt_min", "fit_gt_max",
                "n_replicas"],
        "slope": ["rho", "gamma", "slope_max", "gt_at_max", "gt_end"]})
@@ -533,6 +567,35 @@ def onset_brackets(claim, data):
                        f"{ours})", ours)
     ok = lo < claim.value <= hi
     return Verdict(AGREES if ok else UNEXPLAINED, f"{ours} ({span})", ours)
+
+
+@rule({"ours": ["collapse_tol", "t_cut", "N_half", "N_half_lo", "N_half_hi",
+                 "bracket_lo", "bracket_hi", "mcnamara_young_N"]})
+def onset_crossing(claim, data):
+    """A threshold in N against the N where half of the replicas have collapsed before t
+    (onset_nmin.csv: a logistic fit in ln N, and the model-free bracket of the sweep's
+    points), at the sweep's t_end and largest detector tolerance. Agrees inside the bracket;
+    a paper number equal to McNamara & Young's formula ln(2/e)/(2e) and outside it differs,
+    explained by the paper's formula (a formula value, not a measured threshold)."""
+    t = data["ours"]
+    t = t[t["collapse_tol"] == t["collapse_tol"].max()]
+    t = t.sort_values("t_cut")
+    early, last = t.iloc[0], t.iloc[-1]  # the last cut is the sweep's t_end
+    ours = (f"{last.N_half:.0f} [{last.N_half_lo:.0f}, {last.N_half_hi:.0f}] "
+            f"(bracket {last.bracket_lo:.0f}-{last.bracket_hi:.0f})")
+    trend = (f"half the replicas collapse before t = {last.t_cut:.3g} at N = {ours}; "
+             f"before t = {early.t_cut:.3g} at N = {early.N_half:.0f}: the crossing falls as "
+             "more time is allowed")
+    if not np.isfinite(last.N_half):
+        return Verdict(NOT_COMPARABLE, f"the sweep's points do not resolve the crossing ({ours})",
+                       ours)
+    if last.bracket_lo < claim.value <= last.bracket_hi:
+        return Verdict(AGREES, trend, ours, float(last.N_half))
+    if abs(claim.value - last.mcnamara_young_N) <= 0.5:
+        return Verdict(EXPLAINED, f"{claim.value:g} is McNamara & Young's formula ln(2/e)/(2e) = "
+                       f"{last.mcnamara_young_N:.1f}, not a measured threshold; {trend}", ours,
+                       float(last.N_half), evidence="the paper's formula")
+    return Verdict(UNEXPLAINED, trend, ours, float(last.N_half))
 
 
 F5 = ["panel", "thermostat", "gamma", "T_mean", "T_err", "T_err_plateau", "steady", "t_end",
