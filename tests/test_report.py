@@ -299,20 +299,6 @@ def test_the_summary_reason_is_one_clause():
     assert report.short_reason("cut (open; never closed") == "cut"
 
 
-def test_a_window_value_agrees_where_our_local_slope_takes_it():
-    c = BY_KEY["table2.rho0.83_gamma0.001"]
-    fit = [{"alpha": 1.5, "alpha_err": 0.01, "fit_gt_min": 3, "fit_gt_max": 10, "n_replicas": 4}]
-    slope = {"slope_max": 1.95, "gt_at_max": 8.0, "gt_end": 1000.0, "reached": True,
-             "gt_cross": 5.0}
-    assert verdicts.local_slope_reaches(c, frames(slope=[slope], fit=fit)).verdict == AGREES
-    peaked = {**slope, "slope_max": 1.8, "reached": False, "gt_cross": math.nan}
-    v = verdicts.local_slope_reaches(c, frames(slope=[peaked], fit=fit))
-    assert v.verdict == UNEXPLAINED and "falling" in v.reason
-    rising = {**peaked, "gt_at_max": 900.0}
-    v = verdicts.local_slope_reaches(c, frames(slope=[rising], fit=fit))
-    assert v.verdict == PROVISIONAL and "longer" in v.reason
-
-
 def test_alpha_depending_on_gamma_is_explained_by_a_collapse_on_gamma_t():
     c = BY_KEY["table2_windows.alpha_depends_on_gamma"]
     rows = [{"rho": 0.83, "gamma": g, "gt_min": 3, "gt_max": 10, "covered": True,
@@ -321,15 +307,6 @@ def test_alpha_depending_on_gamma_is_explained_by_a_collapse_on_gamma_t():
     assert v.verdict == EXPLAINED and v.evidence == "a definition"
     rows[1]["alpha"] = 1.59
     assert verdicts.gamma_dependence(c, frames(windows=rows), **c.args).verdict == AGREES
-
-
-def test_n_min_needs_a_sweep_that_brackets_it():
-    c = BY_KEY["fig4.clustering_N_min_e0.005"]
-    sweep = [{"N": n, "collapse_tol": 1e-9, "n_replicas": 8, "n_collapsed": k,
-              "fraction": k / 8, "t_end": 1e5} for n, k in ((400, 0), (800, 6))]
-    assert verdicts.onset_brackets(c, frames(ours=sweep)).verdict == AGREES
-    low = [{**r, "N": r["N"] / 10} for r in sweep]
-    assert verdicts.onset_brackets(c, frames(ours=low)).verdict == verdicts.NOT_COMPARABLE
 
 
 def test_no_error_of_ours_is_provisional_not_a_difference():

@@ -312,41 +312,17 @@ def first_below_mean(claim, data):
                    pm(r["first_T"], k * r["first_T_err"]), float(r["first_T"]))
 
 
-@rule({"slope": ["slope_max", "gt_at_max", "gt_end", "reached", "gt_cross"],
-       "fit": ["alpha", "alpha_err", "fit_gt_min", "fit_gt_max", "n_replicas"]})
-def local_slope_reaches(claim, data):
-    """A value read from a fit window the paper does not state: agrees when our local slope
-    -d ln T / d ln t takes the paper's value somewhere in our run (at the gamma t named);
-    a slope whose maximum lies in the run's last half-decade of gamma t (the local slope's
-    smoothing span: it may still be rising) is provisional."""
-    s, f = _one(data["slope"]), _one(data["fit"])
-    e = float(f["alpha_err"]) * t_widen(float(f["n_replicas"]))
-    fixed = (f"config window gamma t [{f['fit_gt_min']:.3g}, {f['fit_gt_max']:.3g}]: alpha = "
-             f"{pm(f['alpha'], e)}")
-    if _flag(s["reached"]):
-        return Verdict(AGREES, f"our local slope equals {claim.value:g} at gamma t = "
-                       f"{s['gt_cross']:.3g}; {fixed}", f"reached at gamma t = "
-                       f"{s['gt_cross']:.3g}", float(f["alpha"]), e)
-    peak = f"max {s['slope_max']:.3f} at gamma t = {s['gt_at_max']:.3g}"
-    if s["gt_at_max"] >= s["gt_end"] / math.sqrt(10.0):
-        return Verdict(PROVISIONAL, f"not reached, the slope may still rise at the run's end "
-                       f"({peak}, run to gamma t = {s['gt_end']:.3g}): a run several times "
-                       f"longer in gamma t would settle it; {fixed}", f"never reached: {peak}",
-                       float(f["alpha"]), e)
-    return Verdict(UNEXPLAINED, f"never reached: {peak}, falling after (run to gamma t = "
-                   f"{s['gt_end']:.3g}); {fixed}", f"never reached: {peak}",
-                   float(f["alpha"]), e)
-
-
 @rule({"master": ["curve_max", "curve_max_err", "gt_at_max", "gt_covered_max",
                    "max_window_alpha", "reached", "gt_cross", "gt_cross_err", "direction"],
        "fit": ["alpha", "alpha_err", "fit_gt_min", "fit_gt_max", "n_replicas"]})
 def master_curve_reaches(claim, data):
-    """As local_slope_reaches, on the master curve: the local slope against gamma t of all
-    gamma of one density together (table2_crossings.csv, curve = all), every crossing of the
-    paper's value with its replica error. Never reached: no least-squares window of ln T on
-    ln t can exceed the curve's peak (a positively weighted mean of the local slope), so it
-    differs, unless the peak lies in the curve's last half-decade (provisional)."""
+    """A value read from a fit window the paper does not state: agrees when our local slope
+    -d ln T / d ln t takes the paper's value, on the master curve (the local slope against
+    gamma t of all gamma of one density together, table2_crossings.csv, curve = all; every
+    crossing with its replica error). Never reached: no least-squares window of ln T on ln t
+    can exceed the curve's peak (a positively weighted mean of the local slope), so it
+    differs, unless the peak lies in the curve's last half-decade of gamma t (the smoothing
+    span: it may still be rising), which is provisional."""
     m, f = data["master"].sort_values("gt_cross"), _one(data["fit"])
     e = float(f["alpha_err"]) * t_widen(float(f["n_replicas"]))
     fixed = (f"config window gamma t [{f['fit_gt_min']:.3g}, {f['fit_gt_max']:.3g}]: alpha = "
@@ -547,26 +523,6 @@ def period(claim, data):
     return Verdict(AGREES if ok else UNEXPLAINED,
                    f"|z| = {abs(z):.1f} (the paper's error: {how})", pm(x, e), x, e,
                    target_err=pe)
-
-
-@rule({"ours": ["N", "collapse_tol", "n_replicas", "n_collapsed", "fraction", "t_end"]})
-def onset_brackets(claim, data):
-    """A threshold in N against the onset sweep (onset.csv, `snakemake onset`): agrees when
-    the largest N with no collapse and the smallest N where half of the replicas collapse
-    bracket it; a sweep that does not reach it on both sides is not comparable."""
-    t = data["ours"]
-    t = t[t["collapse_tol"] == t["collapse_tol"].max()]
-    never, half = t.N[t.n_collapsed == 0], t.N[t.fraction >= 0.5]
-    lo = int(never.max()) if len(never) else None
-    hi = int(half.min()) if len(half) else None
-    span = (f"N = {int(t.N.min())}..{int(t.N.max())}, {int(t.n_replicas.iloc[0])} replicas per "
-            f"point, free cooling to t = {float(t.t_end.iloc[0]):.3g}")
-    ours = f"no collapse up to N = {lo}, half collapse from N = {hi}"
-    if lo is None or hi is None or not t.N.min() < claim.value <= t.N.max():
-        return Verdict(NOT_COMPARABLE, f"the sweep does not bracket {claim.value:g} ({span}; "
-                       f"{ours})", ours)
-    ok = lo < claim.value <= hi
-    return Verdict(AGREES if ok else UNEXPLAINED, f"{ours} ({span})", ours)
 
 
 @rule({"ours": ["collapse_tol", "t_cut", "N_half", "N_half_lo", "N_half_hi",
