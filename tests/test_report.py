@@ -350,3 +350,19 @@ def test_master_curve_reaches_names_every_crossing_and_bounds_the_windows():
     at_end = {**never, "gt_at_max": 300.0}  # the peak in the curve's last half-decade
     assert verdicts.master_curve_reaches(c, frames(master=[at_end], fit=fit)).verdict == \
         PROVISIONAL
+
+
+def test_a_gas_still_cooling_toward_zero_is_the_claim_not_a_reason_to_wait():
+    c = BY_KEY["fig5.c_cools"]
+    row = {"panel": "c", "thermostat": "wall_particle_nh", "gamma": 0.1, "T_mean": 0.0011,
+           "T_err": 1e-5, "T_err_plateau": True, "steady": False, "t_end": 1e5,
+           "T_first_bin": 0.001, "T_last_bin": 0.001, "rho_max": 1.12,
+           "right_tenth_fraction": 0.1, "T_late": 9.1e-4, "T_late_err": 1.7e-5, "t_late": 8e4,
+           "late_exponent": 0.85, "late_exponent_err": 0.07, "still_cooling": True}
+    v = verdicts.cold_and_uniform(c, frames(ours=[row]), **c.args)
+    assert v.verdict == AGREES and "still falls" in v.reason
+    hot = {**row, "T_late": 0.2}
+    assert verdicts.cold_and_uniform(c, frames(ours=[hot]), **c.args).verdict == UNEXPLAINED
+    drifting_up = {**row, "still_cooling": False}
+    assert verdicts.cold_and_uniform(c, frames(ours=[drifting_up]), **c.args).verdict == \
+        PROVISIONAL

@@ -31,7 +31,8 @@ fig4: [panel, case, e, thermostat, init, com_mean, com_err, frac_right, frac_rig
        drift, drift_err, steady, n_replicas, wall_s, paper_reads]
 fig5: [panel, case, thermostat, gamma, N, rho, T_mean, T_err, T_err_plateau, steady, reason,
        t_steady, t_mser, t_end, drift_z, drift_rel, steady_segments, segments, paper, paper_err,
-       z, right_tenth_fraction, rho_max, T_first_bin, T_last_bin, paper_says, sim_time, wall_s]
+       z, right_tenth_fraction, rho_max, T_first_bin, T_last_bin, t_late, T_late, T_late_err,
+       late_exponent, late_exponent_err, still_cooling, paper_says, sim_time, wall_s]
 fig5_profiles: [panel, case, x, rho, rho_err, T, T_err]
 fig6: [case, thermostat, gamma, N, steady, t_steady, x_min, x_max, slope, slope_err, l, l_err,
        chi2_red]

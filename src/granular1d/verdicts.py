@@ -591,15 +591,22 @@ def flat_and_equal(claim, data, *, max_tilt):
     return _provisional_if_drifting(rows, ok, text, f"z = {z:.1f}, tilt {max(tilts):.1%}")
 
 
-@rule({"ours": F5})
+@rule({"ours": F5 + ["T_late", "T_late_err", "t_late", "late_exponent", "late_exponent_err",
+                     "still_cooling"]})
 def cold_and_uniform(claim, data, *, max_T, max_rho):
-    """Fig. 5 (c): the gas cools to T ~ 0 (T below `max_T` T_wall) with a uniform density
-    (rho(X)/rho nowhere above `max_rho`)."""
+    """Fig. 5 (c): the gas cools to T ~ 0 (T of the late state, the run's last fifth, below
+    `max_T` T_wall) with a uniform density (rho(X)/rho nowhere above `max_rho`). A run that
+    is not steady because T still falls is what the claim says, not a reason to wait; one
+    that is not steady otherwise is provisional."""
     r = _one(data["ours"])
-    ok = r["T_mean"] <= max_T and r["rho_max"] <= max_rho
-    text = (f"T = {pm(r['T_mean'], r['T_err'])} (T ~ 0: <= {max_T:g}), largest rho(X)/rho "
-            f"{r['rho_max']:.2f} (uniform: <= {max_rho:g})")
-    return _provisional_if_drifting(data["ours"], ok, text, f"T = {r['T_mean']:.3g}")
+    ok = r["T_late"] <= max_T and r["rho_max"] <= max_rho
+    text = (f"T = {pm(r['T_late'], r['T_late_err'])} over t >= {r['t_late']:.3g} (T ~ 0: <= "
+            f"{max_T:g}), largest rho(X)/rho {r['rho_max']:.2f} (uniform: <= {max_rho:g})")
+    if not _flag(r["steady"]) and _flag(r["still_cooling"]):
+        exponent = pm(r["late_exponent"], r["late_exponent_err"])
+        text += f"; no steady state: T still falls as t^-({exponent}) over the run's second half"
+        return Verdict(AGREES if ok else UNEXPLAINED, text, f"T = {r['T_late']:.3g}")
+    return _provisional_if_drifting(data["ours"], ok, text, f"T = {r['T_late']:.3g}")
 
 
 @rule({"ours": F5})
