@@ -169,7 +169,7 @@ def test_scene_replica_is_the_pipeline_replica_of_the_config(capsys, tmp_path):
     assert all(np.array_equal(a[k], b[k]) for k in a)
     code, _, err = run(capsys, "run", str(out), "--scene", "s", "--case", "x", "--config",
                        str(config))
-    assert code == 2 and "case: unknown 'x'; allowed: g" in err
+    assert code == 2 and "case: unknown 'x' of scene s; allowed: g" in err
 
 
 def test_every_parameter_and_observable_has_a_units_entry():

@@ -382,7 +382,11 @@ def dry_run_after(workdir, tmp_path, edits, remove=()):
     return jobs - {("all", None)}
 
 
-SOFT_SCENES = {name for name, s in CONFIG["scenes"].items() if s["engine"] == "soft"}
+# the soft scenes of the default target (the Snakefile's REFEREE_SCENES run only in `referee`)
+REFEREE_SCENES = set(re.findall(r'"(\w+)"', re.search(r"REFEREE_SCENES = \((.*?)\)",
+                                                      (ROOT / "Snakefile").read_text()).group(1)))
+SOFT_SCENES = {name for name, s in CONFIG["scenes"].items()
+               if s["engine"] == "soft" and name not in REFEREE_SCENES}
 
 
 @pytest.mark.pipeline
@@ -410,7 +414,7 @@ def test_soft_physics_edit_reruns_soft_simulations_only(results, workdir, tmp_pa
     assert ("compile_engine", "soft") in jobs and ("compile_engine", "rigid") not in jobs
     rules = {rule for rule, _ in jobs}
     assert {"table1", "table2", "fig2"} <= rules
-    assert not {"fig1", "eq17"} & rules, jobs  # rigid runs only
+    assert not {"fig1", "eq17", "onset_run", "onset"} & rules, jobs  # rigid runs only
 
 
 @pytest.mark.pipeline

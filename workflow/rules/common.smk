@@ -1,5 +1,6 @@
 # Helpers shared by the rules: scenes with the chosen fidelity applied, run file lists,
 # fit settings, job resources (the config itself is checked by the Snakefile).
+import hashlib
 import math
 import re
 from pathlib import Path

@@ -7,7 +7,7 @@
 rule onset_run:
     # One job per point runs all its replicas: a run costs ~0.1 s, a job ~1 s to start.
     input:
-        expand(out("logs/compile_{engine}.sha256"), engine=param_checks.ENGINES),
+        out("logs/compile_rigid.sha256"),  # the rigid engine only: a soft edit reruns nothing here
     output:
         out(f"onset/runs/{ONSET_SPACE.wildcard_pattern}.json"),
     log:

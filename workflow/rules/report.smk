@@ -2,8 +2,10 @@
 # with a verdict, from the result files only (granular1d.report). A claim whose table is
 # not made yet is "not run"; the onset sweep's table is read when `snakemake onset` made it.
 
-# The Jinja2 templates of the installed package: a layout edit reruns the report.
-REPORT_TEMPLATES = [str(p) for p in sorted(TEMPLATES.glob("report.*.j2"))]
+# The Jinja2 templates of the installed package, by their contents (a param, not an input:
+# their path moves with the package): a layout edit reruns the report.
+REPORT_TEMPLATES = hashlib.sha256(b"".join(p.read_bytes()
+                                          for p in sorted(TEMPLATES.glob("report.*.j2")))).hexdigest()
 
 
 rule report:
@@ -12,7 +14,6 @@ rule report:
         paper=PAPER_YAML,
         tables=TABLES_YAML,
         artifacts=workflow.source_path("../artifacts.yaml"),
-        templates=REPORT_TEMPLATES,
     output:
         md=out("report/report.md"),
         html=report(out("report/report.html"), caption="../report/report.rst",
@@ -23,6 +24,7 @@ rule report:
         out("benchmarks/report.tsv")
     params:
         code=code_of("report"),
+        templates=REPORT_TEMPLATES,
         fidelity=FIDELITY,
     threads: 1
     resources:
