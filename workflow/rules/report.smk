@@ -11,9 +11,11 @@ REPORT_TEMPLATES = hashlib.sha256(b"".join(p.read_bytes()
 rule report:
     input:
         report_inputs,
-        paper=PAPER_YAML,
-        tables=TABLES_YAML,
-        artifacts=workflow.source_path("../artifacts.yaml"),
+        # relative to the working directory (the checkout): Snakemake records input paths,
+        # and an absolute one would rerun the report in a moved or copied checkout
+        paper="config/paper.yaml",
+        tables="workflow/tables.yaml",
+        artifacts="workflow/artifacts.yaml",
     output:
         md=out("report/report.md"),
         html=report(out("report/report.html"), caption="../report/report.rst",
