@@ -1,6 +1,6 @@
 """Collapse onset of the freely cooling rigid gas against N: onset.csv (a row per point),
 onset_nmin.csv (the N where the collapsed fraction crosses 1/2, per detector tolerance and
-cut time) and the figure, beside the paper's quoted N_min = 599 for e = 0.005.
+cut time) and the figure, beside the paper's quoted N_min for e = 0.005 (config/paper.yaml).
 
 Per point of the space (N, collapse_tol): the fraction of replicas in which the engine
 detects inelastic collapse before t_end, with its Clopper-Pearson 68 % interval (scipy),
@@ -70,7 +70,7 @@ write_table(nmin, sm.output.nmin_csv, sm.output.nmin_meta, **prov,
                      "N_half_lo": "68 % interval (delta method)", "N_half_hi": "68 % interval",
                      "bracket_lo": "largest N whose 68 % Clopper-Pearson interval is below 1/2",
                      "bracket_hi": "smallest N whose interval is above 1/2",
-                     "mcnamara_young_N": "ln(2/e) / (2e): the formula behind the quoted 599"})
+                     "mcnamara_young_N": "ln(2/e) / (2e): the formula behind the quoted N_min"})
 print(table.to_string())
 print(nmin.to_string())
 print(onset)
