@@ -2,10 +2,10 @@
 replicas that collapse before a time, and the N where that fraction crosses 1/2.
 
 The paper quotes N_min for e = 0.005 (config/paper.yaml) from McNamara & Young
-(Phys. Fluids A 4, 496 (1992)): their estimate of the smallest N that can trigger inelastic collapse at
-restitution r, N ~ ln(4 / (1 - r)) / (1 - r); with r = 1 - 2e this is ln(2/e) / (2e)
-(`mcnamara_young_N`). A cooling run that has not collapsed by t may
-still collapse later, so the fraction grows with t at fixed N: every estimate here is
+(Phys. Fluids A 4, 496 (1992)): their estimate of the smallest N that can trigger inelastic
+collapse at restitution r, N ~ ln(4 / (1 - r)) / (1 - r); with r = 1 - 2e this is
+ln(2/e) / (2e) (`mcnamara_young_N`). A cooling run that has not collapsed by t may still
+collapse later, so the fraction grows with t at fixed N: every estimate here is
 "before t_cut", stated.
 
 half_crossing: the binomial maximum-likelihood fit of a logistic curve in ln N,
