@@ -482,6 +482,14 @@ def unimodal(claim, data, *, max_dip, min_z):
                    float(rows["dip_depth"].max()))
 
 
+def _unless_x_drifts(r, ok, text):
+    """Fig. 4's verdict on one row: provisional while <x> still drifts."""
+    if not _flag(r["steady"]):
+        return Verdict(PROVISIONAL, f"{text}; <x> still drifts: a longer run would settle it",
+                       r["verdict"])
+    return Verdict(AGREES if ok else UNEXPLAINED, text, r["verdict"])
+
+
 @rule({"ours": ["verdict", "frac_right", "frac_right_err", "com_mean", "com_err", "steady"]})
 def clump(claim, data, *, clump):
     """Fig. 4: clump or none, by the fig4 table's own rule (the majority of the particles
@@ -491,10 +499,7 @@ def clump(claim, data, *, clump):
     ok = r["verdict"] == want
     text = (f"{r['verdict']}: the right-most tenth holds {pm(r['frac_right'], r['frac_right_err'])}"
             f" of the particles (clump: >= 0.5), <x> = {pm(r['com_mean'], r['com_err'])}")
-    if not _flag(r["steady"]):
-        return Verdict(PROVISIONAL, f"{text}; <x> still drifts: a longer run would settle it",
-                       r["verdict"])
-    return Verdict(AGREES if ok else UNEXPLAINED, text, r["verdict"])
+    return _unless_x_drifts(r, ok, text)
 
 
 @rule({"ours": ["verdict", "frac_right", "frac_right_err", "osc_ratio_to_c", "osc_ratio_err",
@@ -506,10 +511,7 @@ def larger_oscillation_no_clump(claim, data):
     ok = r["verdict"] == "no clump" and larger
     text = (f"{r['verdict']} (right-most tenth {pm(r['frac_right'], r['frac_right_err'])}); rms "
             f"of <x> {pm(r['osc_ratio_to_c'], r['osc_ratio_err'])} times panel (c)'s")
-    if not _flag(r["steady"]):
-        return Verdict(PROVISIONAL, f"{text}; <x> still drifts: a longer run would settle it",
-                       r["verdict"])
-    return Verdict(AGREES if ok else UNEXPLAINED, text, r["verdict"])
+    return _unless_x_drifts(r, ok, text)
 
 
 @rule({"ours": ["period_in_collision_times", "period", "period_err"]})
