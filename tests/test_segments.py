@@ -10,7 +10,7 @@ from granular1d import segments, soft
 from granular1d.errors import ConfigError
 from granular1d.runner import check_segments
 
-OBS = ["temperature", "profiles", "boundary_energy", "dissipation"]
+OBS = ["temperature", "profiles", "boundary_energy", "dissipation", "final_state"]
 
 
 def params(thermostat, **extra):
@@ -25,8 +25,8 @@ def test_segmented_run_equals_one_long_run(thermostat, tmp_path):
     seg = segments.run(soft.simulate, p, OBS, np.random.default_rng(3), 8, tmp_path / "ck",
                        log=lambda *_: None)
     s1, s8 = one["series"], seg["series"]
-    for name in ("T", "dissipation"):
-        np.testing.assert_array_equal(s8[name], s1[name])
+    for name in ("T", "dissipation", "x_final", "v_final"):  # the run's end: the last segment's
+        np.testing.assert_array_equal(s8[name], s1[name], err_msg=name)
     # sample times: offset + k h against k' h, equal to rounding (the trajectory is exact)
     np.testing.assert_allclose(s8["t"], s1["t"], rtol=1e-14, atol=0)
     np.testing.assert_array_equal(s8["segment_profile_counts"].sum(axis=0),

@@ -24,7 +24,8 @@ def test_segmented_rigid_run_equals_one_long_run(extra, tmp_path):
     np.testing.assert_array_equal(s8["segment_profile_counts"].sum(axis=0),
                                   s1["profile_counts"])
     for name in ("x_final", "v_final"):  # the last segment's end is the run's
-        np.testing.assert_array_equal(s8[f"segment_{name}"][-1], s1[name])
+        np.testing.assert_array_equal(s8[name], s1[name], err_msg=name)
+        assert f"segment_{name}" not in s8
     for name, value in one["counts"].items():
         assert seg["counts"][name] == value, name
     for name in ("dissipated_energy", "wall_energy_total", "T_final", "U0"):

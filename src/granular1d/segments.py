@@ -15,14 +15,14 @@ discards the directory and starts afresh, saying which file. The caller writes t
 file (atomically) only from the complete result and then removes the directory.
 
 Combined result. Time series (`TIME_SERIES`, sampled on one grid across segments when the
-segment length is a multiple of the sampling interval) are concatenated; every other
-series is kept per segment as "segment_<name>" with shape (n, ...), since averages over a
-chosen part of the run (a steady window) are sums over its segments. Counts are summed
-and also kept per segment as series "segment_count_<name>"; the attributes that change
-from segment to segment (`PER_SEGMENT_ATTRS`) as "segment_<name>" (the last segment's
-attributes are the run's, wall time summed; timings per segment go to the attributes, so
-the series are the same on every rerun); "segment_t_start" and "segment_t_end" hold each
-segment's time span.
+segment length is a multiple of the sampling interval) are concatenated; the final state
+(`FINAL_STATE`) is the last segment's; every other series is kept per segment as
+"segment_<name>" with shape (n, ...), since averages over a chosen part of the run (a
+steady window) are sums over its segments. Counts are summed and also kept per segment as
+series "segment_count_<name>"; the attributes that change from segment to segment
+(`PER_SEGMENT_ATTRS`) as "segment_<name>" (the last segment's attributes are the run's,
+wall time summed; timings per segment go to the attributes, so the series are the same on
+every rerun); "segment_t_start" and "segment_t_end" hold each segment's time span.
 """
 
 import hashlib
@@ -43,6 +43,8 @@ from .errors import ConfigError, RunFileError
 # Series sampled in time: concatenated across segments (engines' names).
 TIME_SERIES = ("t", "h", "T", "com", "kinetic", "potential", "total", "particle_energy",
                "dissipation", "wall_energy")
+# The state at the run's end: the last segment's.
+FINAL_STATE = ("x_final", "v_final")
 # Attributes that time the run, not the physics: per segment in attrs, not in the series.
 TIMINGS = ("wall_time_s", "ns_per_particle_step")
 # Attributes that differ from segment to segment: kept per segment as series.
@@ -216,6 +218,8 @@ def combine(results, params, n):
         parts = [np.asarray(r["series"][name]) for r in results]
         if name in TIME_SERIES:
             series[name] = np.concatenate(parts)
+        elif name in FINAL_STATE:
+            series[name] = parts[-1]
         else:
             series[f"segment_{name}"] = np.stack(parts)
     counts = {}
