@@ -31,6 +31,15 @@ def _strip_docstrings(tree):
 
 def stripped_source(path):
     """The code of a Python file without docstrings, comments and formatting."""
+    path = Path(path)
+    stat = path.stat()
+    return _stripped(str(path.resolve()), stat.st_mtime_ns, stat.st_size)
+
+
+@cache
+def _stripped(path, mtime_ns, size):
+    # keyed on the file's mtime and size: the workflow hashes the same modules for every
+    # rule, and parsing them again each time was most of its parse time
     return ast.unparse(_strip_docstrings(ast.parse(Path(path).read_text())))
 
 
