@@ -7,6 +7,7 @@ import pytest
 
 from granular1d.fit import (
     fit_cooling_law,
+    fit_cooling_law_free,
     fit_exponential_profile,
     fit_power_law,
     fit_power_law_replicas,
@@ -175,3 +176,28 @@ def test_fit_without_diagnostics_is_the_same_fit():
     assert set(full) - set(bare) == {"alpha_sys", "slope_spread"}
     assert all(bare[k] == full[k] for k in bare)
     assert abs(bare["alpha"] - ALPHA) < 0.05
+
+
+def test_cooling_law_with_tau_free_recovers_alpha_within_its_error():
+    """T = 1.3 / (1 + t / 0.7)^1.9 with 2 % multiplicative noise on a log grid t in
+    [1e-2, 1e5] (200 points a decade), fitted over t >= 0.7 with tau started 30 % off:
+    alpha, tau and T0 within 3 of their stated errors, and the stated error honest (the
+    spread of alpha over 20 seeds is 0.6-1.5 times the mean stated error). A slope of
+    ln T on ln(1 + t / tau) with that wrong tau misses alpha by many errors."""
+    t = np.logspace(-2, 5, 1401)
+    alphas, errs = [], []
+    for seed in range(20):
+        rng = np.random.default_rng(100 + seed)
+        T = 1.3 / (1.0 + t / 0.7) ** 1.9 * np.exp(0.02 * rng.standard_normal(t.size))
+        r = fit_cooling_law_free(t, T, t_range=(0.7, math.inf), tau0=0.7 * 1.3)
+        alphas.append(r["alpha"])
+        errs.append(r["alpha_err"])
+        if seed == 0:
+            assert abs(r["alpha"] - 1.9) < 3 * r["alpha_err"] < 0.01
+            assert abs(r["tau"] - 0.7) < 3 * r["tau_err"]
+            assert abs(r["T0"] - 1.3) < 3 * r["T0_err"]
+            assert r["t_min"] >= 0.7 and r["t_max"] == 1e5 and 0.8 < r["chi2_red"] / 0.02**2 < 1.2
+            late = (t >= 0.7) & (t <= 1e3)
+            fixed = -np.polyfit(np.log1p(t[late] / (0.7 * 1.3)), np.log(T[late]), 1)[0]
+            assert abs(fixed - 1.9) > 10 * r["alpha_err"]
+    assert 0.6 < np.std(alphas, ddof=1) / np.mean(errs) < 1.5

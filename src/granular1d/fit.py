@@ -6,7 +6,8 @@
   ``scipy.stats.linregress``; ``fit_power_law_replicas`` uses one window for all replicas
   and takes the error from their spread (plus a block bootstrap when replicas are few).
 - ``fit_exponential_profile``: T(X) = T0 exp(-X / l) (Fig. 6).
-- ``fit_cooling_law``: T(t) = T0 / (1 + C t)^2 (rigid cooling, Eq. (17) check).
+- ``fit_cooling_law``: T(t) = T0 / (1 + C t)^2 (rigid cooling, Eq. (17) check);
+  ``fit_cooling_law_free``: T0 / (1 + t / tau)^alpha with alpha and tau free.
 Every result dict carries the window it was fitted on.
 """
 
@@ -19,6 +20,7 @@ from .analysis import block_average, mean_curve, replica_mean
 
 __all__ = [
     "fit_cooling_law",
+    "fit_cooling_law_free",
     "late_exponent",
     "slope_spread",
     "fit_exponential_profile",
@@ -452,3 +454,47 @@ def late_exponent(t, T, C, start):
     ln(1 + C t) over C t >= start (a straight line in ln t is biased low at finite C t)."""
     late = np.asarray(C * t >= start)
     return -stats.linregress(np.log1p(C * t[late]), np.log(T[late])).slope
+
+
+def fit_cooling_law_free(t, T, t_range=None, tau0=None):
+    """Fit T(t) = T0 / (1 + t / tau)^alpha with T0, tau and alpha free
+    (``scipy.optimize.curve_fit`` on ln T, every sample weighted alike).
+
+    Why: with tau fixed by an early fit, the slope of ln T against ln(1 + t / tau) over a
+    finite late window is biased by any error of tau; with tau free the law's own form
+    absorbs the crossover, so alpha is the exponent of the whole window. Fitted as
+    ln T = ln T0 - alpha ln(1 + t exp(-ln tau)) (ln tau keeps tau > 0). Start values:
+    alpha = 2, tau = `tau0` (default: a tenth of the window's end) and T0 from the first
+    point. Errors are curve_fit's with the covariance scaled by the residuals: they assume
+    independent residuals, so for one correlated curve they are a lower bound (use
+    replicas for the quoted error). Points outside ``t_range`` or with t < 0 or T <= 0 are
+    dropped.
+
+    Returns dict(alpha, alpha_err, tau, tau_err, T0, T0_err, t_min, t_max, n_points,
+    chi2_red).
+    """
+    x, y, _, lo, hi = _select_range(t, T, None, t_range, positive_x=True)
+    if x.size < 4:
+        raise ValueError("need at least 4 points with t >= 0 and T > 0 in the range")
+    tau0 = hi / 10.0 if tau0 is None else float(tau0)
+    if not tau0 > 0:
+        raise ValueError(f"tau0 = {tau0!r}: must be > 0")
+    lnT0 = math.log(y[np.argmin(x)]) + 2.0 * math.log1p(x.min() / tau0)
+
+    def model(tt, lnT0, alpha, ln_tau):
+        return lnT0 - alpha * np.log1p(tt * np.exp(-ln_tau))
+
+    popt, pcov, chi2 = _log_curve_fit(model, x, y, None, (lnT0, 2.0, math.log(tau0)))
+    T0, tau = math.exp(popt[0]), math.exp(popt[2])
+    return {
+        "alpha": float(popt[1]),
+        "alpha_err": float(math.sqrt(pcov[1, 1])),
+        "tau": tau,
+        "tau_err": float(tau * math.sqrt(pcov[2, 2])),
+        "T0": T0,
+        "T0_err": float(T0 * math.sqrt(pcov[0, 0])),
+        "t_min": lo,
+        "t_max": hi,
+        "n_points": int(x.size),
+        "chi2_red": chi2,
+    }
