@@ -178,8 +178,9 @@ scenes:
       N200: {N: 200}
     # C is fitted while the gas cools homogeneously (t <= haff_window / C_haff); alpha
     # is the slope of ln T against ln(1 + C t) for C t >= late_window (it tends to 2
-    # from below, docs/validation.md).
-    fit: {haff_window: 1.0, late_window: 1000.0}
+    # from below, docs/validation.md); alpha_free that of T0 / (1 + t / tau)^alpha with
+    # tau free over C_haff t >= free_window, the exponent the report judges.
+    fit: {haff_window: 1.0, late_window: 1000.0, free_window: 1.0}
     lengths:
       paper: {t_end: 100000.0, sample_dt: 0.001, replicas: 16}
       quick: {t_end: 100000.0, sample_dt: 0.001, replicas: 4}

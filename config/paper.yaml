@@ -213,7 +213,9 @@ eq17:
     pm: law
     rule: law_exponent
     from: {ours: {table: eq17, row: {case: N100}}}
-    args: {value: alpha, err: alpha_err}
+    # the exponent of T0 / (1 + t / tau)^alpha with tau free; adopted reading of
+    # "homogeneous cooling": the rate at the end within 2 % of the Haff rate of its speeds
+    args: {value: alpha_free, err: alpha_free_err, sys: alpha_free_sys, homogeneous_tol: 0.02}
   alpha_N200:
     <<: *eq17_alpha
     where: "Eq. (17), rigid, N = 200"

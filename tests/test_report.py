@@ -179,6 +179,29 @@ def test_the_printed_rate_of_eq17_is_explained_by_the_haff_rate():
     assert v.verdict == UNEXPLAINED
 
 
+def test_the_law_exponent_is_explained_only_by_a_drifting_prefactor_of_homogeneous_cooling():
+    """Eq. (17) alpha, one rule for N = 100 and 200: agrees within errors; a difference is
+    explained when the rate coefficient falls, the end cools at the Haff rate of its own
+    speeds and the exponent rises over the run; clustering (an end rate off the speeds'
+    Haff rate) or no rise leaves it unexplained. Numbers of the paper run of main@5bea939."""
+    c, c200 = BY_KEY["eq17.alpha_N100"], BY_KEY["eq17.alpha_N200"]
+    assert c.args == c200.args and c.rule == c200.rule == "law_exponent"
+    row = {"alpha_free": 1.99322, "alpha_free_err": 0.00026, "alpha_free_sys": 0.00285,
+           "n_replicas": 16, "rate_first": 0.9222, "rate_first_err": 0.0013,
+           "rate_last": 0.8906, "rate_last_err": 0.0020, "rate_to_speeds_end": 0.9999,
+           "rate_to_speeds_end_err": 0.0022, "alpha_last_decade": 1.9973,
+           "alpha_last_decade_err": 0.0010, "gap_spread_end": 1.12, "free_window_Ct_min": 1.0}
+    v = verdicts.law_exponent(c, frames(ours=[row]), **c.args)
+    assert v.verdict == EXPLAINED and v.evidence == "a time-dependent quantity", v.reason
+    assert "|z| = 2.4" in v.reason and "0.9999 ± 0.0023 times the Haff rate" in v.reason
+    for bad in ({"rate_to_speeds_end": 0.95}, {"alpha_last_decade": 1.9935},
+                {"rate_last": 0.92}, {"alpha_last_decade": 2.01}):
+        assert verdicts.law_exponent(c, frames(ours=[{**row, **bad}]), **c.args).verdict \
+            == UNEXPLAINED, bad
+    near = {**row, "alpha_free": 1.9974, "alpha_free_err": 0.0013, "alpha_free_sys": 0.0039}
+    assert verdicts.law_exponent(c200, frames(ours=[near]), **c200.args).verdict == AGREES
+
+
 def test_a_flat_top_is_not_two_modes(rng):
     """Sarle's coefficient of a uniform sample exceeds 5/9 about half the time; the dip
     test tells it from two modes."""

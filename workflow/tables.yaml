@@ -20,7 +20,10 @@ table2_slope: [case, rho, gamma, paper_alpha, slope_max, gt_at_max, gt_end, reac
 eq17: [system, N, e, alpha, alpha_err, alpha_sys, z_alpha, alpha_expected, alpha_line,
        alpha_line_err, alpha_window_Ct_min, haff_fit_t_max, C, C_err, C_eq17, ratio_to_eq17,
        ratio_err, C_haff, ratio_to_haff, eq17_holds, fit_t_min, fit_t_max, n_replicas, wall_s,
-       case]
+       case, alpha_free, alpha_free_err, alpha_free_sys, z_free, tau_free, tau_free_err,
+       C_tau_free, free_window_Ct_min, rate_first, rate_first_err, rate_last, rate_last_err,
+       speed_rate_end, speed_rate_end_err, rate_to_speeds_end, rate_to_speeds_end_err,
+       alpha_last_decade, alpha_last_decade_err, gap_spread_end, gap_spread_end_err]
 velocity_dist: [system, case, n_values, excess_kurtosis, bimodality_coefficient, bimodal,
                 dip_depth, dip_z, T_final_mean]
 wall_particle: [thermostat]

@@ -9,7 +9,7 @@ rule for the averaged part (transient excluded):
   energy loading: energy per boundary event over the steady window's segments, the
   stochastic wall's over the wall particle's, per gamma. These are time averages:
   convergence.subwindow_errors (disjoint windows of the averaged part).
-- Eq. (17): C / C_17 and alpha per replica (as granular1d.cooling.eq17_table); Table II:
+- Eq. (17): C / C_17 and alpha_free per replica (as granular1d.cooling.eq17_table); Table II:
   alpha per replica over table2.csv's window, and the peak and the paper-alpha crossing of
   the local slope of the replica-mean curve (granular1d.windows.slope_crossing). These are
   one number per replica or per replica set: convergence.error_vs_groups.
@@ -29,8 +29,8 @@ from .analysis import NotEquilibratedError, equilibration_index, mean_curve, rep
 from .collect import cooling_curves
 from .convergence import (compare, cpu_seconds, error_vs_groups, fit_error_slope, fit_levels,
                           jackknife, run_length, subwindow_errors)
-from .cooling import eq17_rate, haff_rate
-from .fit import fit_cooling_law, fit_power_law, late_exponent
+from .cooling import eq17_rate, free_law, haff_rate
+from .fit import fit_cooling_law, fit_power_law
 from .steady import steady_window
 from .windows import slope_crossing
 
@@ -251,7 +251,8 @@ def energy_loading_claims(runs, rule):
 
 
 def eq17_claims(runs, fit):
-    """C / C_17 and alpha per replica, as granular1d.cooling.eq17_table computes them."""
+    """C / C_17 and alpha_free (tau free) per replica, as granular1d.cooling.eq17_table
+    computes them."""
     out = []
     for case, reps in runs.items():
         p = reps[0][2]
@@ -261,14 +262,14 @@ def eq17_claims(runs, fit):
         curves = cooling_curves(reps)
         C = [fit_cooling_law(t, T, t_range=(0, t_fit))["C"] for t, T in curves]
         ratio = [c / eq17_rate(rho, p["e"], a["U0"]) for c, (_, a, _) in zip(C, reps)]
-        alpha = [late_exponent(t, T, c, fit["late_window"]) for c, (t, T) in zip(C, curves)]
-        t_late = fit["late_window"] / float(np.mean(C))
+        t_free = fit["free_window"] / C_haff
+        alpha = [f["alpha"] for f in free_law(C, curves, t_free)]
         out.append(grouped_claim(f"eq17.prefactor.{case}", "C_ratio",
                                  f"Eq. (17) N = {p['N']}: C / C_17", case, reps, ratio,
                                  np.mean, t_fit, t_fit, replica_mean(ratio)[1]))
         out.append(grouped_claim(f"eq17.alpha.{case}", "alpha",
                                  f"rigid cooling N = {p['N']}: alpha", case, reps, alpha,
-                                 np.mean, p["t_end"] - t_late, p["t_end"],
+                                 np.mean, p["t_end"] - t_free, p["t_end"],
                                  replica_mean(alpha)[1]))
     return out
 

@@ -14,16 +14,26 @@
   (t <= haff_window / C_haff), alpha as the slope of ln T against ln(1 + C t) over
   C t >= late_window (``fit.late_exponent``; alpha_sys its change from a start ten times
   later), and a straight line in ln T - ln t over the automatic window (biased low).
+  alpha_free is the exponent the report judges: T0 / (1 + t / tau)^alpha fitted per replica
+  with T0, tau and alpha free over C_haff t >= free_window to the run's end
+  (``fit.fit_cooling_law_free``: no bias from a tau fixed early), its error the replicas'
+  standard error, alpha_free_sys its change when the window starts ten times later.
+  Beside it, whether the gas cools homogeneously with a drifting prefactor: the rate
+  coefficient (d T^(-1/2) / dt over Haff's Maxwellian rate) over the window's first and the
+  run's last decade, the Haff rate of the final speeds (``speed_factor``) and the ratio of
+  the two at the end, the local exponent over the last decade and the spread of the gaps
+  between neighbours (``gap_spread``: 1 for uniform scatter).
 """
 
 import math
 
 import numpy as np
 import pandas as pd
+from scipy import stats
 
 from .analysis import replica_mean, z_score
 from .collect import cooling_curves, wall_seconds
-from .fit import fit_cooling_law, fit_power_law_replicas, late_exponent
+from .fit import fit_cooling_law, fit_cooling_law_free, fit_power_law_replicas, late_exponent
 
 
 def haff_rate(rho, e, T0):
@@ -86,9 +96,45 @@ def table2(runs, paper, fit_cfg):
     return pd.DataFrame(rows).sort_values(["rho", "gamma"])
 
 
+K_GAUSS = 8.0 / math.sqrt(math.pi)  # Maxwellian <|v_i - v_j|^3> / T^(3/2)
+
+
+def speed_factor(v):
+    """The homogeneous cooling rate of a rigid gas between reflecting walls with the speeds
+    |v| over Haff's Maxwellian rate: a pair of speeds a, b meets once per flight with
+    relative speed |a - b| and once with a + b, so the rate is the mean over pairs of
+    (|a - b|^3 + (a + b)^3) / 2, over T^(3/2) and K_GAUSS (1 for a Maxwellian)."""
+    a = np.abs(np.asarray(v, dtype=float))
+    A, B = a[:, None], a[None, :]
+    g = 0.5 * (np.abs(A - B) ** 3 + (A + B) ** 3)
+    np.fill_diagonal(g, 0.0)
+    return float(g.sum() / (a.size * (a.size - 1)) / np.mean(a * a) ** 1.5 / K_GAUSS)
+
+
+def rate_factor(t, T, C_haff, T0, t_range):
+    """d T^(-1/2) / dt over t_range (a straight line: Haff's law is one) over Haff's
+    Maxwellian rate C_haff / sqrt(T0): the rate coefficient the gas cools with there."""
+    sel = (t >= t_range[0]) & (t <= t_range[1])
+    return float(stats.linregress(t[sel], T[sel] ** -0.5).slope * math.sqrt(T0) / C_haff)
+
+
+def gap_spread(x, L):
+    """var / mean^2 of the gaps between neighbours and walls: 1 for particles scattered
+    uniformly at random (exponential gaps), more when they cluster."""
+    gaps = np.diff(np.concatenate([[-0.5 * L], np.sort(x), [0.5 * L]]))
+    return float(gaps.var() / gaps.mean() ** 2)
+
+
+def free_law(C, curves, t_start):
+    """fit.fit_cooling_law_free of every replica over t >= t_start (to the run's end), tau
+    started at 1 / C of that replica."""
+    return [fit_cooling_law_free(t, T, t_range=(t_start, math.inf), tau0=1.0 / c)
+            for c, (t, T) in zip(C, curves)]
+
+
 def eq17_table(runs, fit_cfg):
     """The Eq. (17) check per rigid case as a DataFrame (module docstring); `fit_cfg` holds
-    haff_window and late_window."""
+    haff_window, late_window and free_window."""
     rows = []
     for case, reps in runs.items():
         p = reps[0][2]
@@ -106,6 +152,26 @@ def eq17_table(runs, fit_cfg):
         alpha_later = replica_mean([late_exponent(t, T, c, 10 * late)
                                     for c, (t, T) in zip(C, curves)])[0]
         alpha_sys = abs(alpha - alpha_later)
+        t_free = fit_cfg["free_window"] / C_haff
+        free = free_law(C, curves, t_free)
+        a_free, a_free_err, _ = replica_mean([f["alpha"] for f in free])
+        a_free_sys = abs(a_free - replica_mean([f["alpha"] for f in
+                                                free_law(C, curves, 10 * t_free)])[0])
+        tau, tau_err, _ = replica_mean([f["tau"] for f in free])
+        # the homogeneous-cooling check: the rate coefficient over the window's first and
+        # last decades, the Haff rate of the final speeds, the local exponent at the end
+        t_end = p["t_end"]
+        first = replica_mean([rate_factor(t, T, C_haff, p["T0"], (t_free, 10 * t_free))
+                              for t, T in curves])
+        last = replica_mean([rate_factor(t, T, C_haff, p["T0"], (t_end / 10, t_end))
+                             for t, T in curves])
+        speeds = replica_mean([speed_factor(s["v_final"]) for s, _, _ in reps])
+        homogeneous = replica_mean([rate_factor(t, T, C_haff, p["T0"], (t_end / 10, t_end))
+                                    / speed_factor(s["v_final"])
+                                    for (t, T), (s, _, _) in zip(curves, reps)])
+        alpha_last = replica_mean([late_exponent(t, T, 1.0 / f["tau"], t_end / 10 / f["tau"])
+                                   for f, (t, T) in zip(free, curves)])
+        gaps = replica_mean([gap_spread(s["x_final"], p["L"]) for s, _, _ in reps])
         try:
             pw = fit_power_law_replicas(curves)
         except ValueError:  # no flat window for the straight line: report none
@@ -121,5 +187,16 @@ def eq17_table(runs, fit_cfg):
             "eq17_holds": bool(abs(ratio - 1) < 3 * ratio_err), "fit_t_min": pw["t_min"],
             "fit_t_max": pw["t_max"], "n_replicas": n, "wall_s": wall_seconds(reps),
             "case": case,
+            "alpha_free": a_free, "alpha_free_err": a_free_err, "alpha_free_sys": a_free_sys,
+            "z_free": (a_free - 2.0) / np.hypot(a_free_err, a_free_sys),
+            "tau_free": tau, "tau_free_err": tau_err,
+            "C_tau_free": float(np.mean([c * f["tau"] for c, f in zip(C, free)])),
+            "free_window_Ct_min": fit_cfg["free_window"],
+            "rate_first": first[0], "rate_first_err": first[1],
+            "rate_last": last[0], "rate_last_err": last[1],
+            "speed_rate_end": speeds[0], "speed_rate_end_err": speeds[1],
+            "rate_to_speeds_end": homogeneous[0], "rate_to_speeds_end_err": homogeneous[1],
+            "alpha_last_decade": alpha_last[0], "alpha_last_decade_err": alpha_last[1],
+            "gap_spread_end": gaps[0], "gap_spread_end_err": gaps[1],
         })
     return pd.DataFrame(rows)

@@ -446,23 +446,61 @@ def rate_prefactor(claim, data, *, haff_tol):
 
 
 def _law_exponent_reads(args):
-    return {"ours": [args["value"], args["err"], "alpha_sys", "n_replicas"]}
+    drift = ["rate_first", "rate_first_err", "rate_last", "rate_last_err",
+             "rate_to_speeds_end", "rate_to_speeds_end_err", "alpha_last_decade",
+             "alpha_last_decade_err", "gap_spread_end", "free_window_Ct_min"]
+    return {"ours": [args["value"], args["err"], args["sys"], "n_replicas"]
+            + (drift if args.get("homogeneous_tol") is not None else [])}
 
 
 @rule(_law_exponent_reads)
-def law_exponent(claim, data, *, value, err):
+def law_exponent(claim, data, *, value, err, sys, homogeneous_tol=None):
     """An exact exponent (alpha = 2) against ours: our error is the widened replica error
-    combined with the window systematic alpha_sys (the change of the fitted exponent when
-    the window starts later: the law's approach, T0 / (1 + t/tau)^alpha tends to its
-    alpha from below), so N = 100 and N = 200 are judged alike."""
+    combined with the window systematic `sys` (the change of the fitted exponent when the
+    window starts ten times later), the same rule for every N.
+
+    A difference is explained (a time-dependent quantity) when the law holds with a
+    prefactor that drifts, Haff's law being dT/dt = -A T^(3/2) with A fixed by the shape of
+    the speed distribution: (1) the rate coefficient (d T^(-1/2) / dt over Haff's
+    Maxwellian rate) falls from the window's first decade to the run's last by more than
+    N_SIGMA errors; (2) at the end it equals the Haff rate of the gas's own final speeds
+    within `homogeneous_tol` (homogeneous cooling: no clustering); (3) the exponent rises:
+    over the last decade it lies above ours by more than N_SIGMA statistical errors (the
+    systematic is this drift) and not above the law's. A falling A gives any window an
+    exponent below the law's (A ~ t^-d: alpha = 2 (1 - d)), which no fixed-alpha form can
+    absorb."""
     r = _one(data["ours"])
     x = float(r[value])
     e_stat = float(r[err]) * t_widen(float(r["n_replicas"]))
-    e = math.hypot(e_stat, float(r["alpha_sys"]))
+    e = math.hypot(e_stat, float(r[sys]))
     ok, z, _ = compare(x, e, claim.value, 0.0)
     why = (f"|z| = {abs(z):.1f} with our replica error {e_stat:.2g} and the window systematic "
-           f"{float(r['alpha_sys']):.2g}")
-    return Verdict(AGREES if ok else UNEXPLAINED, why, pm(x, e), x, e)
+           f"{float(r[sys]):.2g}")
+    if ok or homogeneous_tol is None:
+        return Verdict(AGREES if ok else UNEXPLAINED, why, pm(x, e), x, e)
+    k = t_widen(float(r["n_replicas"]))
+    falls = (r["rate_first"] - r["rate_last"]
+             > N_SIGMA * k * math.hypot(r["rate_first_err"], r["rate_last_err"]))
+    own = abs(r["rate_to_speeds_end"] - 1.0) <= homogeneous_tol
+    e_last = k * float(r["alpha_last_decade_err"])
+    a_last = float(r["alpha_last_decade"])
+    z_last = (a_last - claim.value) / e_last
+    rises = (a_last - x > N_SIGMA * math.hypot(e_last, e_stat)
+             and a_last <= claim.value + N_SIGMA * e_last)
+    own_rate = pm(r["rate_to_speeds_end"], k * r["rate_to_speeds_end_err"])
+    drift = (f"the rate coefficient of T^-1/2 is {pm(r['rate_first'], k * r['rate_first_err'])}"
+             f" of Haff's Maxwellian rate over C_Haff t in [{r['free_window_Ct_min']:g}, "
+             f"{10 * r['free_window_Ct_min']:g}] and {pm(r['rate_last'], k * r['rate_last_err'])}"
+             f" over the last decade, there {own_rate}"
+             f" times the Haff rate of the final speeds (gap spread {r['gap_spread_end']:.2f}, "
+             f"uniform 1); over the last decade alpha = "
+             f"{pm(r['alpha_last_decade'], e_last)} (|z| = {abs(z_last):.1f})")
+    if falls and own and rises:
+        return Verdict(EXPLAINED, f"{why}: the law's prefactor drifts as the speed "
+                       f"distribution leaves the Maxwellian start, so no fixed alpha fits the "
+                       f"window and the exponent rises toward the law's; {drift}", pm(x, e), x, e,
+                       "a time-dependent quantity")
+    return Verdict(UNEXPLAINED, f"{why}; {drift}", pm(x, e), x, e)
 
 
 @rule({"ours": ["system", "case", "bimodality_coefficient", "dip_depth", "dip_z"]})

@@ -162,6 +162,7 @@ $defs:
         items: {type: array, items: {type: number, minimum: 0}, minItems: 2, maxItems: 2}
       haff_window: {type: number, exclusiveMinimum: 0, description: "rigid: Haff fit up to t = haff_window / C_haff"}
       late_window: {type: number, exclusiveMinimum: 0, description: "rigid: late exponent from C t >= late_window"}
+      free_window: {type: number, exclusiveMinimum: 0, description: "rigid: T0 / (1 + t / tau)^alpha with tau free, fitted from C_haff t >= free_window to the end"}
       rel_tol: {type: number, exclusiveMinimum: 0, description: "automatic window: relative flatness of the local slope"}
       min_decades: {type: number, exclusiveMinimum: 0, description: "automatic window: shortest span in decades"}
       min_slope: {type: number, minimum: 0, description: "automatic window: smallest local slope counted as decay"}
