@@ -58,8 +58,9 @@ table1:
       doubtful: "1.08 may be 1.00 or 1.03 misread"
       alternatives: [1.00, 1.03]
       pm: spread
-      rule: rms_spread_mean
+      rule: bounded_by_wall
       from: {ours: {table: table1, row: {system: rigid, thermostat: constant}}}
+      args: {bound: 1.0}  # T_wall: the constant wall returns every speed as sqrt(T_wall)
     frequency_a:
       where: "Table I, rigid, frequency (a)"
       says: "final temperature T"

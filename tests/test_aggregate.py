@@ -122,9 +122,11 @@ def test_rigid_average_and_unit_speeds():
 def test_table1_replica_mean_and_z():
     paper = {"rigid": {"stochastic": {"value": 1.0, "err": 0.1}},
              "soft": {"stochastic": {"value": 0.8, "err": 0.01}}}
-    rigid = {"stochastic": [(transient_series(s, T_inf=1.0), {"wall_s": 1.0, "sim_time": 800.0},
+    rigid = {"stochastic": [(transient_series(s, T_inf=1.0), {"wall_s": 1.0, "sim_time": 800.0,
+                                                              "scene": "table1_rigid"},
                              {"t_eq": 400.0, "thermostat": "stochastic"}) for s in range(4)]}
-    soft = {"stochastic": [(transient_series(10 + s), {"wall_s": 2.0, "sim_time": 800.0},
+    soft = {"stochastic": [(transient_series(10 + s), {"wall_s": 2.0, "sim_time": 800.0,
+                                                     "scene": "table1_soft"},
                             {"sample_every": 100, "thermostat": "stochastic"})
                            for s in range(4)]}
     table = table1(rigid, soft, paper, 500_000)
@@ -136,3 +138,11 @@ def test_table1_replica_mean_and_z():
     assert row.z == pytest.approx((row.ours - 1.0) / np.hypot(row.ours_err, 0.1))
     assert row.wall_s == 4.0 and table.iloc[1].wall_s == 8.0
     assert abs(table.iloc[1].ours - 0.8) < 4 * table.iloc[1].ours_err
+    # every row names its runs; T_max is the largest sample of any replica, and when
+    assert list(table.scene) == ["table1_rigid", "table1_soft"]
+    assert list(table.case) == ["stochastic", "stochastic"]
+    s = max((s for s, _, _ in rigid["stochastic"]), key=lambda s: s["T"].max())
+    assert table.iloc[0].T_max == s["T"].max() > 1.9  # the start-up
+    assert table.iloc[0].t_at_T_max == s["t"][np.argmax(s["T"])] < 10.0
+    full = np.sqrt(np.mean([np.var(s["T"]) for s, _, _ in rigid["stochastic"]]))
+    assert table.iloc[0].rms_whole_run == pytest.approx(full) and full > table.iloc[0].rms

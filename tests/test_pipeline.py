@@ -89,6 +89,7 @@ def test_table1_values_follow_the_physics(results):
         row = table.loc[key]
         assert abs(row.ours - 1.0) < K_SIGMA * row.ours_err, (key, row.ours, row.ours_err)
     assert table.loc[("rigid", "constant")].unit_speed_fraction == 1.0
+    assert table.loc[("rigid", "constant")].T_max <= 1.0 + 1e-12  # from T0 = T_wall, never above
     for key in [("rigid", "gaussian"), ("soft", "gaussian"), ("soft", "constant"),
                 ("soft", "frequency_b")]:
         row = table.loc[key]

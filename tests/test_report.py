@@ -140,6 +140,28 @@ def test_a_match_with_a_doubtful_reading_is_explained_by_the_scan():
     assert v.verdict == EXPLAINED and v.evidence == "the scan" and "1" in v.reason
 
 
+def test_the_constant_wall_keeps_T_below_its_bound_and_drops_readings_above_it():
+    """Table I rigid, constant wall: T <= T_wall at all times (T_max), so the printed 1.08
+    is no mean of it and of the scan's readings 1.00 and 1.03 only 1.00 can be; a gas that
+    rose above the bound says so, and a reading it allows still explains the difference."""
+    c = BY_KEY["table1.rigid.constant"]
+    row = {"ours": 0.9982, "ours_err": 0.0009, "n_replicas": 16, "rms": 0.0019,
+           "block_err": 0.00017, "T_max": 1.0, "t_at_T_max": 0.0, "rms_whole_run": 0.015}
+    v = verdicts.bounded_by_wall(c, frames(ours=[row]), **c.args)
+    assert v.verdict == EXPLAINED and v.evidence == "the scan", v.reason
+    assert "T <= 1 at all times" in v.reason and "no mean of this wall" in v.reason
+    assert "nor the reading 1.03" in v.reason and "our rms 0.002" in v.reason
+    assert "whole run, the approach from t = 0 included, is 0.015" in v.reason
+    # 1.03 would match a gas that reached 1.04; the printed 1.08 still lies above it
+    near = {**row, "ours": 1.029, "T_max": 1.04, "t_at_T_max": 3.5}
+    v = verdicts.bounded_by_wall(c, frames(ours=[near]), **c.args)
+    assert v.verdict == EXPLAINED and "T rose above 1: T_max = 1.0400 at t = 3.5" in v.reason
+    assert "nor the reading" not in v.reason
+    # a mean no allowed reading matches stays unexplained
+    v = verdicts.bounded_by_wall(c, frames(ours=[{**row, "ours": 0.95}]), **c.args)
+    assert v.verdict == UNEXPLAINED
+
+
 def test_a_match_on_a_run_that_is_not_steady_is_provisional():
     c = BY_KEY["fig5.stochastic_gamma_0.01_T"]
     row = {"T_mean": 0.43, "T_err": 0.004, "steady": False, "T_err_plateau": True,
@@ -265,8 +287,8 @@ def test_a_table_without_a_column_the_rule_reads_fails_naming_it(tmp_path):
 
 def test_a_missing_row_is_not_run_and_other_rows_are_judged(tmp_path):
     rigid = [{"system": "rigid", "thermostat": th, "ours": o, "ours_err": 0.003, "rms": r,
-              "block_err": 0.002, "n_replicas": 8, "unit_speed_fraction": u,
-              "all_equilibrated": True}
+              "block_err": 0.002, "n_replicas": 8, "unit_speed_fraction": u, "T_max": 1.0,
+              "t_at_T_max": 0.0, "rms_whole_run": r, "all_equilibrated": True}
              for th, o, r, u in [("gaussian", 0.25, 0.05, math.nan),
                                  ("stochastic", 1.001, 0.140, math.nan),
                                  ("constant", 1.0, 0.002, 1.0),

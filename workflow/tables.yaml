@@ -3,7 +3,8 @@
 # checks them against the tables the quick profile writes. A step may write more columns;
 # list one here before a claim reads it.
 table1: [system, thermostat, paper, paper_err, ours, ours_err, z, n_replicas, sim_time, wall_s,
-         block_err, avg_from_t_max, all_equilibrated, unit_speed_fraction, paper_doubtful, rms]
+         block_err, avg_from_t_max, all_equilibrated, unit_speed_fraction, paper_doubtful, rms,
+         T_max, t_at_T_max, rms_whole_run, scene, case]
 gaussian_wall: [thermostat, paper, a, a_err, b, b_err, t_min, t_max, t_target, t_target_err,
                 observed, T_end, n_replicas, t_eq, N]
 fig1: [case, T_second_half]

@@ -10,7 +10,12 @@ beside the Flyvbjerg-Petersen error of the same mean from within-replica blockin
 (``block_err``, a cross-check) and z = (ours - paper) / sqrt(ours_err^2 + paper_err^2), the
 paper's +- taken as its error (the report's verdict uses our error only for the rigid
 column, whose +- is an rms: ``rms`` is the fluctuation of the instantaneous T within a
-replica's averaging span).
+replica's averaging span). ``T_max`` is the largest sampled T of any replica over its whole
+run, t = 0 included: the bound of the constant wall, which returns every particle at speed
+sqrt(T_wall) while elastic collisions only exchange velocities, so a gas started at T0 =
+T_wall ends at T_wall; the column says whether its T ever rose above. ``scene`` and
+``case`` name the runs of a row (the rigid and soft scenes share case names).
+``rms_whole_run`` is ``rms`` over the whole run, the approach from t = 0 included.
 """
 
 import numpy as np
@@ -28,6 +33,14 @@ def unit_speed_fraction(series, params):
         return np.nan
     speed = np.abs(series["v_final"])
     return float(np.isclose(speed, np.sqrt(params["T_wall"]), rtol=1e-12, atol=0.0).mean())
+
+
+def highest_T(reps):
+    """{T_max, t_at_T_max}: the largest sampled T of a case's replicas over their whole
+    runs (t = 0 included) and when it was sampled."""
+    T_max, t_at = max((float(s["T"][i]), float(s["t"][i]))
+                      for s, _, _ in reps for i in [int(np.argmax(s["T"]))])
+    return {"T_max": T_max, "t_at_T_max": t_at}
 
 
 def rigid_average(series, params):
@@ -75,6 +88,9 @@ def temperature_rows(system, runs, paper, average):
             # rms fluctuation of the instantaneous T about each replica's mean: what the
             # rigid column's printed +- is (docs/model.md), to set beside it.
             "rms": np.sqrt(np.mean([s["var"] for s in stats])),
+            **highest_T(reps),
+            "rms_whole_run": np.sqrt(np.mean([np.var(s["T"]) for s, _, _ in reps])),
+            "scene": reps[0][1].get("scene"), "case": case,
         }
         if "avg_steps" in stats[0]:
             row["avg_steps_min"] = min(s["avg_steps"] for s in stats)

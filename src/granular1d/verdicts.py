@@ -31,7 +31,7 @@ to the claim's rows and to those columns.
 
 import inspect
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import special
@@ -219,6 +219,37 @@ def rms_spread_mean(claim, data):
         return Verdict(AGREES, f"|z| = {abs(z):.1f} <= {N_SIGMA:g} ({errs})", ours, x, e,
                        target_err=pe)
     return _alternative(claim, x, e, pe, z, errs, ours)
+
+
+@rule({"ours": T1 + ["T_max", "t_at_T_max", "rms_whole_run"]})
+def bounded_by_wall(claim, data, *, bound):
+    """Table I rigid, constant wall: ``rms_spread_mean``, with the bound the wall keeps.
+    It returns every particle at speed sqrt(T_wall) and elastic collisions only exchange
+    velocities, so from T0 = T_wall the gas's T ends at T_wall = `bound`; T_max (the
+    largest sampled T of any replica over its whole run, t = 0 included) says whether it
+    ever rose above. No mean of this wall can exceed T_max: a reading of the scan above it
+    (beyond the paper's error of its mean) is dropped, one at or below it that agrees
+    explains the difference (the scan). Our rms over the whole run (the approach from
+    T0 included, rms_whole_run) is shown beside the printed one."""
+    r = _one(data["ours"])
+    top, when = float(r["T_max"]), float(r["t_at_T_max"])
+    pe = paper_error(claim, float(r["block_err"]) * math.sqrt(float(r["n_replicas"])),
+                     float(r["rms"]))[0]
+    held = top <= bound * (1 + 1e-9)
+    allowed = tuple(a for a in claim.alternatives if a <= top + N_SIGMA * pe)
+    v = rms_spread_mean(replace(claim, alternatives=allowed), data)
+    dropped = [f"{a:g}" for a in claim.alternatives if a not in allowed]
+    text = (f"T <= {bound:g} at all times: the largest sampled T of every replica's whole run "
+            f"is {top:.4f} (t = {when:.3g})" if held else
+            f"T rose above {bound:g}: T_max = {top:.4f} at t = {when:.3g}")
+    if claim.value > top + N_SIGMA * pe:
+        text += f"; the printed {claim.value:g} lies above it, no mean of this wall"
+    if dropped:
+        text += f" (nor the reading{'s' if len(dropped) > 1 else ''} {', '.join(dropped)})"
+    text += (f"; our rms over the whole run, the approach from t = 0 included, is "
+             f"{float(r['rms_whole_run']):.3f}")
+    return Verdict(v.verdict, f"{v.reason}; {text}", v.ours, v.value, v.err, v.evidence,
+                   v.target_err)
 
 
 @rule({"ours": T1, "decay": ["b", "b_err", "t_target", "observed", "t_max"]})
