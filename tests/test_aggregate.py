@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from granular1d.analysis import mean_curve
+from granular1d.collect import velocity_snapshots
 from granular1d.cooling import alpha_fit, eq17_rate, haff_rate, table2
 from granular1d.fit import slope_spread
 from granular1d.temperatures import rigid_average, soft_average, table1, unit_speed_fraction
@@ -146,3 +147,15 @@ def test_table1_replica_mean_and_z():
     assert table.iloc[0].t_at_T_max == s["t"][np.argmax(s["T"])] < 10.0
     full = np.sqrt(np.mean([np.var(s["T"]) for s, _, _ in rigid["stochastic"]]))
     assert table.iloc[0].rms_whole_run == pytest.approx(full) and full > table.iloc[0].rms
+
+
+def test_velocity_snapshots_of_one_run_and_of_a_run_in_segments():
+    """A run's final velocities, and a run in segments' state at each segment's end (it
+    stores segment_v_final, no v_final: the velocity distribution step read the latter and
+    failed on the paper profile's rho = 0.2, gamma = 0.1 cooling run, 4 segments)."""
+    v = np.arange(3.0)
+    assert [(t, list(u)) for t, u in velocity_snapshots({"v_final": v}, {"t_end": 5.0})] == \
+        [(5.0, [0.0, 1.0, 2.0])]
+    seg = {"segment_v_final": np.stack([v, 2 * v]), "segment_t_end": np.array([2.5, 5.0])}
+    snaps = velocity_snapshots(seg, {"t_end": 5.0})
+    assert [t for t, _ in snaps] == [2.5, 5.0] and list(snaps[-1][1]) == [0.0, 2.0, 4.0]

@@ -4,6 +4,7 @@ report)."""
 import math
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
@@ -232,10 +233,44 @@ def test_a_flat_top_is_not_two_modes(rng):
     flat = two_mode_dip(rng.uniform(-1, 1, 4000))
     two = two_mode_dip(pd.concat([pd.Series(rng.normal(-1, 0.6, 2000)),
                                   pd.Series(rng.normal(1, 0.6, 2000))]).to_numpy())
-    rows = [{"system": "soft", "case": "flat", "bimodality_coefficient": 0.556, **flat}]
+    rows = [dip_row("flat", 0.556, flat, flat)]
     assert verdicts.unimodal(c, frames(ours=rows), **c.args).verdict == AGREES
-    rows.append({"system": "soft", "case": "two", "bimodality_coefficient": 0.7, **two})
+    rows.append(dip_row("two", 0.7, two, two))
     assert verdicts.unimodal(c, frames(ours=rows), **c.args).verdict == UNEXPLAINED
+
+
+def dip_row(case, bc, lab, rest, alone=None):
+    alone = alone or rest
+    return {"system": "soft", "case": case, "bimodality_coefficient": bc, **lab,
+            "dip_depth_rest": rest["dip_depth"], "dip_z_rest": rest["dip_z"],
+            "replica_dip_min": alone["dip_depth"], "replica_dip_min_z": alone["dip_z"],
+            "replica_dip_max": alone["dip_depth"], "replica_dip_max_z": alone["dip_z"],
+            "bulk_u_rms": 0.5, "t_first": 1.0, "t_final": 4.0,
+            "dip_depth_first": rest["dip_depth"], "dip_z_first": rest["dip_z"]}
+
+
+def test_replicas_moving_as_a_whole_pooled_make_a_dip_their_own_frames_do_not(rng):
+    """Two gases with one Gaussian shape each, moving at bulk velocities -1 and +1 (in
+    units of their thermal spread 0.6): pooled in the lab frame they show two modes, each
+    alone and both pooled in their own frames one; the rule judges the latter and says
+    the lab-frame dip is the pooling."""
+    from granular1d.modes import lab_frame, pooled_dip, rest_frame, two_mode_dip
+    c = BY_KEY["velocity_dist.no_bimodal"]
+    snaps = [rng.normal(u, 0.6, 4000) for u in (-1.0, 1.0)]
+    lab, rest = pooled_dip(snaps, lab_frame), pooled_dip(snaps, rest_frame)
+    alone = max((two_mode_dip(v) for v in snaps), key=lambda d: d["dip_depth"])
+    assert lab["dip_depth"] > 0.3 and lab["dip_z"] > 10
+    assert rest["dip_depth"] < 0.1 and alone["dip_depth"] < 0.1
+    v = verdicts.unimodal(c, frames(ours=[dip_row("sloshing", 0.6, lab, rest, alone)]),
+                          **c.args)
+    assert v.verdict == AGREES and "pooling of replicas" in v.reason
+    # a gas with two streams of its own keeps its dip in its own frame
+    streams = [np.concatenate([rng.normal(-1, 0.6, 2000), rng.normal(1, 0.6, 2000)]) + u
+               for u in (-0.5, 0.5)]
+    own = pooled_dip(streams, rest_frame)
+    assert own["dip_depth"] > 0.3
+    v = verdicts.unimodal(c, frames(ours=[dip_row("streams", 0.7, own, own)]), **c.args)
+    assert v.verdict == UNEXPLAINED and "not the pooling, every replica alone has it" in v.reason
 
 
 def test_energy_loading_follows_its_table_and_states_the_step():

@@ -26,7 +26,9 @@ eq17: [system, N, e, alpha, alpha_err, alpha_sys, z_alpha, alpha_expected, alpha
        speed_rate_end, speed_rate_end_err, rate_to_speeds_end, rate_to_speeds_end_err,
        alpha_last_decade, alpha_last_decade_err, gap_spread_end, gap_spread_end_err]
 velocity_dist: [system, case, n_values, excess_kurtosis, bimodality_coefficient, bimodal,
-                dip_depth, dip_z, T_final_mean]
+                dip_depth, dip_z, T_final_mean, dip_depth_rest, dip_z_rest, replica_dip_min,
+                replica_dip_min_z, replica_dip_max, replica_dip_max_z, bulk_u_rms, t_first,
+                t_final, dip_depth_first, dip_z_first]
 wall_particle: [thermostat]
 fig4: [panel, case, e, thermostat, init, com_mean, com_err, frac_right, frac_right_err, T, T_err,
        verdict, paper_verdict, agrees, uniform, max_tenth_deviation, com_rms, com_rms_err,

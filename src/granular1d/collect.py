@@ -10,6 +10,8 @@ import json
 import re
 from pathlib import Path
 
+import numpy as np
+
 from . import scenes
 from .errors import ConfigError, RunFileError
 from .params import resolve
@@ -98,3 +100,12 @@ def cooling_curves(reps):
 def wall_seconds(reps):
     """Total wall time of a case's replicas (engine call, from the run files)."""
     return float(sum(attrs["wall_s"] for _, attrs, _ in reps))
+
+
+def velocity_snapshots(series, params):
+    """[(t, v)] of the velocities a run stored: its final state (`final_state`), or for a
+    run in segments (granular1d.segments) the state at the end of every segment."""
+    if "segment_v_final" in series:
+        return list(zip(np.asarray(series["segment_t_end"], dtype=float),
+                        np.asarray(series["segment_v_final"], dtype=float)))
+    return [(float(params["t_end"]), np.asarray(series["v_final"], dtype=float))]

@@ -30,3 +30,28 @@ def two_mode_dip(x, bin_width=0.4, span=4.0):
     depth = max(0.0, 1.0 - dip / mode) if mode > 0 else 0.0
     z = (mode - dip) / math.sqrt(mode + dip) if mode + dip > 0 else 0.0
     return {"dip_depth": float(depth), "dip_z": float(max(z, 0.0))}
+
+
+def lab_frame(v):
+    """A snapshot's velocities over their rms, v / sqrt(<v^2>): the bulk motion kept."""
+    v = np.asarray(v, dtype=float)
+    return v / np.sqrt(np.mean(v * v))
+
+
+def rest_frame(v):
+    """A snapshot's peculiar velocities over their spread, (v - <v>) / std(v): the gas's
+    own frame, its bulk motion (a centre of mass sloshing between the walls) removed."""
+    v = np.asarray(v, dtype=float)
+    w = v - v.mean()
+    return w / w.std()
+
+
+def pooled_dip(snapshots, frame, **kw):
+    """two_mode_dip of several snapshots (replicas, times) pooled, each scaled by `frame`
+    (lab_frame or rest_frame), the pool's mean removed.
+
+    Why both: snapshots whose gas moves as a whole at different bulk velocities are shifted
+    copies of one shape; pooled in the lab frame their mixture can show two modes that no
+    single gas has. In each snapshot's rest frame the shift is gone."""
+    pool = np.concatenate([frame(v) for v in snapshots])
+    return two_mode_dip(pool - pool.mean(), **kw)

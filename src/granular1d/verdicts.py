@@ -534,21 +534,53 @@ def law_exponent(claim, data, *, value, err, sys, homogeneous_tol=None):
     return Verdict(UNEXPLAINED, f"{why}; {drift}", pm(x, e), x, e)
 
 
-@rule({"ours": ["system", "case", "bimodality_coefficient", "dip_depth", "dip_z"]})
+@rule({"ours": ["system", "case", "bimodality_coefficient", "dip_depth", "dip_z",
+                "dip_depth_rest", "dip_z_rest", "replica_dip_min", "replica_dip_min_z",
+                "replica_dip_max", "replica_dip_max_z", "bulk_u_rms", "t_first", "t_final",
+                "dip_depth_first", "dip_z_first"]})
 def unimodal(claim, data, *, max_dip, min_z):
     """No bimodal distribution: bimodal means a histogram dip between a mode on either side
     of the mean deeper than `max_dip` of the lower mode and significant by more than `min_z`
-    Poisson errors (modes.two_mode_dip). Sarle's coefficient (> 5/9) also trips on a
-    flat top (uniform: 0.555), so it is shown, not judged."""
+    Poisson errors (modes.two_mode_dip), judged on the replicas' final velocities pooled
+    each in its own frame (its bulk velocity removed: dip_depth_rest, dip_z_rest). Why:
+    a gas moving as a whole between the walls shifts its distribution, and replicas with
+    different bulk velocities pooled in the lab frame mix shifted copies of one shape into
+    a dip no single gas has. Beside it the row gives the lab-frame dip, the smallest and
+    largest dip of one replica alone, the rms bulk velocity and the dip at the earliest
+    stored time, so it says whether a dip is the pooling's or every gas's own. Sarle's
+    coefficient (> 5/9) also trips on a flat top (uniform: 0.555): shown, not judged."""
     rows = data["ours"]
-    bimodal = (rows["dip_depth"] > max_dip) & (rows["dip_z"] > min_z)
-    parts = "; ".join(f"{r.case}: dip {r.dip_depth:.2f} (z = {r.dip_z:.1f}), BC "
-                      f"{r.bimodality_coefficient:.2f}" for r in rows.itertuples())
+
+    def two_modes(depth, z):
+        return (rows[depth] > max_dip) & (rows[z] > min_z)
+
+    def one(r):
+        text = (f"{r.case}: dip {r.dip_depth_rest:.2f} (z = {r.dip_z_rest:.1f}) in each "
+                f"replica's own frame, {r.dip_depth:.2f} (z = {r.dip_z:.1f}) pooled in the lab "
+                f"frame, {r.replica_dip_min:.2f} (z = {r.replica_dip_min_z:.1f}) to "
+                f"{r.replica_dip_max:.2f} (z = {r.replica_dip_max_z:.1f}) in one replica "
+                f"alone; bulk velocity rms {r.bulk_u_rms:.2f} of the rms speed")
+        if r.t_first < r.t_final:
+            text += (f"; own-frame dip {r.dip_depth_first:.2f} (z = {r.dip_z_first:.1f}) at "
+                     f"t = {r.t_first:.3g}, {r.dip_depth_rest:.2f} at t = {r.t_final:.3g}")
+        return text + f"; BC {r.bimodality_coefficient:.2f}"
+
+    bimodal = two_modes("dip_depth_rest", "dip_z_rest")
     ok = not bool(bimodal.any())
-    return Verdict(AGREES if ok else UNEXPLAINED,
-                   f"{'no' if ok else 'a'} dip deeper than {max_dip:g} at z > {min_z:g} between "
-                   f"two modes ({parts})", f"max dip {rows['dip_depth'].max():.2f}",
-                   float(rows["dip_depth"].max()))
+    if ok:
+        pooling = bool(two_modes("dip_depth", "dip_z").any())
+        why = (": the lab-frame dip is the pooling of replicas moving at different bulk "
+               "velocities" if pooling else "")
+    else:
+        alone = bool(two_modes("replica_dip_min", "replica_dip_min_z")[bimodal].all())
+        why = (": not the pooling, every replica alone has it" if alone else
+               ": not the bulk motion (the dip stays in each replica's own frame)")
+    text = (f"{'no' if ok else 'a'} dip deeper than {max_dip:g} at z > {min_z:g} between two "
+            f"modes of the gas's own velocities{why} ("
+            + "; ".join(one(r) for r in rows.itertuples()) + ")")
+    return Verdict(AGREES if ok else UNEXPLAINED, text,
+                   f"max dip {rows['dip_depth_rest'].max():.2f}",
+                   float(rows["dip_depth_rest"].max()))
 
 
 def _unless_x_drifts(r, ok, text):

@@ -5,7 +5,13 @@ unit Gaussian; the excess kurtosis and a bimodality coefficient quantify the sha
 (McNamara & Young predict a bimodal distribution for rigid inelastic particles; the
 paper finds none for soft ones). Sarle's coefficient passes 5/9 for a flat top too (a
 uniform sample: 0.555), so the dip between a mode either side of the mean
-(modes.two_mode_dip) is the test of two modes.
+(modes.two_mode_dip) is the test of two modes: of the replicas pooled in the lab frame
+(dip_depth, dip_z: as drawn), pooled in each replica's own frame (dip_depth_rest,
+dip_z_rest: each snapshot's bulk velocity removed, modes.pooled_dip) and of each replica
+alone (the smallest and the largest, replica_dip_min and _max); bulk_u_rms is the rms over
+replicas of a snapshot's mean velocity over its rms speed (the gas moving as a whole
+between the walls); dip_depth_first, dip_z_first the own-frame dip at the earliest stored
+state (t_first: the first segment's end of a run in segments, else t_final).
 """
 import sys
 
@@ -19,8 +25,8 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from scipy import stats  # noqa: E402
 
-from granular1d.modes import two_mode_dip  # noqa: E402
-from granular1d.collect import runs_by_case  # noqa: E402
+from granular1d.modes import lab_frame, pooled_dip, rest_frame, two_mode_dip  # noqa: E402
+from granular1d.collect import runs_by_case, velocity_snapshots  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
@@ -34,10 +40,16 @@ fig, axes = plt.subplots(1, len(shown), figsize=(3.2 * len(shown), 3.4), sharey=
 rows = []
 grid = np.linspace(-4, 4, 200)
 for ax, (system, case, reps) in zip(axes[0], shown):
-    scaled = np.concatenate([s["v_final"] / np.sqrt(np.mean(s["v_final"] ** 2))
-                             for s, _, _ in reps])
+    # every replica's velocities at the end, and at each segment's end where stored
+    stored = [velocity_snapshots(s, p) for s, _, p in reps]
+    snaps = [vs[-1][1] for vs in stored]
+    scaled = np.concatenate([lab_frame(v) for v in snaps])
     scaled -= scaled.mean()
-    ax.hist(scaled, bins=60, range=(-4, 4), density=True, histtype="stepfilled", alpha=0.6)
+    ax.hist(scaled, bins=60, range=(-4, 4), density=True, histtype="stepfilled", alpha=0.6,
+            label="replicas pooled")
+    own = np.concatenate([rest_frame(v) for v in snaps])
+    ax.hist(own, bins=60, range=(-4, 4), density=True, histtype="step", color="C3", lw=0.8,
+            label="each in its own frame")
     ax.plot(grid, stats.norm.pdf(grid), "k--", lw=0.8, label="Gaussian")
     skew, kurt = stats.skew(scaled), stats.kurtosis(scaled)
     n = scaled.size
@@ -45,10 +57,21 @@ for ax, (system, case, reps) in zip(axes[0], shown):
     bc = (skew**2 + 1) / (kurt + 3 * (n - 1) ** 2 / ((n - 2) * (n - 3)))
     ax.set_title(f"{system} {case}\nexcess kurtosis {kurt:.2f}, BC {bc:.2f}", fontsize=8)
     ax.set_xlabel(r"$v / \sqrt{\langle v^2 \rangle}$")
+    rest = pooled_dip(snaps, rest_frame)
+    alone = sorted((two_mode_dip(v) for v in snaps), key=lambda d: d["dip_depth"])
+    first = pooled_dip([vs[0][1] for vs in stored], rest_frame)
     rows.append({"system": system, "case": case, "n_values": n, "excess_kurtosis": kurt,
                  "bimodality_coefficient": bc, "bimodal": bool(bc > 5 / 9),
                  **two_mode_dip(scaled),
-                 "T_final_mean": float(np.mean([np.mean(s["v_final"] ** 2) for s, _, _ in reps]))})
+                 "T_final_mean": float(np.mean([np.mean(v ** 2) for v in snaps])),
+                 "dip_depth_rest": rest["dip_depth"], "dip_z_rest": rest["dip_z"],
+                 "replica_dip_min": alone[0]["dip_depth"], "replica_dip_min_z": alone[0]["dip_z"],
+                 "replica_dip_max": alone[-1]["dip_depth"],
+                 "replica_dip_max_z": alone[-1]["dip_z"],
+                 "bulk_u_rms": float(np.sqrt(np.mean([np.mean(v) ** 2 / np.mean(v * v)
+                                                      for v in snaps]))),
+                 "t_first": float(stored[0][0][0]), "t_final": float(stored[0][-1][0]),
+                 "dip_depth_first": first["dip_depth"], "dip_z_first": first["dip_z"]})
 axes[0, 0].set_ylabel(r"probability density [1 / $\sqrt{\langle v^2 \rangle}$]")
 axes[0, 0].legend(fontsize=7)
 table = pd.DataFrame(rows)
