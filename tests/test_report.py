@@ -446,3 +446,47 @@ def test_a_gas_still_cooling_toward_zero_is_the_claim_not_a_reason_to_wait():
     drifting_up = {**row, "still_cooling": False}
     assert verdicts.cold_and_uniform(c, frames(ours=[drifting_up]), **c.args).verdict == \
         PROVISIONAL
+
+
+def test_a_claims_cost_counts_the_runs_of_its_own_rows_when_scenes_share_a_case(tmp_path):
+    """table1's rigid and soft scenes both have a case `constant`: a claim on the rigid row
+    costs the table1 step and the rigid runs only (the table's provenance, the rows' scene
+    and case), not every run named `constant`."""
+    import json
+    rows = [{"system": s, "thermostat": "constant", "scene": f"table1_{s}", "case": "constant"}
+            for s in ("rigid", "soft")]
+    write(tmp_path, "table1", rows)
+    runs = [{"scene": f"table1_{s}", "case": "constant", "replica": k, "params_json": "{}"}
+            for s in ("rigid", "soft") for k in (0, 1)]
+    (tmp_path / "tables/table1.provenance.json").write_text(json.dumps({"runs": runs}))
+    seconds = {"table1": 1.0, "table1_rigid": 10.0, "table1_soft": 100.0}
+    bench = tmp_path / "benchmarks"
+    for scene in ("table1_rigid", "table1_soft"):
+        for k in (0, 1):
+            path = bench / "simulate" / scene / "constant" / f"seed{k}.tsv"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(f"s\tcpu_time\n{seconds[scene]}\t{seconds[scene] / 2}\n")
+    (bench / "table1.tsv").write_text("s\tcpu_time\n1.0\t0.5\n")
+    res = report_inputs.load_results(tmp_path)
+    cost = {key: report_rows._cost(BY_KEY[key], res, {"table1": "table1"}, "s")
+            for key in ("table1.rigid.constant", "table1.soft.constant")}
+    assert cost == {"table1.rigid.constant": 1.0 + 2 * 10.0,
+                    "table1.soft.constant": 1.0 + 2 * 100.0}
+    assert report_rows._cost(BY_KEY["table1.rigid.constant"], res, {"table1": "table1"},
+                             "cpu_time") == 0.5 + 2 * 5.0
+    # a table whose rows name no runs (table2_crossings: one row per density, all gammas):
+    # the run parameters the row filter names select them (rho = 0.2 of both densities)
+    write(tmp_path, "table2_crossings", [{"rho": rho, "paper_gamma": 0.001, "curve": "all"}
+                                         for rho in (0.2, 0.83)])
+    runs = [{"scene": "cooling_soft", "case": f"rho{rho}_gamma{g}", "replica": 0,
+             "params_json": json.dumps({"rho": rho, "gamma": g})}
+            for rho in (0.2, 0.83) for g in (0.001, 0.1)]
+    (tmp_path / "tables/table2_crossings.provenance.json").write_text(json.dumps({"runs": runs}))
+    for r in runs:
+        path = bench / "simulate" / r["scene"] / r["case"] / "seed0.tsv"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(f"s\tcpu_time\n{1000.0 if r['case'].startswith('rho0.2_') else 1e4}\t1\n")
+    (bench / "table2_master.tsv").write_text("s\tcpu_time\n3.0\t1.0\n")
+    res = report_inputs.load_results(tmp_path)
+    assert report_rows._cost(BY_KEY["table2.rho0.2_gamma0.001"], res,
+                             {"table2_crossings": "table2_master"}, "s") == 3.0 + 2 * 1000.0

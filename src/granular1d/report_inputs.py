@@ -75,20 +75,53 @@ def load_results(folder):
     return res
 
 
-def cost_seconds(res, artifact, case=None, scene=None, column="s"):
+RUN_IDENTITY = ("scene", "case")
+
+
+def _matches(value, wanted):
+    """A run's value among a row filter's or the rows' values (numbers to round-off)."""
+    for w in wanted:
+        try:
+            if math.isclose(float(value), float(w), rel_tol=1e-12):
+                return True
+        except (TypeError, ValueError):
+            if str(value) == str(w):
+                return True
+    return False
+
+
+def row_runs(res, table, rows, row_filter=None):
+    """{(scene, case, replica)} of the runs behind `rows` (a DataFrame) of `table`: the runs
+    the table's own provenance lists, narrowed to the rows' `scene` and `case` where the
+    table has those columns (two scenes may share a case name: table1's rigid and soft
+    walls), else to the run parameters the claim's `row_filter` names (table2_crossings'
+    rho). Empty when the provenance lists no runs."""
+    runs = (res.provenance.get(table) or {}).get("runs") or []
+    ident = [c for c in RUN_IDENTITY if c in rows.columns]
+    keys = set()
+    for run in runs:
+        params = json.loads(run.get("params_json") or "{}")
+        if ident:
+            ok = any(all(str(run.get(c)) == str(r[c]) for c in ident)
+                     for _, r in rows.iterrows())
+        else:
+            ok = all(_matches(params[c], want if isinstance(want, list) else [want])
+                     for c, want in (row_filter or {}).items() if c in params)
+        if ok:
+            keys.add((run.get("scene"), run.get("case"), int(run.get("replica", -1))))
+    return keys
+
+
+def cost_seconds(res, artifact, runs=(), column="s"):
     """Seconds an artifact cost (`column`: "s" wall, "cpu_time" CPU): its rule's benchmark
-    plus the simulate jobs of the runs its provenance lists (only `case` / `scene` when
-    given). NaN when not run."""
+    plus the simulate jobs of `runs` ({(scene, case, replica)}, ``row_runs``). NaN when
+    not run."""
     bench = res.benchmarks
     if bench.empty:
         return math.nan
     own = bench.loc[bench["rule"] == artifact, column]
-    runs = (res.provenance.get(artifact) or {}).get("runs", [])
-    keys = {(r.get("scene"), r.get("case"), int(r.get("replica", -1))) for r in runs
-            if (case is None or r.get("case") == case)
-            and (scene is None or r.get("scene") == scene)}
     sim = bench[bench["rule"] == "simulate"]
-    mask = [(s, c, int(d)) in keys for s, c, d in zip(sim["scene"], sim["case"], sim["seed"])]
+    mask = [(s, c, int(d)) in runs for s, c, d in zip(sim["scene"], sim["case"], sim["seed"])]
     total = (float(own.sum()) + float(sim.loc[mask, column].sum()) if len(sim)
              else float(own.sum()))
     return total if (len(own) or any(mask)) else math.nan

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from .claims import PM_KINDS
-from .report_inputs import cost_seconds, error_cost_exponent
+from .report_inputs import cost_seconds, error_cost_exponent, row_runs
 from .verdicts import RULES, VERDICTS, not_run
 
 COLUMNS = ["key", "section", "where", "says", "paper", "paper ± means", "ours", "verdict",
@@ -57,13 +57,14 @@ def judge(claim, res):
 
 
 def _cost(claim, res, artifact_of, column):
-    """Seconds of the artifact behind the claim's first input, its case when the row
-    filter names one."""
+    """Seconds behind the claim's first input: the rule of the artifact that writes its
+    table, and the simulate jobs of the runs the claim's rows of that table use
+    (report_inputs.row_runs: the table's provenance, the rows' scene and case)."""
     spec = next(iter(claim.inputs.values()))
-    row = spec.get("row") or {}
-    case = row.get("case", row.get("thermostat"))
-    return cost_seconds(res, artifact_of.get(spec["table"], spec["table"]),
-                        case=case if isinstance(case, str) else None, column=column)
+    frame = res.table(spec["table"])
+    rows = select(frame, spec.get("row")) if frame is not None else pd.DataFrame()
+    runs = row_runs(res, spec["table"], rows, spec.get("row"))
+    return cost_seconds(res, artifact_of.get(spec["table"], spec["table"]), runs, column)
 
 
 def cpu_to_reach(cpu, err, target, exponent):
