@@ -150,9 +150,9 @@ def test_table1_replica_mean_and_z():
 
 
 def test_velocity_snapshots_of_one_run_and_of_a_run_in_segments():
-    """A run's final velocities, and a run in segments' state at each segment's end (it
-    stores segment_v_final, no v_final: the velocity distribution step read the latter and
-    failed on the paper profile's rho = 0.2, gamma = 0.1 cooling run, 4 segments)."""
+    """A run's final velocities, and the state at each segment's end of a run in segments
+    that kept them per segment (segment_v_final, as before main@bdbc8a3: the velocity
+    distribution step read v_final only and failed on such runs)."""
     v = np.arange(3.0)
     assert [(t, list(u)) for t, u in velocity_snapshots({"v_final": v}, {"t_end": 5.0})] == \
         [(5.0, [0.0, 1.0, 2.0])]

@@ -103,8 +103,9 @@ def wall_seconds(reps):
 
 
 def velocity_snapshots(series, params):
-    """[(t, v)] of the velocities a run stored: its final state (`final_state`), or for a
-    run in segments (granular1d.segments) the state at the end of every segment."""
+    """[(t, v)] of the velocities a run stored: its final state (`final_state`), or the
+    state at the end of every segment where a run in segments kept them per segment
+    (segment_v_final: runs made before granular1d.segments stored the last one as v_final)."""
     if "segment_v_final" in series:
         return list(zip(np.asarray(series["segment_t_end"], dtype=float),
                         np.asarray(series["segment_v_final"], dtype=float)))
