@@ -27,8 +27,9 @@ scenes:
   table1_rigid:
     engine: rigid
     observables: [temperature, final_state]
-    # Runs of ~1 s: one job per case, not per replica (one start-up, ~1.3 s, for all of
-    # them). true: every case; a list: those cases, the others one job per replica.
+    # Runs of about a second: one job per case, not per replica (one start-up for all of
+    # them; docs/validation.md, "The pipeline's cost"). true: every case; a list: those
+    # cases, the others one job per replica.
     one_job_per_case: true
     params: {N: 100, L: 1.0, e: 0.0, T0: 1.0, T_wall: 1.0, init: random}
     cases:
@@ -62,7 +63,7 @@ scenes:
   fig2:
     engine: soft
     observables: [temperature, particle_ke]
-    one_job_per_case: true  # paper: 4 replicas of ~0.8 s
+    one_job_per_case: true
     params: {N: 100, rho: 0.83, gamma: 0.0, h: 0.002, T0: 1.0, T_wall: 1.0}
     cases:
       gaussian: {thermostat: gaussian}
@@ -78,8 +79,8 @@ scenes:
     engine: soft
     observables: [temperature, final_state]
     params: {N: 1000, T0: 1.0, h: 0.002, h_mode: adaptive, h_max: 0.01, thermostat: reflecting}
-    # rho = 0.83, gamma = 0.1 (paper: ~2 s of engine CPU per replica) in one job; the
-    # others (6-60 s per replica) one job per replica, spread over cores and cluster nodes.
+    # The short case in one job; the others one job per replica, spread over cores and
+    # cluster nodes (run costs: docs/validation.md).
     one_job_per_case: [rho0.83_gamma0.1]
     cases:
       rho0.2_gamma0.001: {rho: 0.2, gamma: 0.001}
@@ -113,8 +114,8 @@ scenes:
         gamma_t_end: 1000.0
         per_case:
           rho0.2_gamma0.001: {gamma_t_end: 100.0}
-          # its local slope still rises at gamma t = 1000: followed to 4000 (peak ~1.40
-          # near gamma t ~ 1100; ~8 s of engine CPU per replica), in segments
+          # its local slope still rises at gamma t = 1000: followed to 4000, past its peak
+          # (docs/validation.md, Table II), in segments
           rho0.2_gamma0.1: {gamma_t_end: 4000.0, segments: 4}
           rho0.83_gamma0.001: {gamma_t_end: 100.0}
           rho0.83_gamma0.01: {gamma_t_end: 300.0}
@@ -127,14 +128,14 @@ scenes:
           rho0.2_gamma0.001: {gamma_t_end: 10.0}
           rho0.83_gamma0.001: {gamma_t_end: 10.0}
 
-  # Table II, rho = 0.83: the local slope's peak (~1.80 near gamma t ~ 3-10; the paper's
-  # 1.90 lies above it) against the system size and the step bound (rule table2_peak),
+  # Table II, rho = 0.83: the local slope's peak (below the paper's strong alpha,
+  # docs/validation.md) against the system size and the step bound (rule table2_peak),
   # beside cooling_soft's rho0.83_gamma0.1 (N = 1000, h_max = 0.01). At gamma = 0.1, the
   # cheapest: the curves of every gamma collapse onto f(gamma t) and peak alike.
   cooling_peak:
     engine: soft
     observables: [temperature]
-    one_job_per_case: true  # paper, engine CPU of 8 replicas: N100 ~1 s, h_max0.005 ~15 s
+    one_job_per_case: true
     params: {N: 1000, rho: 0.83, gamma: 0.1, T0: 1.0, h: 0.002, h_mode: adaptive, h_max: 0.01,
              thermostat: reflecting}
     cases:
@@ -191,16 +192,15 @@ scenes:
         N200: {alpha: 2.0, err: 0.0}
 
   # Figs. 5 and 6 and the energy loading: soft, inelastic, rho = 0.2, from a T0 = 1 start,
-  # wall particle + NH against the stochastic wall (SPEC). Runs go in checkpointed segments
-  # (granular1d.segments: a killed job resumes); the steady window is found afterwards by
-  # the rule of granular1d.steady on the replica-mean T(t) and only its segments are
-  # averaged; errors are replica errors (Student t, workflow/scripts/fig5.py).
+  # wall particle + NH against the stochastic wall (docs/steady_state.md). Runs go in
+  # checkpointed segments (granular1d.segments: a killed job resumes); the steady window is
+  # found afterwards by the rule of granular1d.steady on the replica-mean T(t) and only its
+  # segments are averaged; errors are replica errors (Student t, workflow/scripts/fig5.py).
   # Quick: N = 100 (L = 500), t = 2000, 20 segments of 100 time units, 2 replicas; most
   # panels do not reach the steady state then, and the table and figure say so. Paper:
-  # N = 1000 (L = 5000), segments of 1000 time units, 4 replicas (engine CPU per replica:
-  # gamma = 0.001 ~0.9 s per 1000 time units; gamma = 0.1 cools, ~0.3 s per 1000). The NH
-  # wall at gamma = 0.01 needs t = 1e5 (steady from ~5e4) at ~0.6 s per 1000: one replica
-  # (blocking error, flagged). At gamma = 0.1 both walls are followed to t = 1e5.
+  # N = 1000 (L = 5000), segments of 1000 time units, 4 replicas. The NH wall at
+  # gamma = 0.01 needs t = 1e5 to reach its steady state: one replica (blocking error,
+  # flagged). At gamma = 0.1 both walls are followed to t = 1e5.
   fig5:
     engine: soft
     observables: [temperature, energy, profiles, boundary_energy, dissipation]
@@ -251,18 +251,19 @@ scenes:
 
   # Fig. 4: rigid, inelastic, N = 100, box [-0.5, 0.5], t up to 5x10^4: <x>(t), the
   # density profile and T, averaged over t >= t_eq = t_end / 2 (a drift test on the
-  # window's two halves checks it is stationary; workflow/scripts/fig4.py). Collapse detector on (collapse: error): N = 100 is
-  # below the clustering threshold N_min = 599 of e = 0.005, and no replica collapses
-  # (a collapse would fail its job). The variant (text): as (c), evenly spaced start with
-  # only the left-most particle moving. c and the variant are sampled finely (the <x>
-  # oscillation has a period ~ 2 time units), a and b coarsely (smaller files). 8 paper
-  # replicas: the slowly frozen <x> of (a) differs by ~0.045 (rms) between replicas.
+  # window's two halves checks it is stationary; workflow/scripts/fig4.py). Collapse
+  # detector on (collapse: error): N = 100 is below the collapse onset of e = 0.005
+  # (docs/validation.md), and no replica collapses (a collapse would fail its job). The
+  # variant (text): as (c), evenly spaced start with only the left-most particle moving.
+  # c and the variant are sampled finely (the <x> oscillation has a period of a few time
+  # units), a and b coarsely (smaller files). 8 paper replicas: the slowly frozen <x> of (a)
+  # differs between replicas.
   fig4:
     engine: rigid
     observables: [temperature, com, profiles]
     params: {N: 100, L: 1.0, T0: 1.0, T_wall: 1.0, init: random, hist_bins: 100}
-    # paper, engine CPU per replica: a ~0.5 s, the variants ~0.6-1.2 s and ~4.4 s at
-    # e = 0.005, each in one job per case; b and c (c: ~12 s) one job per replica.
+    # The short cases in one job each; b and c one job per replica (run costs:
+    # docs/validation.md).
     # The variant at e = 0.005 (the e of panels a and b) and at e = 1e-5: its slow state
     # evolves with e t (docs/validation.md, Fig. 4 variant), so e = 1e-5 over t = 5e4
     # shows what e = 1e-7 reaches only at t ~ 5e6.
@@ -289,7 +290,7 @@ scenes:
   # The soft engine's time-step error (rule error_vs_cost): energy drift with elastic
   # particles between reflecting walls, and the mean T under the stochastic wall, against
   # h (N = 100, rho = 0.83, Table I's system). Averages of T from t_eq on. Three steps
-  # keep the quick profile's share at ~10 s of CPU (6 jobs).
+  # keep the quick profile short.
   timestep_soft:
     engine: soft
     observables: [temperature, energy]
@@ -309,7 +310,6 @@ scenes:
   # Time-step check of the cooling exponent (rule error_vs_cost): cooling_soft's strong
   # cases again at h_max = 0.005 (cooling_soft: 0.01), compared over the common span; the
   # rule refuses runs that differ from cooling_soft's in anything but h_max and length.
-  # Paper: ~2-4 s of engine CPU per replica.
   timestep_cooling:
     engine: soft
     observables: [temperature]
@@ -325,11 +325,11 @@ scenes:
 
   # Time-step check of Fig. 5 (e) (rule error_vs_cost): its system (stochastic wall,
   # gamma = 0.01, rho = 0.2, N as fig5's) at h = 0.002 and 0.001 from the same start,
-  # mean T over [t_eq, t_end]. Paper: ~4 and ~8 s of engine CPU per replica.
+  # mean T over [t_eq, t_end].
   timestep_fig5:
     engine: soft
     observables: [temperature]
-    one_job_per_case: true  # 4 replicas of 5-10 s in one start-up
+    one_job_per_case: true
     params: {N: 1000, rho: 0.2, gamma: 0.01, T0: 1.0, T_wall: 1.0, thermostat: stochastic}
     cases:
       h0.002: {h: 0.002}
@@ -339,13 +339,12 @@ scenes:
       quick: {N: 100, t_end: 1000.0, t_eq: 500.0, sample_dt: 1.0, replicas: 2}
 
 # Onset of inelastic collapse of the freely cooling rigid gas at e = 0.005 as N grows (the
-# paper quotes N_min = 599 below which e = 0.005 does not cluster: McNamara & Young's
-# ln(2/e) / (2e)), swept with snakemake.utils.Paramspace over the cartesian product of
-# `space` (rule onset, in `all`). collapse_tol is the detector's tolerance: with 1e-13 as
-# well (add it to the list to repeat) every N_half moved by < 20, the t_end one 320 -> 325
-# (docs/validation.md). The fraction collapsed grows with t at fixed N, so every estimate
-# is "before t" (onset_nmin.csv: each decade up to t_end). Paper: ~30 s of engine CPU in 9
-# jobs (a run costs 0.01-0.2 s; collapsed runs stop early).
+# paper's quoted N_min, McNamara & Young's ln(2/e) / (2e)), swept with
+# snakemake.utils.Paramspace over the cartesian product of `space` (rule onset, in `all`).
+# collapse_tol is the detector's tolerance: add 1.0e-13 to the list to repeat the check
+# that the onset does not depend on it (docs/validation.md). The fraction collapsed grows
+# with t at fixed N, so every estimate is "before t" (onset_nmin.csv: each decade up to
+# t_end).
 onset:
   params: {e: 0.005, L: 1.0, T0: 1.0, thermostat: reflecting, init: random}
   space:
@@ -368,7 +367,7 @@ onset:
 # particle and unit time, relative to max(T0, T_wall), stays below `accuracy_tol` with
 # |mean| + 2 replica errors (thermostats: the energy balance, so sample_every 1 and the
 # boundary energy); `replicas` seeds per case (default 1). A null removes a default.
-# Same cases for every fidelity (~10 s CPU).
+# Same cases for every fidelity.
 stability:
   accuracy_tol: 1.0e-5
   soft_defaults: {N: 100, rho: 0.83, gamma: 0.0, T0: 1.0, thermostat: reflecting,
