@@ -172,13 +172,11 @@ def test_scene_replica_is_the_pipeline_replica_of_the_config(capsys, tmp_path):
     assert code == 2 and "case: unknown 'x' of scene s; allowed: g" in err
 
 
-def test_every_parameter_and_observable_has_a_units_entry():
-    from granular1d.units import OBSERVABLES, PARAMETERS
+def test_every_parameter_has_a_units_entry():
+    from granular1d.units import PARAMETERS
 
     for table in (params.RIGID, params.SOFT):
         assert set(table) - set(PARAMETERS) == set(), "add them to granular1d.units.PARAMETERS"
-    missing = set(params.RIGID_OBSERVABLES + params.SOFT_OBSERVABLES) - set(OBSERVABLES)
-    assert missing == set(), "add them to granular1d.units.OBSERVABLES"
 
 
 def test_a_scene_in_segments_is_run_in_the_pipelines_segments(capsys, tmp_path):

@@ -1,5 +1,7 @@
-"""The registries of thermostats, observables and counts against the schema and the engines:
-adding one in one place and not the other fails here."""
+"""The registries of thermostats, observables and counts against the schema, the engines and
+the docs: adding one in one place and not the other fails here, and so does a registry entry
+that says something the engine does not do."""
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -8,12 +10,14 @@ import numpy as np
 import pytest
 import yaml
 
-from granular1d import observe, params, rigid, soft, walls
+from granular1d import doctables, observe, params, rigid, soft, walls
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
 SCENE = SCHEMA["$defs"]["scene"]["properties"]
 RUN_PARAMS = SCHEMA["$defs"]["run_params"]["properties"]
+# series computed from the parameters alone, whether anything was recorded or not
+FROM_PARAMS = {"t", "speed_hist_edges", "wall_v_hist_edges", "profile_x"}
 
 
 def run(engine, observables, **kw):
@@ -48,26 +52,98 @@ def test_schema_knows_every_engine_parameter():
 
 
 @pytest.mark.parametrize("engine", params.ENGINES)
-def test_each_observable_writes_what_the_registry_says(engine):
+def test_each_observable_writes_and_records_what_the_registry_says(engine):
+    """Each observable alone writes the registry's datasets and attributes, and records
+    something: the engines sample what the registry says is sampled, so an observable it
+    samples wrongly (one needing the samples marked 'end of run', say) comes out as zeros."""
     extra = {"thermostat": "wall_particle_nh"} if engine == "soft" else {}
     for name in observe.names(engine):
         out = run(engine, [name], **(extra if name == "wall_v_hist" else {}))
-        series = {w for w in observe.OBSERVABLES[name].writes if not w.startswith("attrs:")}
-        attrs = {w[6:] for w in observe.OBSERVABLES[name].writes if w.startswith("attrs:")}
-        assert set(out["series"]) == series, name
-        assert attrs <= set(out["attrs"]), name
+        assert set(out["series"]) == set(observe.series_of(name)), name
+        assert set(observe.attrs_of(name)) <= set(out["attrs"]), name
+        recorded = [out["series"][k] for k in observe.series_of(name) if k not in FROM_PARAMS]
+        recorded += [out["attrs"][k] for k in observe.attrs_of(name)]
+        assert any(np.any(np.asarray(a) != 0) for a in recorded), name
 
 
-@pytest.mark.parametrize("engine", params.ENGINES)
-def test_counts_have_one_name_and_meaning(engine):
-    """Every count is registered for its engine; thermostat_events is the number of
-    velocities the thermostat set, whichever engine."""
-    out = run(engine, ["temperature"], thermostat="stochastic")
-    for name in out["counts"]:
+def test_time_series_are_the_series_with_one_value_per_sample():
+    """Segments concatenate observe.TIME_SERIES and keep every other series per segment, so
+    a series with one value per sample missing from it would be stored per segment. The
+    sizes (N = 10, 4 bins, 3 wall speeds, 41 samples) leave only series in time as long as t."""
+    rng = np.random.default_rng(1)
+    small = {"N": 10, "hist_bins": 4}
+    soft_base = {**small, "rho": 0.5, "gamma": 0.1, "T0": 1.0}
+    outs = [
+        rigid.simulate({**small, "t_end": 4.0, "sample_dt": 0.1, "wall_record_max": 3},
+                       observe.names("rigid"), rng),
+        soft.simulate({**soft_base, "thermostat": "wall_particle_nh", "n_steps": 4100,
+                       "sample_every": 100}, observe.names("soft"), rng),
+        soft.simulate({**soft_base, "thermostat": "stochastic", "h_mode": "adaptive",
+                       "t_end": 4.0, "sample_dt": 0.1},
+                      [n for n in observe.names("soft") if n != "wall_v_hist"], rng),
+    ]
+    for out in outs:
+        series = out["series"]
+        n = len(series["t"])
+        assert n == 41
+        in_time = {k for k, a in series.items() if len(a) == n}
+        assert in_time == set(series) & set(observe.TIME_SERIES), out["attrs"]["engine"]
+    assert "h" in outs[2]["series"]
+
+
+def test_every_dataset_is_defined_once():
+    twice = {**observe.OBSERVABLES, "copy": observe.OBSERVABLES["temperature"]}
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(observe, "OBSERVABLES", twice)
+        with pytest.raises(ValueError, match="dataset 'T' written by two observables"):
+            observe._datasets()
+
+
+@pytest.mark.parametrize("name", list(walls.THERMOSTATS))
+def test_emits_is_what_the_wall_law_does(name):
+    """The registry's `emits` (the engines count thermostat events by it) against the law:
+    a wall that draws the outgoing speed does not hand back the incoming |v|."""
+    t = walls.THERMOSTATS[name]
+    rng = np.random.default_rng(0)
+    speeds = [walls.outgoing_speed(t.code, 1.0, rng, -0.37) for _ in range(3)]
+    assert t.emits == (speeds != [0.37] * 3)
+    assert walls.emits(t.code) == t.emits  # as the compiled loops see it
+
+
+@pytest.mark.parametrize(("engine", "thermostat"),
+                         [(e, n) for e in params.ENGINES for n in walls.names(e)])
+def test_thermostat_events_count_what_the_thermostat_set(engine, thermostat):
+    """Every count is registered for its engine; thermostat_events, whichever engine, is the
+    number of velocities the thermostat set: a wall hit where the wall draws the outgoing
+    speed, and each draw of the frequency thermostat."""
+    out = run(engine, ["temperature"], thermostat=thermostat)
+    c, p = out["counts"], out["params"]
+    for name in c:
         assert engine in observe.COUNTS[name][0], name
-    assert out["counts"]["thermostat_events"] == out["counts"]["wall_hits_left"] > 0
-    out = run(engine, ["temperature"], thermostat="reflecting")
-    assert out["counts"]["thermostat_events"] == 0 < out["counts"]["wall_hits_left"]
+    if thermostat == "frequency":
+        draws = (p["t_end"] // p["period"] if engine == "rigid"
+                 else p["n_steps"] // p["period_steps"])
+    else:
+        draws = 0
+    hits = c["wall_hits_left"]
+    assert (hits > 0) == (thermostat != "wall_particle_nh")
+    assert c["thermostat_events"] == draws + (hits if walls.THERMOSTATS[thermostat].emits else 0)
+
+
+def test_figure_scripts_take_thermostat_labels_from_the_registry():
+    """No script retypes a thermostat's label (walls.LABELS): no dict from thermostat names to
+    text in workflow/scripts."""
+    pattern = re.compile(r"""["'](%s)["']\s*:\s*f?["']""" % "|".join(walls.THERMOSTATS))
+    scripts = sorted((ROOT / "workflow/scripts").glob("*.py"))
+    retyped = [f"{path.name}: {m.group(0)}" for path in scripts
+               for m in pattern.finditer(path.read_text())]
+    assert retyped == []
+
+
+def test_docs_tables_are_the_registries():
+    """docs/data.md's observables, datasets and counts and docs/model.md's thermostats are
+    written from the registries; `python -m granular1d.doctables` rewrites a stale one."""
+    assert doctables.stale() == []
 
 
 def test_parameter_resolution_imports_no_engine():

@@ -123,25 +123,11 @@ def test_every_dataset_has_unit_description_and_checksum(runs):
         assert f["series/T"].attrs["unit"] == "T_wall"
 
 
-def test_data_dictionary_lists_every_dataset_with_its_units():
-    from pathlib import Path
-
-    from granular1d.units import DATASETS, dataset_attrs
-
-    doc = (Path(__file__).resolve().parents[1] / "docs/data.md").read_text()
-    for name, (_, description) in DATASETS.items():
-        row = next((line for line in doc.splitlines() if line.startswith(f"| `{name}` |")), "")
-        cells = [c.strip() for c in row.split("|")[1:-1]]
-        assert len(cells) == 5 and cells[4] == description, name
-        for engine, cell in (("rigid", cells[2]), ("soft", cells[3])):
-            assert cell in ("-", dataset_attrs(engine, name)["unit"]), (name, engine)
-
-
-def test_every_dataset_an_engine_writes_is_in_the_units_table(rng):
-    """A new recording needs its row in granular1d.units.DATASETS (and docs/data.md)."""
+def test_every_dataset_an_engine_writes_is_in_the_registry(rng):
+    """A new recording needs its entry in the registry (granular1d.observe.DATASETS)."""
     from granular1d import params as tables
     from granular1d import rigid, soft
-    from granular1d.units import DATASETS
+    from granular1d.observe import DATASETS
 
     written = set(rigid.simulate({"N": 10, "t_end": 2.0, "sample_dt": 0.5, "thermostat":
                                   "stochastic"}, tables.RIGID_OBSERVABLES, rng)["series"])

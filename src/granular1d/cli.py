@@ -30,14 +30,14 @@ import tempfile
 import traceback
 from pathlib import Path
 
-from . import __version__, cost, progress, scenes, yamlfile
+from . import __version__, cost, observe, progress, scenes, yamlfile
 from . import params as param_tables
 from .params import SEED_MAX
 from .errors import ConfigError, RunFileError, SimulationError
 from .runner import ENGINES, check_params, check_segments, run_case
 from .segments import checkpoint_dir
 from .store import git_commit, read_run
-from .units import OBSERVABLES, UNIT_SYSTEMS, dataset_attrs, parameter_unit
+from .units import UNIT_SYSTEMS, dataset_attrs, parameter_unit
 
 EXIT_OK, EXIT_INTERNAL, EXIT_BAD_INPUT, EXIT_NUMERICAL = 0, 1, 2, 3
 EXIT_BROKEN_PIPE = 141  # 128 + SIGPIPE, what a shell reports for a reader that left
@@ -90,10 +90,12 @@ def params_text(engine):
     for key, (default, allowed) in choices.items():
         shown = "required" if default is None else default
         lines.append(f"  {key:18s} {shown:>10s}  {', '.join(allowed)}: {CHOICE_HELP.get(key, '')}")
-    lines += ["", "  observables (--observables; each writes these datasets under /series):"]
+    lines += ["", "  observables (--observables; how each is sampled, and the datasets under "
+              "/series or the attributes it writes):"]
     for name in observables:
-        datasets, text = OBSERVABLES.get(name, ((), "(no entry in granular1d.units)"))
-        lines.append(f"  {name:18s} {text}" + (f" [{', '.join(datasets)}]" if datasets else ""))
+        o = observe.OBSERVABLES[name]
+        writes = ", ".join(observe.series_of(name) + observe.attrs_of(name))
+        lines.append(f"  {name:18s} {o.meaning} ({o.sampled}) [{writes}]")
     return "\n".join(lines)
 
 

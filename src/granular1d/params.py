@@ -170,9 +170,9 @@ def resolve_soft(params, observables=()):
     Fixed h: run length n_steps or t_end, samples sample_every or sample_dt, averages from
     eq_steps or t_eq (each pair mutually exclusive; the time forms must be multiples of h and
     are turned into steps). h_mode adaptive: t_end and sample_dt required, sample_every and
-    eq_steps not allowed (t_eq instead), n_steps an optional step budget, h_max >= h, and not
-    with the frequency or wall_particle_nh thermostats (their step-counted periods and the
-    wall particle's own integrator are not re-synchronised).
+    eq_steps not allowed (t_eq instead), n_steps an optional step budget, h_max >= h, and
+    only the thermostats `walls.ADAPTIVE` (the frequency thermostat's step-counted period
+    and the wall particle's own integrator are not re-synchronised).
     """
     if not isinstance(params, dict):
         raise ConfigError(f"params: must be a dict, got {type(params).__name__}")
@@ -208,10 +208,10 @@ def resolve_soft(params, observables=()):
         if key in given:
             alt = {"sample_every": "sample_dt", "eq_steps": "t_eq"}[key]
             raise ConfigError(f"{key}: counts steps, not allowed with h_mode adaptive; use {alt}")
-    if q["thermostat"] in ("frequency", "wall_particle_nh"):
+    if q["thermostat"] not in walls.ADAPTIVE:
         raise ConfigError(f"h_mode = 'adaptive': not available with thermostat "
-                          f"{q['thermostat']!r}; allowed: reflecting, gaussian, stochastic, "
-                          f"constant (or h_mode fixed)")
+                          f"{q['thermostat']!r}; allowed: {', '.join(walls.ADAPTIVE)} "
+                          "(or h_mode fixed)")
     if q["h_max"] < q["h"]:
         raise ConfigError(f"h_max = {q['h_max']}: allowed range [h = {q['h']}, 0.1]")
     if q["T0"] <= 0:

@@ -52,7 +52,7 @@ import numba
 import numpy as np
 
 from . import kernelcache  # noqa: F401  (before the first cached kernel)
-from . import walls
+from . import observe, walls
 from .errors import CollapseError, ConfigError
 from .params import check_rigid
 from .sigint import compiled_loop
@@ -62,7 +62,9 @@ OK = 0
 COLLAPSE_SLOW_APPROACH = 1
 COLLAPSE_RATE = 2
 
-SAMPLED = ("temperature", "com", "particle_ke", "speed_hist", "wall_energy", "profiles")
+# from the registry: the observables that need the sample grid, those that write its times t
+SAMPLED = observe.names("rigid", observe.SERIES, observe.AVERAGED)
+SERIES = observe.names("rigid", observe.SERIES)
 
 # Slots of the per-run counters the compiled loop increments (names: COUNTERS).
 COLLISIONS, WALL_LEFT, WALL_RIGHT, FREQUENCY_DRAWS, SAMPLES_AVERAGED, WALL_SPEEDS_STORED = range(6)
@@ -589,7 +591,7 @@ def _collapse(p, status, t, c):
 def _result(p, obs, s, rec, t_grid, c, wall_s):
     """The run's result dict from its final State and recorder."""
     series = {}
-    if obs & {"temperature", "com", "wall_energy"}:
+    if obs & set(SERIES):
         series["t"] = t_grid
     if "temperature" in obs:
         series["T"] = rec.T
@@ -617,7 +619,7 @@ def _result(p, obs, s, rec, t_grid, c, wall_s):
     if "wall_speeds" in obs:
         series["wall_speeds"] = rec.wall_speeds[: c["wall_speeds_stored"]]
     # Count names and meanings: observe.COUNTS (shared with the soft engine).
-    wall_sets_speed = p["thermostat"] in ("gaussian", "stochastic", "constant")
+    wall_sets_speed = walls.THERMOSTATS[p["thermostat"]].emits
     return {
         "series": series,
         "counts": {

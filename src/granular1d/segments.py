@@ -14,9 +14,11 @@ any other fingerprint, or a checkpoint file that cannot be read back (truncated,
 discards the directory and starts afresh, saying which file. The caller writes the run
 file (atomically) only from the complete result and then removes the directory.
 
-Combined result. Time series (`TIME_SERIES`, sampled on one grid across segments when the
-segment length is a multiple of the sampling interval) are concatenated; the final state
-(`FINAL_STATE`) is the last segment's; every other series is kept per segment as
+Combined result. Time series (`TIME_SERIES`: the datasets of the observables
+`granular1d.observe` samples as time series, and their grid t, h; sampled on one grid
+across segments when the segment length is a multiple of the sampling interval) are
+concatenated; the final state (`FINAL_STATE`: the datasets of the observables it samples
+at the end of the run) is the last segment's; every other series is kept per segment as
 "segment_<name>" with shape (n, ...), since averages over a chosen part of the run (a
 steady window) are sums over its segments. Counts are summed and also kept per segment as
 series "segment_count_<name>"; the attributes that change from segment to segment
@@ -39,12 +41,10 @@ import numpy as np
 
 from .codehash import code_hash
 from .errors import ConfigError, RunFileError
+# from the registry: series sampled in time (concatenated across segments), the state at
+# the run's end (the last segment's)
+from .observe import FINAL_STATE, TIME_SERIES
 
-# Series sampled in time: concatenated across segments (engines' names).
-TIME_SERIES = ("t", "h", "T", "com", "kinetic", "potential", "total", "particle_energy",
-               "dissipation", "wall_energy")
-# The state at the run's end: the last segment's.
-FINAL_STATE = ("x_final", "v_final")
 # Attributes that time the run, not the physics: per segment in attrs, not in the series.
 TIMINGS = ("wall_time_s", "ns_per_particle_step")
 # Attributes that differ from segment to segment: kept per segment as series.

@@ -130,7 +130,7 @@ import numba
 import numpy as np
 
 from . import kernelcache  # noqa: F401  (before the first cached kernel)
-from . import walls
+from . import observe, walls
 from .errors import ConfigError, InstabilityError
 from .params import SOFT_OBSERVABLES, resolve_soft as resolve_params
 from .sigint import compiled_loop
@@ -154,7 +154,11 @@ F_T, F_COM, F_EN, F_PKE, F_VH, F_WH, F_BE, F_PROF, F_DIS = (1 << k for k in rang
 _FLAG_OF = {"temperature": F_T, "com": F_COM, "energy": F_EN, "particle_ke": F_PKE,
             "speed_hist": F_VH, "wall_v_hist": F_WH, "boundary_energy": F_BE,
             "profiles": F_PROF, "dissipation": F_DIS}  # final_state needs nothing of the kernel
-F_SAMPLED = F_T | F_COM | F_EN | F_PKE | F_VH | F_WH | F_PROF | F_DIS  # need sample steps
+# from the registry (distinct bits, so the sum is their union; a sampled observable without
+# a flag here fails at import): those that need sample steps, those that write the times t
+F_SAMPLED = sum(_FLAG_OF[name]
+                for name in observe.names("soft", observe.SERIES, observe.AVERAGED))
+F_SERIES = sum(_FLAG_OF[name] for name in observe.names("soft", observe.SERIES))
 X_TETHER = -RC  # the wall particle's tether (wall_particle_nh)
 
 # The compiled loops index with unsigned integers (`np.uint64(i)`, `i + U1`): numba puts a
@@ -913,7 +917,7 @@ def _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt, sums)
     if x[0] < 0.0:
         cnt[C_LEFT] += 1
         dE = _left_wall(x, v, x0_old, v0_old, h, m, rng)
-        if m.kind != walls.REFLECTING and m.kind != walls.FREQUENCY:
+        if walls.emits(m.kind):  # the wall drew the outgoing speed
             cnt[C_THERMO] += 1
         if be:
             _add_energy(sums, dE)
@@ -1213,7 +1217,7 @@ def _series(rec, q, flags, cnt, t0):
     N, nb = q["N"], q["hist_bins"]
     ns, ns_eq = cnt["n_samples"], cnt["n_samples_eq"]
     series = {}
-    if flags & (F_T | F_COM | F_EN | F_DIS):
+    if flags & F_SERIES:
         series["t"] = rec.t[:ns] + t0
         if q["h_mode"] == "adaptive":
             series["h"] = rec.h

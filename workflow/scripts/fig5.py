@@ -27,10 +27,10 @@ from granular1d.analysis import z_score  # noqa: E402
 from granular1d.collect import runs_by_case, wall_seconds  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 from granular1d.panels import RULES, difference, panel_stats  # noqa: E402
+from granular1d.walls import LABELS  # noqa: E402
 
 sm = snakemake  # noqa: F821
 PAPER_T = {"b": "nh_gamma_0.01_T", "e": "stochastic_gamma_0.01_T"}
-LABEL = {"wall_particle_nh": "wall particle + NH", "stochastic": "stochastic wall"}
 rule = sm.params.steady
 runs = runs_by_case(sm.input.runs, sm.config)
 
@@ -86,7 +86,7 @@ for ax, ax_t, (panel, case) in zip(axes.flat, axes_t.flat, sm.params.panels.item
                              "late_rho_err": late["rho_err"][k], "late_T": late["T"][k],
                              "late_T_err": late["T_err"][k]})
 
-    title = f"({panel}) {LABEL[params['thermostat']]}, gamma = {params['gamma']:g}"
+    title = f"({panel}) {LABELS[params['thermostat']]}, gamma = {params['gamma']:g}"
     ax.fill_between(x, T - prof["T_err"], T + prof["T_err"], color="C0", alpha=0.3)
     ax.plot(x, T, "C0-", label="T(X)")
     ax.set_ylim(bottom=0)

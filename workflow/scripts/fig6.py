@@ -25,9 +25,9 @@ from granular1d.collect import runs_by_case  # noqa: E402
 from granular1d.fit import fit_exponential_profile  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 from granular1d.panels import replica_profiles  # noqa: E402
+from granular1d.walls import LABELS  # noqa: E402
 
 sm = snakemake  # noqa: F821
-LABEL = {"wall_particle_nh": "wall particle + NH", "stochastic": "stochastic wall"}
 runs = runs_by_case(sm.input.runs, sm.config)
 windows = pd.read_csv(sm.input.fig5).set_index("case")
 x_range = tuple(sm.params.x_range)
@@ -63,7 +63,7 @@ for i, case in enumerate(sm.params.cases):
     rows.append(row)
     ok = T > 0
     ax.errorbar(x[ok], np.log(T[ok]), yerr=(T_err / T)[ok], fmt="o", ms=3, color=f"C{i}",
-                label=LABEL[params["thermostat"]] + ("" if w["steady"] else " (NOT STEADY)"))
+                label=LABELS[params["thermostat"]] + ("" if w["steady"] else " (NOT STEADY)"))
 ax.axvspan(*x_range, color="0.9", zorder=0)
 ax.set_xlabel("X / L")
 ax.set_ylabel("ln T")

@@ -18,22 +18,21 @@ import pandas as pd  # noqa: E402
 from granular1d.collect import runs_by_case  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 from granular1d.temperatures import unit_speed_fraction  # noqa: E402
+from granular1d.walls import LABELS  # noqa: E402
 
 sm = snakemake  # noqa: F821
-TITLES = {"gaussian": "(a) Gaussian wall", "constant": "(b) constant-velocity wall",
-          "frequency": "(c) frequency thermostat", "stochastic": "(d) stochastic wall"}
 
 runs = runs_by_case(sm.input.runs, sm.config)
 rows = []
 
 fig, axes = plt.subplots(2, 2, figsize=(8, 6), sharex=True, constrained_layout=True)
-for ax, case in zip(axes.flat, sm.params.cases):
+for panel, ax, case in zip("abcd", axes.flat, sm.params.cases):
     reps = runs[case]
     t = reps[0][0]["t"]
     T = np.mean([s["T"] for s, _, _ in reps], axis=0)
     ax.plot(t, T, lw=0.6)
     ax.axhline(reps[0][2]["T_wall"], color="k", ls="--", lw=0.8, label="$T_{wall}$")
-    ax.set_title(TITLES.get(case, case), fontsize=10)
+    ax.set_title(f"({panel}) {LABELS[reps[0][2]['thermostat']]}", fontsize=10)
     ax.set_ylabel(r"T / $T_{wall}$")
     late = T[t >= 0.5 * t[-1]].mean()
     frac = float(np.mean([unit_speed_fraction(s, p) for s, _, p in reps]))
