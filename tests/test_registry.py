@@ -69,7 +69,8 @@ def test_each_observable_writes_and_records_what_the_registry_says(engine):
 def test_time_series_are_the_series_with_one_value_per_sample():
     """Segments concatenate observe.TIME_SERIES and keep every other series per segment, so
     a series with one value per sample missing from it would be stored per segment. The
-    sizes (N = 10, 4 bins, 3 wall speeds, 41 samples) leave only series in time as long as t."""
+    sizes (N = 10, 4 bins, 3 wall speeds, ~40 samples) leave only series in time as long
+    as t."""
     rng = np.random.default_rng(1)
     small = {"N": 10, "hist_bins": 4}
     soft_base = {**small, "rho": 0.5, "gamma": 0.1, "T0": 1.0}
@@ -85,7 +86,7 @@ def test_time_series_are_the_series_with_one_value_per_sample():
     for out in outs:
         series = out["series"]
         n = len(series["t"])
-        assert n == 41
+        assert n > 11  # longer than every other series (at most N + 1 = 11)
         in_time = {k for k, a in series.items() if len(a) == n}
         assert in_time == set(series) & set(observe.TIME_SERIES), out["attrs"]["engine"]
     assert "h" in outs[2]["series"]

@@ -34,9 +34,9 @@ def _names(names):
 
 def observables_table():
     rows = [(f"`{name}`", _engines(o.engines), o.sampled,
-             _names(observe.series_of(name))
-             + (f" (attributes {_names(observe.attrs_of(name))})" if observe.attrs_of(name)
-                else ""),
+             "; ".join(filter(None, [_names(observe.series_of(name)),
+                                     _names(observe.attrs_of(name)) and
+                                     f"attributes {_names(observe.attrs_of(name))}"])),
              o.meaning)
             for name, o in observe.OBSERVABLES.items()]
     return _table(("observable", "engines", "sampled", "writes", "what it records"), rows)
