@@ -33,12 +33,12 @@ def _names(names):
 
 
 def observables_table():
-    rows = [(f"`{name}`", _engines(o.engines), o.sampled,
-             "; ".join(filter(None, [_names(observe.series_of(name)),
-                                     _names(observe.attrs_of(name)) and
-                                     f"attributes {_names(observe.attrs_of(name))}"])),
-             o.meaning)
-            for name, o in observe.OBSERVABLES.items()]
+    rows = []
+    for name, o in observe.OBSERVABLES.items():
+        writes = [_names(observe.series_of(name))] if observe.series_of(name) else []
+        if observe.attrs_of(name):
+            writes.append(f"attributes {_names(observe.attrs_of(name))}")
+        rows.append((f"`{name}`", _engines(o.engines), o.sampled, "; ".join(writes), o.meaning))
     return _table(("observable", "engines", "sampled", "writes", "what it records"), rows)
 
 
@@ -47,8 +47,11 @@ def datasets_table():
     for name, d in observe.DATASETS.items():
         units = [dataset_attrs(e, name)["unit"] if e in d.engines else "-"
                  for e in observe.BOTH]
-        kind = "attribute (per segment: series)" if d.attr else (
-            "time series" if name in observe.TIME_SERIES else "series")
+        if d.attr:
+            kind = "attribute (per segment: series)"
+        else:
+            kind = ("time series" if name in observe.TIME_SERIES else
+                    "final state" if name in observe.FINAL_STATE else "series")
         rows.append((f"`{name}`", _engines(d.engines), kind, *units, d.description))
     return _table(("dataset", "engines", "kind", "unit (rigid)", "unit (soft)",
                    "description"), rows)

@@ -6,9 +6,9 @@ with its dimension and description. Everything else about observables comes from
 parameter checks (`granular1d.params`), the engines' lists of what needs sample steps and
 what writes the sample times (`names(engine, SERIES, ...)`), the datasets' `unit` and
 `description` attributes (`DATASETS`, spelt out per engine by `granular1d.units`), the
-series that segments concatenate (`TIME_SERIES`, `granular1d.segments`) and docs/data.md's
-tables (`granular1d.doctables`); the config schema's enum is checked against it
-(tests/test_registry.py). An engine computes only the recorders a scene asks for.
+series that segments concatenate (`TIME_SERIES`, `granular1d.segments`) or take from the
+last segment (`FINAL_STATE`) and docs/data.md's tables (`granular1d.doctables`); the config
+schema's enum is checked against it (tests/test_registry.py). An engine computes only the recorders a scene asks for.
 `COUNTS` names every event count an engine returns (`count_<name>` attributes of a run
 file): one name, one meaning, one unit for both engines, so aggregation never branches on
 the engine.
