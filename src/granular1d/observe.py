@@ -8,10 +8,10 @@ what writes the sample times (`names(engine, SERIES, ...)`), the datasets' `unit
 `description` attributes (`DATASETS`, spelt out per engine by `granular1d.units`), the
 series that segments concatenate (`TIME_SERIES`, `granular1d.segments`) or take from the
 last segment (`FINAL_STATE`) and docs/data.md's tables (`granular1d.doctables`); the config
-schema's enum is checked against it (tests/test_registry.py). An engine computes only the recorders a scene asks for.
-`COUNTS` names every event count an engine returns (`count_<name>` attributes of a run
-file): one name, one meaning, one unit for both engines, so aggregation never branches on
-the engine.
+schema's enum is checked against it (tests/test_registry.py). An engine computes only
+the recorders a scene asks for. `COUNTS` names every event count an engine returns
+(`count_<name>` attributes of a run file): one name, one meaning, one unit for both
+engines, so aggregation never branches on the engine.
 
 Adding an observable: an entry here, its recording in the engines that implement it, the
 schema's enum, then `python -m granular1d.doctables` (the docs' tables). Imports nothing of
