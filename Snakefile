@@ -42,6 +42,14 @@ include: "workflow/rules/stability.smk"
 include: "workflow/rules/error_vs_cost.smk"
 
 
+# Every step's params.code: the hash of the package code its own script runs (code_of),
+# so a step reruns exactly when that code changed and no rule can carry another's hash.
+# The engine rules (compile_engine, simulate) set theirs: the engine's code (ENGINE_CODE).
+for _rule in workflow.rules:
+    if _rule.script and "code" not in _rule.params.keys():
+        _rule.set_params(code=code_of(_rule.script))
+
+
 # The registry lists each artifact rule's outputs exactly (the README and tests read it).
 for _name, _artifact in ARTIFACTS.items():
     if sorted(map(out, _artifact["outputs"])) != sorted(getattr(rules, _name).output):

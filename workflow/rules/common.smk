@@ -1,12 +1,11 @@
 # Helpers shared by the rules: scenes with the chosen fidelity applied, run file lists,
 # fit settings, job resources (the config itself is checked by the Snakefile).
 import hashlib
-import math
 import re
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
-from granular1d import claims, configcheck, cost, yamlfile
+from granular1d import claims, configcheck, job_resources, yamlfile
 from granular1d import params as param_checks
 from granular1d import scenes
 from granular1d.codehash import code_hash, script_hash
@@ -46,9 +45,14 @@ SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
 
 
 def code_of(script):
-    """Hash of the package code a workflow script runs (the engines' code reaches it
-    through the run files, which rerun when it changes)."""
-    return script_hash(SCRIPTS / f"{script}.py", exclude=param_checks.ENGINES)
+    """Hash of the package code a rule's script (its `script:` path) runs: every step
+    gets it as params.code from its own script (the Snakefile), so it reruns when that code
+    changes. The engines' code reaches a step through the run files, which rerun when it
+    changes; the engine rules name their engine's code themselves (ENGINE_CODE)."""
+    path = SCRIPTS / Path(script).name
+    if not path.is_file():
+        raise WorkflowError(f"script {script}: not in {SCRIPTS}")
+    return script_hash(path, exclude=param_checks.ENGINES)
 
 
 def scene(name, fidelity=FIDELITY):
@@ -120,7 +124,7 @@ def report_inputs(wildcards):
 
 # Cases with one_job_per_case (true: every case of the scene, a list: those cases) run all
 # their replicas in one job (rule simulate_{scene}); every other case runs one job per
-# replica (rule simulate, or simulate_{scene}_per_replica in a partly grouped scene).
+# replica (rule simulate).
 try:
     GROUPED = {name: scenes.grouped_cases(config, name) for name in config["scenes"]}
 except param_checks.ConfigError as err:
@@ -145,58 +149,46 @@ def one_name(names):
     return "|".join(map(re.escape, names)) or "(?!)"
 
 
-# Cluster resources. Every rule declares threads and resources (runtime in minutes, mem_mb)
-# so the same rules run on 2 cores or through profiles/slurm. A simulate job's are derived
-# from its run's work and memory (granular1d.cost); aggregation and plotting rules take
-# AGGREGATE. Per-unit costs measured in the quick-profile run files (ns_per_particle_step;
-# wall_time_s over count_collisions): soft 20-60 ns per particle-step, rigid 1-2 us per
-# collision.
-NS_PER_UNIT = {"soft": 60.0, "rigid": 2000.0}
-SAFETY = 3.0  # slower or shared cluster cores: a time limit must not kill a healthy run
-JOB_OVERHEAD_S = 120.0  # interpreter, imports, numba cache load, HDF5 write
-MIN_RUNTIME = 10  # minutes
-BASE_MEM_MB = 1000  # measured peak RSS of a simulate job: 220-260 MB
-AGGREGATE = {"runtime": 15, "mem_mb": 2000}
+def scene_then_case(pairs):
+    """A pattern for the `scene` wildcard of runs/{scene}/{case}/...: a scene of `pairs`
+    [(scene, case)] followed by one of its own cases there (a lookahead), so a rule makes
+    exactly these runs whatever case names the scenes share (none when empty)."""
+    cases = {}
+    for name, case in pairs:
+        cases.setdefault(name, []).append(case)
+    return "|".join(f"{re.escape(name)}(?=/(?:{one_name(c)})/)"
+                    for name, c in cases.items()) or "(?!)"
 
 
-def _checked_run(wildcards):
+# The runs of one job per replica (rule simulate): every case that is not grouped.
+PER_REPLICA = [(name, case) for name, block in config["scenes"].items()
+               for case in block["cases"] if case not in GROUPED[name]]
+
+
+# Job resources and priorities (granular1d.job_resources: every rule declares threads and
+# resources, so the same rules run on 2 cores or through profiles/slurm; aggregation and
+# plotting rules take AGGREGATE).
+AGGREGATE = job_resources.AGGREGATE
+
+
+def _job(wildcards):
+    """(engine, checked run parameters, replicas) of one simulate job: all of the case's
+    replicas if one_job_per_case groups it, else one."""
     block = config["scenes"][wildcards.scene]
-    params = run_params(wildcards.scene, wildcards.case)
-    return block["engine"], check_params(block["engine"], params, block.get("observables", []))
-
-
-def _replicas_per_job(wildcards):
-    """Replicas one job runs: all of the case's if one_job_per_case groups it, else one."""
+    params = check_params(block["engine"], run_params(wildcards.scene, wildcards.case),
+                          block.get("observables", []))
     grouped = wildcards.case in GROUPED[wildcards.scene]
-    return scene(wildcards.scene)["replicas"] if grouped else 1
+    return block["engine"], params, scene(wildcards.scene)["replicas"] if grouped else 1
 
 
 def simulate_runtime(wildcards):
-    """Time limit of one simulate job in minutes: SAFETY x the estimated loop time."""
-    engine, p = _checked_run(wildcards)
-    _, _, units = cost.work_estimate(engine, p)
-    seconds = JOB_OVERHEAD_S + SAFETY * units * NS_PER_UNIT[engine] * 1e-9 * _replicas_per_job(
-        wildcards)
-    return max(MIN_RUNTIME, math.ceil(seconds / 60))
-
-
-# Scheduling order: the estimated CPU seconds of a simulate job, so the longest start first
-# (longest-processing-time-first: no long job is left to start late and run alone). Per-unit
-# costs of the paper profile's run files (engine cpu_s over the work estimate, start-up
-# included): soft ~10 ns per particle-step at fixed h (the adaptive cooling runs' estimate is
-# an upper bound, so they rank first, as their cost does), rigid ~110 ns per collision.
-NS_PER_UNIT_TYPICAL = {"soft": 10.0, "rigid": 110.0}
+    return job_resources.runtime_minutes(*_job(wildcards))
 
 
 def simulate_priority(wildcards):
-    """Priority of one simulate job: its estimated CPU seconds (higher starts sooner)."""
-    engine, p = _checked_run(wildcards)
-    units = cost.work_estimate(engine, p)[2] * _replicas_per_job(wildcards)
-    return units * NS_PER_UNIT_TYPICAL[engine] * 1e-9
+    return job_resources.priority(*_job(wildcards))
 
 
 def simulate_mem_mb(wildcards):
-    """Memory of one simulate job: the process plus 4x the engine's arrays (recorders,
-    the HDF5 write's copies)."""
-    engine, p = _checked_run(wildcards)
-    return BASE_MEM_MB + math.ceil(4 * cost.memory_bytes(engine, p) / 1e6)
+    engine, params, _ = _job(wildcards)
+    return job_resources.mem_mb(engine, params)

@@ -13,7 +13,6 @@ rule table2:
     benchmark:
         out("benchmarks/table2.tsv")
     params:
-        code=code_of("table2"),
         paper=PAPER["table2"],
         fit=fit_settings("cooling_soft"),
         fidelity=FIDELITY,
@@ -39,7 +38,6 @@ rule table2_windows:
     benchmark:
         out("benchmarks/table2_windows.tsv")
     params:
-        code=code_of("table2_windows"),
         paper=PAPER["table2"],
         grid=config["scenes"]["cooling_soft"]["fit"]["window_grid_gamma_t"],
         fidelity=FIDELITY,
@@ -62,7 +60,6 @@ rule fig3:
     benchmark:
         out("benchmarks/fig3.tsv")
     params:
-        code=code_of("plot_fig3"),
         case=case_of("cooling_soft", "rho0.83_gamma0.001"),
     threads: 1
     resources:
@@ -83,7 +80,6 @@ rule local_slope:
     benchmark:
         out("benchmarks/local_slope.tsv")
     params:
-        code=code_of("plot_local_slope"),
         paper=PAPER["table2"],
     threads: 1
     resources:
@@ -108,7 +104,6 @@ rule velocity_dist:
     benchmark:
         out("benchmarks/velocity_dist.tsv")
     params:
-        code=code_of("plot_velocity_dist"),
         cases={
             "soft": [case_of("cooling_soft", c) for c in ("rho0.83_gamma0.1", "rho0.2_gamma0.1")],
             "rigid": [case_of("cooling_rigid", c) for c in ("N100", "N200")],
@@ -133,7 +128,6 @@ rule eq17:
     benchmark:
         out("benchmarks/eq17.tsv")
     params:
-        code=code_of("eq17"),
         fidelity=FIDELITY,
         fit=fit_settings("cooling_rigid"),
     threads: 1
@@ -161,7 +155,6 @@ rule table2_master:
     benchmark:
         out("benchmarks/table2_master.tsv")
     params:
-        code=code_of("table2_master"),
         paper=PAPER["table2"],
         fidelity=FIDELITY,
     threads: 1
@@ -189,7 +182,6 @@ rule table2_peak:
     benchmark:
         out("benchmarks/table2_peak.tsv")
     params:
-        code=code_of("table2_peak"),
         paper_alpha=RHO083_WEAK,
         fidelity=FIDELITY,
     threads: 1
@@ -212,7 +204,6 @@ rule table2_peak_referee:
     benchmark:
         out("benchmarks/table2_peak_referee.tsv")
     params:
-        code=code_of("table2_peak"),
         paper_alpha=RHO083_WEAK,
         fidelity=FIDELITY,
     threads: 1

@@ -35,7 +35,6 @@ rule error_vs_cost:
     benchmark:
         out("benchmarks/error_vs_cost.tsv")
     params:
-        code=code_of("error_vs_cost"),
         eq17_fit=fit_settings("cooling_rigid"),
         fig5_rule=config["scenes"]["fig5"]["fit"],
         fig5_reference=run_params("fig5", case_of("fig5", "stochastic_gamma0.01")),

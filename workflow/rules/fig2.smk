@@ -14,7 +14,6 @@ rule fig2:
     benchmark:
         out("benchmarks/fig2.tsv")
     params:
-        code=code_of("plot_fig2"),
         paper_mean=PAPER["fig2"]["mean_ke_T"],
     threads: 1
     resources:

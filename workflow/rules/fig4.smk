@@ -23,7 +23,6 @@ rule fig4:
     benchmark:
         out("benchmarks/fig4.tsv")
     params:
-        code=code_of("fig4"),
         panels=FIG4_CASES,
         paper=PAPER["fig4"],
         fidelity=FIDELITY,

@@ -15,7 +15,6 @@ rule onset_run:
     benchmark:
         out(f"benchmarks/onset/{ONSET_SPACE.wildcard_pattern}.tsv")
     params:
-        code=code_of("onset_run"),
         run=onset_params,
         replicas=ONSET_LENGTHS["replicas"],
         base_seed=config["seed"],
@@ -44,7 +43,6 @@ rule onset:
     benchmark:
         out("benchmarks/onset.tsv")
     params:
-        code=code_of("onset"),
         N_min=PAPER["fig4"]["clustering_N_min_e0.005"],
         fidelity=FIDELITY,
     threads: 1

@@ -25,7 +25,6 @@ rule report:
     benchmark:
         out("benchmarks/report.tsv")
     params:
-        code=code_of("report"),
         templates=REPORT_TEMPLATES,
         fidelity=FIDELITY,
     threads: 1

@@ -34,9 +34,9 @@ SIMULATE_PARAMS = dict(
 )
 
 
-# One job per replica, the seed a wildcard (so a cluster spreads the replicas): rule
-# simulate for the scenes that group no case, simulate_{scene}_per_replica (below) for the
-# cases one_job_per_case leaves out. Wildcard constraints give every run file one rule.
+# One job per replica, the seed a wildcard (so a cluster spreads the replicas): every case
+# that one_job_per_case does not group, of every scene (the wildcard constraint names the
+# scene-case pairs, so every run file has one rule).
 rule simulate:
     input:
         lambda w: out(f"logs/compile_{scene(w.scene)['engine']}.sha256"),
@@ -47,7 +47,7 @@ rule simulate:
     benchmark:
         out("benchmarks/simulate/{scene}/{case}/seed{seed}.tsv")
     wildcard_constraints:
-        scene=one_name([n for n in config["scenes"] if n not in PER_CASE]),
+        scene=scene_then_case(PER_REPLICA),
     params:
         **SIMULATE_PARAMS,
     threads: 1
@@ -57,37 +57,6 @@ rule simulate:
         mem_mb=simulate_mem_mb,
     script:
         "../scripts/simulate.py"
-
-
-for _name in PER_CASE:
-    _ungrouped = [c for c in config["scenes"][_name]["cases"] if c not in GROUPED[_name]]
-    if not _ungrouped:
-        continue
-
-    rule:
-        # As rule simulate, for the cases of a partly grouped scene that are not grouped.
-        name:
-            f"simulate_{_name}_per_replica"
-        input:
-            out(f"logs/compile_{scene(_name)['engine']}.sha256"),
-        output:
-            out("runs/{scene}/{case}/seed{seed}.h5"),
-        log:
-            out("logs/simulate/{scene}/{case}/seed{seed}.log"),
-        benchmark:
-            out("benchmarks/simulate/{scene}/{case}/seed{seed}.tsv")
-        wildcard_constraints:
-            scene=one_name([_name]),
-            case=one_name(_ungrouped),
-        params:
-            **SIMULATE_PARAMS,
-        threads: 1
-        priority: simulate_priority
-        resources:
-            runtime=simulate_runtime,
-            mem_mb=simulate_mem_mb,
-        script:
-            "../scripts/simulate.py"
 
 
 for _name in PER_CASE:

@@ -29,7 +29,6 @@ rule fig5:
     benchmark:
         out("benchmarks/fig5.tsv")
     params:
-        code=code_of("fig5"),
         panels=FIG5_PANELS,
         paper=PAPER["fig5"],
         steady=config["scenes"]["fig5"]["fit"],
@@ -58,7 +57,6 @@ rule fig5_exponent:
     benchmark:
         out("benchmarks/fig5_exponent.tsv")
     params:
-        code=code_of("fig5_exponent"),
         steady=config["scenes"]["fig5"]["fit"],
         paper=PAPER["fig5"]["stochastic_gamma_0.01_T"],
         fidelity=FIDELITY,
@@ -83,7 +81,6 @@ rule fig6:
     benchmark:
         out("benchmarks/fig6.tsv")
     params:
-        code=code_of("fig6"),
         cases=[case_of("fig5", c) for c in ("nh_gamma0.01", "stochastic_gamma0.01")],
         x_range=config["scenes"]["fig5"]["fit"]["fig6_x_range"],
         paper=PAPER["fig6"],
@@ -112,7 +109,6 @@ rule energy_loading:
     benchmark:
         out("benchmarks/energy_loading.tsv")
     params:
-        code=code_of("energy_loading"),
         paper=PAPER["energy_loading"],
         fidelity=FIDELITY,
     threads: 1

@@ -16,7 +16,6 @@ rule stability:
     benchmark:
         out("benchmarks/stability.tsv")
     params:
-        code=code_of("stability"),
         block=config["stability"],
         seed=config["seed"],
         fidelity=FIDELITY,

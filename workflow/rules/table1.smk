@@ -13,7 +13,6 @@ rule table1:
     benchmark:
         out("benchmarks/table1.tsv")
     params:
-        code=code_of("table1"),
         paper=PAPER["table1"],
         soft_average_steps=PAPER["table1"]["soft_average_steps"],
         fidelity=FIDELITY,
@@ -40,7 +39,6 @@ rule gaussian_wall:
     benchmark:
         out("benchmarks/gaussian_wall.tsv")
     params:
-        code=code_of("gaussian_wall"),
         case=case_of("table1_rigid", "gaussian"),
         paper=PAPER["table1"]["rigid"]["gaussian"],
         fidelity=FIDELITY,

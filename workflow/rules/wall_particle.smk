@@ -16,7 +16,6 @@ rule wall_particle:
     benchmark:
         out("benchmarks/wall_particle.tsv")
     params:
-        code=code_of("plot_wall_particle"),
         nh_case=case_of("table1_soft", "wall_particle_nh"),
     threads: 1
     resources:
