@@ -159,3 +159,48 @@ def test_velocity_snapshots_of_one_run_and_of_a_run_in_segments():
     seg = {"segment_v_final": np.stack([v, 2 * v]), "segment_t_end": np.array([2.5, 5.0])}
     snaps = velocity_snapshots(seg, {"t_end": 5.0})
     assert [t for t, _ in snaps] == [2.5, 5.0] and list(snaps[-1][1]) == [0.0, 2.0, 4.0]
+
+
+# ----------------------------------------------------------------------------- Fig. 2
+def test_per_particle_temperatures_and_their_replica_means():
+    """2 KE_i of three replicas of four particles: the system mean T and the wall particle's
+    T_1 are replica means of the per-replica values with their standard errors."""
+    from granular1d.temperatures import per_particle_summary, per_particle_T
+    ke = [np.array([0.1, 0.3, 0.3, 0.3]), np.array([0.2, 0.3, 0.4, 0.3]),
+          np.array([0.15, 0.35, 0.3, 0.4])]
+    per_particle = per_particle_T([({"particle_ke": k}, {}, {}) for k in ke])
+    np.testing.assert_array_equal(per_particle, 2 * np.array(ke))
+    row = per_particle_summary(per_particle, [True, True, False])
+    system = [0.5, 0.6, 0.6]  # 2 x the mean KE of each replica
+    assert row["mean_T"] == pytest.approx(np.mean(system))
+    assert row["mean_T_err"] == pytest.approx(np.std(system, ddof=1) / math.sqrt(3))
+    assert row["first_T"] == pytest.approx(0.3)
+    assert row["first_T_err"] == pytest.approx(0.1 / math.sqrt(3))
+    assert (row["n_replicas"], row["N"], row["equilibrated_by_mser"]) == (3, 4, False)
+
+
+def test_transient_ended_reads_mser_against_eq_steps(rng):
+    """T(t) relaxing from 3 to 1 within the first 100 samples, then white noise: MSER ends
+    the transient near sample 100 (step 1e4 at sample_every 100), so eq_steps 2e4 holds
+    and 5e3 does not; a series still falling at its end has no end of transient."""
+    from granular1d.temperatures import transient_ended
+    k = np.arange(2000)
+    relaxing = {"T": 1 + 2 * np.exp(-k / 20.0) + 0.01 * rng.standard_normal(k.size)}
+    assert transient_ended(relaxing, {"sample_every": 100, "eq_steps": 20000})
+    assert not transient_ended(relaxing, {"sample_every": 100, "eq_steps": 5000})
+    falling = {"T": 3 - k / 1000.0 + 0.01 * rng.standard_normal(k.size)}
+    assert not transient_ended(falling, {"sample_every": 100, "eq_steps": 10**9})
+
+
+def test_boundary_energy_is_the_replica_mean_per_case():
+    from granular1d.temperatures import boundary_energy
+    runs = {"stochastic": [({}, {"boundary_energy_per_step": e, "boundary_energy_abs_per_step":
+                                 2 * e}, {}) for e in (1.0, 2.0, 4.0)],
+            "gaussian": [({}, {"boundary_energy_per_step": -0.5,
+                               "boundary_energy_abs_per_step": 0.5}, {})]}
+    rows = boundary_energy(runs)
+    assert [r["thermostat"] for r in rows] == ["stochastic", "gaussian"]
+    assert rows[0]["boundary_energy_per_step"] == pytest.approx(7 / 3)
+    assert rows[0]["boundary_energy_abs_per_step"] == pytest.approx(14 / 3)
+    assert (rows[0]["n_replicas"], rows[1]["n_replicas"]) == (3, 1)
+    assert rows[1]["boundary_energy_per_step"] == -0.5

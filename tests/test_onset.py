@@ -2,8 +2,11 @@
 import math
 
 import numpy as np
+import pandas as pd
+import pytest
 
-from granular1d.onset import cut_times, half_crossing, mcnamara_young_N, nmin_table
+from granular1d.onset import (cut_times, half_crossing, mcnamara_young_N, nmin_table,
+                              onset_summary, onset_table, point_row)
 
 
 def test_mcnamara_young_formula_gives_the_quoted_599():
@@ -50,3 +53,40 @@ def test_nmin_table_counts_collapses_before_each_cut():
     # 0 1 1 4 at t = 1e3: no N with a mixed fraction on each side of 1/2 -> undefined fit
     # is allowed; its bracket still holds
     assert rows[0]["bracket_hi"] == 900
+
+
+def onset_point(N, times, n, tol=1e-9):
+    """A point with collapses at `times` among `n` replicas (t_end 1e4, 1 s each)."""
+    reps = ([{"collapsed": True, "t": t, "wall_s": 1.0} for t in times]
+            + [{"collapsed": False, "t": 1e4, "wall_s": 1.0}] * (n - len(times)))
+    return {"N": N, "L": 1.0, "e": 0.005, "T0": 1.0, "collapse_tol": tol, "t_end": 1e4}, reps
+
+
+def test_point_row_counts_collapses_and_their_times_in_haff_units():
+    row = point_row(*onset_point(1000, [10.0, 30.0, 50.0], 4), paper_N_min=599)
+    assert (row["n_replicas"], row["n_collapsed"], row["fraction"]) == (4, 3, 0.75)
+    assert row["fraction_lo"] < 0.75 < row["fraction_hi"]
+    assert (row["t_collapse_median"], row["t_collapse_min"], row["t_collapse_max"]) == (
+        30.0, 10.0, 50.0)
+    C = 4 * 1000 * 0.005 * 0.995 / math.sqrt(math.pi)  # Haff: 4 rho e (1 - e) sqrt(T0 / pi)
+    assert row["Ct_collapse_median"] == pytest.approx(30.0 * C, rel=1e-12)
+    assert row["above_paper_N_min"] and row["wall_s"] == 4.0
+    none = point_row(*onset_point(100, [], 3), paper_N_min=599)
+    assert none["fraction"] == 0 and np.isnan(none["t_collapse_median"])
+    assert not none["above_paper_N_min"]
+
+
+def test_onset_table_and_summary_of_a_sweep():
+    """N = 100 never collapses, 300 in half the replicas, 1000 in all, at the default
+    (largest) tolerance; a smaller tolerance's rows come after and do not count."""
+    points = [onset_point(1000, [5.0] * 4, 4), onset_point(100, [], 4),
+              onset_point(300, [20.0, 40.0], 4), onset_point(300, [20.0] * 4, 4, tol=1e-13)]
+    table = onset_table(points, 599)
+    assert list(zip(table.collapse_tol, table.N)) == [(1e-9, 100), (1e-9, 300), (1e-9, 1000),
+                                                      (1e-13, 300)]
+    nmin = pd.DataFrame(nmin_table(points, 599))
+    s = onset_summary(table, nmin, 599)
+    assert (s["largest_N_without_collapse"], s["smallest_N_half_collapsed"]) == (100, 300)
+    assert s["paper_N_min"] == 599 and s["t_end"] == 1e4
+    assert s["bracket_lo"] == 100 and s["bracket_hi"] == 1000
+    assert s["mcnamara_young_N"] == pytest.approx(mcnamara_young_N(0.005))

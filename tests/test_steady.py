@@ -213,3 +213,36 @@ def test_replica_drift_test_allows_slow_fluctuations_and_catches_a_common_drift(
     drifting = reps - 0.3 * t / t[-1]
     w = steady_window(t, drifting.mean(axis=0), starts, T_replicas=drifting)
     assert not w["steady"] and w["drift_z"] < -3.0 and "replicas" in w["reason"]
+
+
+def test_fig6_decay_length_of_an_exact_exponential_profile():
+    """T(X) = 2 exp(-X / (0.3 L)) with 1 % errors, fitted on the left half: l = 0.3 L,
+    slope -1/0.3, T0 = 2, chi^2 zero (so the scaled error is the plain one); a profile
+    rising with X has no decay length, and says why."""
+    from granular1d.panels import decay_length
+    x = (np.arange(50) + 0.5) / 50
+    T = 2.0 * np.exp(-x / 0.3)
+    cols, fit = decay_length(x, T, 0.01 * T, (0.0, 0.5), L=500.0)
+    assert cols["l"] == pytest.approx(0.3, rel=1e-9) and cols["T0"] == pytest.approx(2.0)
+    assert cols["slope"] == pytest.approx(-1 / 0.3, rel=1e-9)
+    assert cols["slope_err"] == pytest.approx(cols["l_err"] / 0.09, rel=1e-9)
+    assert cols["l_abs"] == pytest.approx(150.0) and cols["l_abs_err"] == pytest.approx(
+        500.0 * cols["l_err"])
+    assert cols["n_points"] == 25 and cols["chi2_red"] < 1e-12
+    assert cols["l_err_scaled"] == cols["l_err"] > 0 and cols["fit_error"] == ""
+    assert fit["l"] == cols["l"]
+    cols, fit = decay_length(x, 1 + x, 0.01 * (1 + x), (0.0, 0.5), L=500.0)
+    assert fit is None and np.isnan(cols["l"]) and "does not decay" in cols["fit_error"]
+
+
+def test_fig6_profiles_start_at_the_segment_of_t_steady():
+    from granular1d.panels import profiles_from, replica_profiles
+    rng = np.random.default_rng(2)
+    reps = [fake_replica(rng, 0.5, np.ones(50)) for _ in range(2)]
+    starts = reps[0][0]["segment_t_start"]
+    prof = profiles_from(reps, starts[5] * (1 + 1e-14))  # round-off in fig5.csv's t_steady
+    ref = replica_profiles(reps, 5, 1000)
+    for name in ("rho", "T", "rho_err", "T_err"):
+        np.testing.assert_array_equal(prof[name], ref[name])
+    assert not np.array_equal(prof["rho"], replica_profiles(reps, 6, 1000)["rho"])
+    assert np.mean(prof["rho"]) == pytest.approx(1.0) and np.allclose(prof["T"], 0.5)

@@ -15,11 +15,15 @@ Fisher information, in ln N); plus the model-free bracket: the largest N whose e
 (Clopper-Pearson) 68 % interval lies below 1/2 and the smallest N whose interval lies above
 it. With no N on one side of 1/2, or a perfect separation (no N with a fraction strictly
 between 0 and 1), the fit is undefined: N_half is NaN and only the bracket is given.
+
+`onset_table`: a row per point of the space (`point_row`), `nmin_table` a row per detector
+tolerance and cut time, `onset_summary` the sweep in a few numbers (the provenance's).
 """
 
 import math
 
 import numpy as np
+import pandas as pd
 from scipy import optimize, stats
 
 CONFIDENCE = 0.6827
@@ -121,3 +125,50 @@ def nmin_table(points, paper_N_min):
                          "paper_N_min": paper_N_min,
                          "mcnamara_young_N": mcnamara_young_N(e)})
     return rows
+
+
+def point_row(params, replicas, paper_N_min):
+    """onset.csv's row of one point of the space: the fraction of its replicas that
+    collapsed before t_end with its Clopper-Pearson 68 % interval, their collapse times
+    (median, range; the median also in units of the Haff time 1 / C, C = 4 rho e (1 - e)
+    sqrt(T0 / pi), rho = N / L), whether N lies above the paper's N_min, and the wall
+    seconds of all its replicas."""
+    p, reps = params, replicas
+    n = len(reps)
+    k = sum(r["collapsed"] for r in reps)
+    lo, hi = fraction_ci(k, n)
+    t = np.array([r["t"] for r in reps if r["collapsed"]])
+    C = 4 * p["N"] / p["L"] * p["e"] * (1 - p["e"]) * np.sqrt(p["T0"] / np.pi)
+    return {
+        "N": p["N"], "e": p["e"], "collapse_tol": p["collapse_tol"], "n_replicas": n,
+        "n_collapsed": k, "fraction": k / n, "fraction_lo": lo, "fraction_hi": hi,
+        "t_collapse_median": np.median(t) if k else np.nan,
+        "t_collapse_min": t.min() if k else np.nan, "t_collapse_max": t.max() if k else np.nan,
+        "Ct_collapse_median": C * np.median(t) if k else np.nan, "t_end": p["t_end"],
+        "above_paper_N_min": p["N"] > paper_N_min,
+        "wall_s": sum(r["wall_s"] for r in reps),
+    }
+
+
+def onset_table(points, paper_N_min):
+    """onset.csv from points [(params, replicas)]: a row per point (``point_row``), the
+    largest tolerance first, then by N."""
+    rows = [point_row(p, reps, paper_N_min) for p, reps in points]
+    return pd.DataFrame(rows).sort_values(["collapse_tol", "N"], ascending=[False, True])
+
+
+def onset_summary(table, nmin, paper_N_min):
+    """The sweep in a few numbers, at the largest tolerance: the largest N where no replica
+    collapsed, the smallest where at least half did (None where no N), and the N_min
+    estimate of the nmin table (its row at t_end)."""
+    default = table[table.collapse_tol == table.collapse_tol.max()]
+    never = default.N[default.n_collapsed == 0]
+    half = default.N[default.fraction >= 0.5]
+    onset = {"largest_N_without_collapse": int(never.max()) if len(never) else None,
+             "smallest_N_half_collapsed": int(half.min()) if len(half) else None,
+             "paper_N_min": paper_N_min, "t_end": float(table.t_end.iloc[0])}
+    estimate = nmin[nmin.is_t_end & (nmin.collapse_tol == nmin.collapse_tol.max())].iloc[0]
+    onset.update(N_half=estimate.N_half, N_half_lo=estimate.N_half_lo,
+                 N_half_hi=estimate.N_half_hi, bracket_lo=estimate.bracket_lo,
+                 bracket_hi=estimate.bracket_hi, mcnamara_young_N=estimate.mcnamara_young_N)
+    return onset

@@ -1,6 +1,7 @@
 """Fig. 5's statistics over independent replicas: the steady window, the mean T with its
 replica error, the steady and late profiles, and the numbers that decide the panels'
-claims (rule fig5 reads the runs, calls `panel_stats`, tabulates and plots).
+claims (rule fig5 reads the runs, calls `panel_stats`, tabulates and plots); Fig. 6's
+exponential profiles over the same windows (`profiles_from`, `decay_length`).
 
 Per panel (one case, R replicas on one sampling grid):
   window     the steady rule of ``steady.steady_window`` applied to the replica-mean T(t),
@@ -37,6 +38,7 @@ import numpy as np
 
 from .analysis import replica_mean
 from .clump import N_SIGMA, is_uniform, wall_clump
+from .fit import fit_exponential_profile
 from .steady import steady_profiles, steady_window
 from .windows import t_quantile_err
 
@@ -188,3 +190,31 @@ def difference(a, b):
     d = a["T_mean"] - b["T_mean"]
     err = math.hypot(a["T_err"], b["T_err"])
     return d, err, d / err if err > 0 else math.nan
+
+
+def profiles_from(reps, t_steady):
+    """``replica_profiles`` over the segments from the one that starts at t_steady (Fig. 6:
+    the steady window found for Fig. 5)."""
+    series, _, params = reps[0]
+    first = int(np.searchsorted(series["segment_t_start"], t_steady * (1 - 1e-12)))
+    return replica_profiles(reps, first, params["N"])
+
+
+def decay_length(x, T, T_err, x_range, L):
+    """Fig. 6's exponential T(X) = T0 exp(-X / l) on x = X/L in `x_range`
+    (``fit.fit_exponential_profile``, weighted by T_err, absolute_sigma) of one profile in
+    a box of length L. Returns (columns, fit): slope = d ln T / d(X/L) = -1/l with
+    slope_err = l_err / l^2, l and l_err in units of L, l_err_scaled = l_err x
+    sqrt(max(chi2_red, 1)) (allowing for a misfit of the straight line), l_abs = l L, T0,
+    chi2_red, n_points; a profile that cannot be fitted (e.g. does not decay) gives NaN
+    lengths, fit None and fit_error saying why."""
+    try:
+        f = fit_exponential_profile(x, T, T_err, x_range=x_range)
+    except ValueError as err:
+        return {"slope": np.nan, "l": np.nan, "l_err": np.nan, "fit_error": str(err)}, None
+    return {"slope": -1.0 / f["l"], "slope_err": f["l_err"] / f["l"] ** 2,
+            "l": f["l"], "l_err": f["l_err"],
+            "l_err_scaled": f["l_err"] * np.sqrt(max(f["chi2_red"], 1.0)),
+            "l_abs": f["l"] * L, "l_abs_err": f["l_err"] * L,
+            "T0": f["T0"], "T0_err": f["T0_err"], "chi2_red": f["chi2_red"],
+            "n_points": f["n_points"], "fit_error": ""}, f

@@ -16,6 +16,10 @@ sqrt(T_wall) while elastic collisions only exchange velocities, so a gas started
 T_wall ends at T_wall; the column says whether its T ever rose above. ``scene`` and
 ``case`` name the runs of a row (the rigid and soft scenes share case names).
 ``rms_whole_run`` is ``rms`` over the whole run, the approach from t = 0 included.
+Fig. 2 (``per_particle_T``, ``per_particle_summary``): the time average of each particle's
+2 <KE_i> after eq_steps, per replica, and its replica mean; MSER (``transient_ended``) checks
+that the transient ended before eq_steps. ``boundary_energy``: the energy the boundaries
+hand the particles per step, per thermostat.
 """
 
 import numpy as np
@@ -105,3 +109,39 @@ def table1(rigid_runs, soft_runs, paper, soft_average_steps):
         temperature_rows("rigid", rigid_runs, paper["rigid"], rigid_average)
         + temperature_rows("soft", soft_runs, paper["soft"],
                            lambda s, p: soft_average(s, p, soft_average_steps)))
+
+
+def boundary_energy(runs):
+    """Kinetic energy the boundaries hand the particles per step, net and absolute: a row
+    per case of {case: [(series, attrs, params), ...]}, replica means."""
+    return [{"thermostat": case,
+             "boundary_energy_per_step": np.mean([a["boundary_energy_per_step"]
+                                                  for _, a, _ in reps]),
+             "boundary_energy_abs_per_step": np.mean([a["boundary_energy_abs_per_step"]
+                                                      for _, a, _ in reps]),
+             "n_replicas": len(reps)} for case, reps in runs.items()]
+
+
+def per_particle_T(runs):
+    """Fig. 2: 2 <KE_i> = <v_i^2> of every particle of every replica (replicas x N), the
+    per-particle temperature, whose mean over the particles is the system's T."""
+    return np.array([2.0 * series["particle_ke"] for series, _, _ in runs])
+
+
+def transient_ended(series, params):
+    """Whether MSER-5 (``analysis.equilibration_index``) finds the end of the transient of
+    T(t) by the run's eq_steps, where its averages start (False when it finds none)."""
+    try:
+        return equilibration_index(series["T"]) * params["sample_every"] <= params["eq_steps"]
+    except NotEquilibratedError:
+        return False
+
+
+def per_particle_summary(per_particle, equilibrated):
+    """fig2.csv's row from per_particle_T's array: the system mean T and the wall particle's
+    T_1, each the replica mean with its standard error; N; all replicas equilibrated."""
+    mean_T, mean_T_err, n = replica_mean(per_particle.mean(axis=1))
+    first_T, first_T_err, _ = replica_mean(per_particle[:, 0])
+    return {"mean_T": mean_T, "mean_T_err": mean_T_err, "first_T": first_T,
+            "first_T_err": first_T_err, "n_replicas": n, "N": per_particle.shape[1],
+            "equilibrated_by_mser": all(equilibrated)}

@@ -3,12 +3,9 @@ over the left half (rule fig6).
 
 Profiles over each case's steady window as found for Fig. 5 (fig5.csv: t_steady, steady),
 their mean over the case's replicas with the Student-t 68 % error of that mean
-(granular1d.panels; one replica: the sem over the window's segments).
-Fit: granular1d.fit.fit_exponential_profile, T(X) = T0 exp(-X / l) on x = X/L in the
-configured range, weighted by the per-bin errors (sem over the window's segments,
-absolute_sigma): l_err from those errors; l_err_scaled = l_err x sqrt(max(chi2_red, 1))
-also allows for a misfit of the straight line. l is in units of L; l_abs = l L; slope =
-d ln T / d(X/L) = -1/l (the line's slope, with a symmetric error where l is large).
+(granular1d.panels.profiles_from; one replica: the sem over the window's segments), and
+the exponential fit T(X) = T0 exp(-X / l) on x = X/L in the configured range
+(granular1d.panels.decay_length: its columns).
 """
 import sys
 
@@ -22,9 +19,8 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from granular1d.collect import runs_by_case  # noqa: E402
-from granular1d.fit import fit_exponential_profile  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.panels import replica_profiles  # noqa: E402
+from granular1d.panels import decay_length, profiles_from  # noqa: E402
 from granular1d.walls import LABELS  # noqa: E402
 
 sm = snakemake  # noqa: F821
@@ -36,31 +32,19 @@ rows, summaries = [], []
 fig, ax = plt.subplots(figsize=(6.5, 4.5), constrained_layout=True)
 for i, case in enumerate(sm.params.cases):
     reps = runs[case]
-    series, _, params = reps[0]
+    _, _, params = reps[0]
     summaries += [run_summary(a) for _, a, _ in reps]
     w = windows.loc[case]
-    first = int(np.searchsorted(series["segment_t_start"], w["t_steady"] * (1 - 1e-12)))
-    prof = replica_profiles(reps, first, params["N"])
+    prof = profiles_from(reps, w["t_steady"])
     x, T, T_err = prof["x"], prof["T"], prof["T_err"]
-    L = params["N"] / params["rho"]
-    row = {"case": case, "thermostat": params["thermostat"], "gamma": params["gamma"],
-           "N": params["N"], "n_replicas": len(reps), "steady": bool(w["steady"]),
-           "t_steady": w["t_steady"],
-           "x_min": x_range[0], "x_max": x_range[1]}
-    try:
-        f = fit_exponential_profile(x, T, T_err, x_range=x_range)
-        row.update({"slope": -1.0 / f["l"], "slope_err": f["l_err"] / f["l"] ** 2,
-                    "l": f["l"], "l_err": f["l_err"],
-                    "l_err_scaled": f["l_err"] * np.sqrt(max(f["chi2_red"], 1.0)),
-                    "l_abs": f["l"] * L, "l_abs_err": f["l_err"] * L,
-                    "T0": f["T0"], "T0_err": f["T0_err"], "chi2_red": f["chi2_red"],
-                    "n_points": f["n_points"], "fit_error": ""})
+    decay, f = decay_length(x, T, T_err, x_range, params["N"] / params["rho"])
+    rows.append({"case": case, "thermostat": params["thermostat"], "gamma": params["gamma"],
+                 "N": params["N"], "n_replicas": len(reps), "steady": bool(w["steady"]),
+                 "t_steady": w["t_steady"], "x_min": x_range[0], "x_max": x_range[1], **decay})
+    if f is not None:
         xs = np.linspace(*x_range, 50)
         ax.plot(xs, np.log(f["T0"]) - xs / f["l"], f"C{i}--", lw=1,
                 label=f"fit: l = {f['l']:.3f} +- {f['l_err']:.3f} L")
-    except ValueError as err:  # e.g. a profile that does not decay: no length, say why
-        row.update({"slope": np.nan, "l": np.nan, "l_err": np.nan, "fit_error": str(err)})
-    rows.append(row)
     ok = T > 0
     ax.errorbar(x[ok], np.log(T[ok]), yerr=(T_err / T)[ok], fmt="o", ms=3, color=f"C{i}",
                 label=LABELS[params["thermostat"]] + ("" if w["steady"] else " (NOT STEADY)"))

@@ -2,12 +2,13 @@
 onset_nmin.csv (the N where the collapsed fraction crosses 1/2, per detector tolerance and
 cut time) and the figure, beside the paper's quoted N_min for e = 0.005 (config/paper.yaml).
 
-Per point of the space (N, collapse_tol): the fraction of replicas in which the engine
-detects inelastic collapse before t_end, with its Clopper-Pearson 68 % interval (scipy),
-and the collapse times of those that did (median, range; also in units of the Haff time
-1 / C, C = 4 rho e (1 - e) sqrt(T0 / pi), rho = N / L). The detector's tolerance is a
-column of the space: a collapse found at the same time with a tolerance 1e4 times
-smaller (where the collision-rate backstop fires instead) is not an artefact of it.
+Per point of the space (N, collapse_tol; granular1d.onset.onset_table): the fraction of
+replicas in which the engine detects inelastic collapse before t_end, with its
+Clopper-Pearson 68 % interval (scipy), and the collapse times of those that did (median,
+range; also in units of the Haff time 1 / C, C = 4 rho e (1 - e) sqrt(T0 / pi), rho = N / L).
+The detector's tolerance is a column of the space: a collapse found at the same time with a
+tolerance 1e4 times smaller (where the collision-rate backstop fires instead) is not an
+artefact of it.
 onset_nmin.csv: granular1d.onset (logistic fit in ln N, its 68 % interval, the model-free
 bracket, McNamara & Young's formula ln(2/e) / (2e)); the row with is_t_end and the
 largest tolerance is the N_min estimate.
@@ -24,41 +25,17 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.onset import fraction_ci, nmin_table  # noqa: E402
+from granular1d.onset import nmin_table, onset_summary, onset_table  # noqa: E402
 from granular1d.outputs import save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
 docs = [json.loads(open(path).read()) for path in sm.input.runs]
-rows, times = [], []
-for doc in docs:
-    p, reps = doc["params"], doc["replicas"]
-    n = len(reps)
-    k = sum(r["collapsed"] for r in reps)
-    lo, hi = fraction_ci(k, n)
-    t = np.array([r["t"] for r in reps if r["collapsed"]])
-    C = 4 * p["N"] / p["L"] * p["e"] * (1 - p["e"]) * np.sqrt(p["T0"] / np.pi)
-    rows.append({
-        "N": p["N"], "e": p["e"], "collapse_tol": p["collapse_tol"], "n_replicas": n,
-        "n_collapsed": k, "fraction": k / n, "fraction_lo": lo, "fraction_hi": hi,
-        "t_collapse_median": np.median(t) if k else np.nan,
-        "t_collapse_min": t.min() if k else np.nan, "t_collapse_max": t.max() if k else np.nan,
-        "Ct_collapse_median": C * np.median(t) if k else np.nan, "t_end": p["t_end"],
-        "above_paper_N_min": p["N"] > sm.params.N_min,
-        "wall_s": sum(r["wall_s"] for r in reps),
-    })
-    times += [(p["N"], p["collapse_tol"], r["t"]) for r in reps if r["collapsed"]]
-table = pd.DataFrame(rows).sort_values(["collapse_tol", "N"], ascending=[False, True])
-default = table[table.collapse_tol == table.collapse_tol.max()]
-never = default.N[default.n_collapsed == 0]
-half = default.N[default.fraction >= 0.5]
-onset = {"largest_N_without_collapse": int(never.max()) if len(never) else None,
-         "smallest_N_half_collapsed": int(half.min()) if len(half) else None,
-         "paper_N_min": sm.params.N_min, "t_end": float(table.t_end.iloc[0])}
-nmin = pd.DataFrame(nmin_table([(d["params"], d["replicas"]) for d in docs], sm.params.N_min))
-estimate = nmin[nmin.is_t_end & (nmin.collapse_tol == nmin.collapse_tol.max())].iloc[0]
-onset.update(N_half=estimate.N_half, N_half_lo=estimate.N_half_lo,
-             N_half_hi=estimate.N_half_hi, bracket_lo=estimate.bracket_lo,
-             bracket_hi=estimate.bracket_hi, mcnamara_young_N=estimate.mcnamara_young_N)
+points = [(d["params"], d["replicas"]) for d in docs]
+table = onset_table(points, sm.params.N_min)
+times = [(p["N"], p["collapse_tol"], r["t"]) for p, reps in points for r in reps
+         if r["collapsed"]]
+nmin = pd.DataFrame(nmin_table(points, sm.params.N_min))
+onset = onset_summary(table, nmin, sm.params.N_min)
 prov = {"artifact": "onset", "fidelity": sm.params.fidelity, "onset": onset,
         "points": [{"point": d["point"], "base_seed": d["base_seed"],
                     "git_commit": d["git_commit"], "package_version": d["package_version"]}

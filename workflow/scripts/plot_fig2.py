@@ -1,9 +1,9 @@
 """Fig. 2: 2<KE_i> = <v_i^2> of each particle (soft, rho = 0.83, Gaussian wall).
 
 Plotted as the per-particle temperature 2<KE_i>, so the system mean is T (the paper's:
-config/paper.yaml, fig2.mean_ke_T).
-Averages start at eq_steps; MSER checks that the transient ended before that.
-fig2.csv: the system mean T and the wall particle's T_1, each replica mean +- standard error.
+config/paper.yaml, fig2.mean_ke_T). Averages start at eq_steps; MSER checks that the
+transient ended before that. fig2.csv: the system mean T and the wall particle's T_1, each
+replica mean +- standard error (granular1d.temperatures.per_particle_summary).
 """
 import sys
 
@@ -16,23 +16,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.analysis import NotEquilibratedError, equilibration_index, replica_mean  # noqa: E402
 from granular1d.collect import runs_by_case  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.temperatures import per_particle_summary, per_particle_T, transient_ended  # noqa: E402,E501
 
 sm = snakemake  # noqa: F821
 runs = [run for reps in runs_by_case(sm.input.runs, sm.config).values() for run in reps]
-per_particle = np.array([2.0 * s["particle_ke"] for s, _, _ in runs])  # replicas x N
+per_particle = per_particle_T(runs)  # replicas x N
+equilibrated = [transient_ended(series, params) for series, _, params in runs]
 mean_i = per_particle.mean(axis=0)
 err_i = per_particle.std(axis=0, ddof=1) / np.sqrt(len(runs)) if len(runs) > 1 else None
-
-equilibrated = []
-for series, _, params in runs:
-    try:
-        step = equilibration_index(series["T"]) * params["sample_every"]
-        equilibrated.append(step <= params["eq_steps"])
-    except NotEquilibratedError:
-        equilibrated.append(False)
 
 index = np.arange(1, mean_i.size + 1)
 fig, ax = plt.subplots(figsize=(6, 4), constrained_layout=True)
@@ -52,10 +45,6 @@ prov = {"runs": [run_summary(a) for _, a, _ in runs]}
 save_figure(fig, sm.output.png, sm.output.pdf, artifact="fig2",
             system_mean_T=float(mean_i.mean()), first_particle_T=float(mean_i[0]),
             equilibrated_by_mser=all(equilibrated), **prov)
-mean_T, mean_T_err, n = replica_mean(per_particle.mean(axis=1))
-first_T, first_T_err, _ = replica_mean(per_particle[:, 0])
-write_table(pd.DataFrame([{"mean_T": mean_T, "mean_T_err": mean_T_err, "first_T": first_T,
-                           "first_T_err": first_T_err, "n_replicas": n, "N": mean_i.size,
-                           "equilibrated_by_mser": all(equilibrated)}]),
+write_table(pd.DataFrame([per_particle_summary(per_particle, equilibrated)]),
             sm.output.csv, sm.output.meta, artifact="fig2", **prov)
 print("system mean", mean_i.mean(), "first particle", mean_i[0], "equilibrated", equilibrated)

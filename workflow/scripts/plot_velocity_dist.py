@@ -25,8 +25,8 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from scipy import stats  # noqa: E402
 
-from granular1d.modes import lab_frame, pooled_dip, rest_frame, two_mode_dip  # noqa: E402
 from granular1d.collect import runs_by_case, velocity_snapshots  # noqa: E402
+from granular1d.modes import velocity_shape  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
@@ -41,37 +41,16 @@ rows = []
 grid = np.linspace(-4, 4, 200)
 for ax, (system, case, reps) in zip(axes[0], shown):
     # every replica's velocities at the end, and at each segment's end where stored
-    stored = [velocity_snapshots(s, p) for s, _, p in reps]
-    snaps = [vs[-1][1] for vs in stored]
-    scaled = np.concatenate([lab_frame(v) for v in snaps])
-    scaled -= scaled.mean()
+    shape, scaled, own = velocity_shape([velocity_snapshots(s, p) for s, _, p in reps])
+    rows.append({"system": system, "case": case, **shape})
     ax.hist(scaled, bins=60, range=(-4, 4), density=True, histtype="stepfilled", alpha=0.6,
             label="replicas pooled")
-    own = np.concatenate([rest_frame(v) for v in snaps])
     ax.hist(own, bins=60, range=(-4, 4), density=True, histtype="step", color="C3", lw=0.8,
             label="each in its own frame")
     ax.plot(grid, stats.norm.pdf(grid), "k--", lw=0.8, label="Gaussian")
-    skew, kurt = stats.skew(scaled), stats.kurtosis(scaled)
-    n = scaled.size
-    # Sarle's bimodality coefficient: > 5/9 suggests bimodality.
-    bc = (skew**2 + 1) / (kurt + 3 * (n - 1) ** 2 / ((n - 2) * (n - 3)))
-    ax.set_title(f"{system} {case}\nexcess kurtosis {kurt:.2f}, BC {bc:.2f}", fontsize=8)
+    ax.set_title(f"{system} {case}\nexcess kurtosis {shape['excess_kurtosis']:.2f}, "
+                 f"BC {shape['bimodality_coefficient']:.2f}", fontsize=8)
     ax.set_xlabel(r"$v / \sqrt{\langle v^2 \rangle}$")
-    rest = pooled_dip(snaps, rest_frame)
-    alone = sorted((two_mode_dip(v) for v in snaps), key=lambda d: d["dip_depth"])
-    first = pooled_dip([vs[0][1] for vs in stored], rest_frame)
-    rows.append({"system": system, "case": case, "n_values": n, "excess_kurtosis": kurt,
-                 "bimodality_coefficient": bc, "bimodal": bool(bc > 5 / 9),
-                 **two_mode_dip(scaled),
-                 "T_final_mean": float(np.mean([np.mean(v ** 2) for v in snaps])),
-                 "dip_depth_rest": rest["dip_depth"], "dip_z_rest": rest["dip_z"],
-                 "replica_dip_min": alone[0]["dip_depth"], "replica_dip_min_z": alone[0]["dip_z"],
-                 "replica_dip_max": alone[-1]["dip_depth"],
-                 "replica_dip_max_z": alone[-1]["dip_z"],
-                 "bulk_u_rms": float(np.sqrt(np.mean([np.mean(v) ** 2 / np.mean(v * v)
-                                                      for v in snaps]))),
-                 "t_first": float(stored[0][0][0]), "t_final": float(stored[0][-1][0]),
-                 "dip_depth_first": first["dip_depth"], "dip_z_first": first["dip_z"]})
 axes[0, 0].set_ylabel(r"probability density [1 / $\sqrt{\langle v^2 \rangle}$]")
 axes[0, 0].legend(fontsize=7)
 table = pd.DataFrame(rows)

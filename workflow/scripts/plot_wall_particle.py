@@ -2,8 +2,9 @@
 per step from each boundary (soft, Table I runs).
 
 Nose-Hoover on one degree of freedom is known to be non-ergodic; the histogram shows
-whether the tethered wall particle samples the Maxwellian at T_wall here. Boundary
-energy: net and absolute kinetic energy handed to the particles per step.
+whether the tethered wall particle samples the Maxwellian at T_wall here
+(granular1d.modes.maxwellian_check). Boundary energy: net and absolute kinetic energy handed
+to the particles per step (granular1d.temperatures.boundary_energy).
 """
 import sys
 
@@ -18,37 +19,30 @@ import pandas as pd  # noqa: E402
 from scipy import stats  # noqa: E402
 
 from granular1d.collect import runs_by_case  # noqa: E402
+from granular1d.modes import maxwellian_check  # noqa: E402
 from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.temperatures import boundary_energy  # noqa: E402
 
 sm = snakemake  # noqa: F821
 runs = runs_by_case(sm.input.runs, sm.config)
 nh = runs[sm.params.nh_case]
 T_wall = nh[0][2]["T_wall"]
 counts = np.sum([s["wall_v_hist"] for s, _, _ in nh], axis=0).astype(float)
-edges = nh[0][0]["wall_v_hist_edges"]
-centres, width = 0.5 * (edges[1:] + edges[:-1]), np.diff(edges)
-density = counts / (counts.sum() * width)
-err = np.sqrt(counts) / (counts.sum() * width)
-maxwell = stats.norm(scale=np.sqrt(T_wall))
-v2 = np.sum(counts * centres**2) / counts.sum()
-kurt = np.sum(counts * centres**4) / counts.sum() / v2**2
-expected = counts.sum() * np.diff(maxwell.cdf(edges))
-chi2 = float(np.sum((counts - expected) ** 2 / np.maximum(expected, 1.0)) / counts.size)
+check = maxwellian_check(counts, nh[0][0]["wall_v_hist_edges"], T_wall)
+v2, kurt, chi2 = check["v2"], check["kurtosis"], check["chi2_per_bin"]
 
 fig, ax = plt.subplots(figsize=(6, 4), constrained_layout=True)
-ax.errorbar(centres, density, yerr=err, fmt="o", ms=3, label="wall particle (NH)")
-ax.plot(centres, maxwell.pdf(centres), "k--", label=f"Maxwellian, T = {T_wall}")
+ax.errorbar(check["centres"], check["density"], yerr=check["density_err"], fmt="o", ms=3,
+            label="wall particle (NH)")
+ax.plot(check["centres"], stats.norm(scale=np.sqrt(T_wall)).pdf(check["centres"]), "k--",
+        label=f"Maxwellian, T = {T_wall}")
 ax.set_xlabel(r"wall particle velocity [$\sqrt{\epsilon/m}$]")
 ax.set_ylabel(r"probability density [$\sqrt{m/\epsilon}$]")
 ax.set_title(f"<v^2> = {v2:.3f}, <v^4>/<v^2>^2 = {kurt:.2f} (Maxwellian 3), "
              f"chi2/bin = {chi2:.2f}", fontsize=9)
 ax.legend(fontsize=8)
 
-rows = [{"thermostat": case, "boundary_energy_per_step":
-         np.mean([a["boundary_energy_per_step"] for _, a, _ in reps]),
-         "boundary_energy_abs_per_step":
-         np.mean([a["boundary_energy_abs_per_step"] for _, a, _ in reps]),
-         "n_replicas": len(reps)} for case, reps in runs.items()]
+rows = boundary_energy(runs)
 rows.append({"thermostat": "wall particle velocity", "v2": v2, "kurtosis": kurt,
              "chi2_per_bin": chi2})
 table = pd.DataFrame(rows)
