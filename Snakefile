@@ -26,20 +26,15 @@ except ConfigError as err:
 report: "workflow/report/workflow.rst"
 
 
+# First the helpers every rule file uses, and the onset sweep's space, which its rules use.
 include: "workflow/rules/common.smk"
-include: "workflow/rules/simulate.smk"
-include: "workflow/rules/fig1.smk"
-include: "workflow/rules/fig2.smk"
-include: "workflow/rules/table1.smk"
-include: "workflow/rules/cooling.smk"
-include: "workflow/rules/wall_particle.smk"
-include: "workflow/rules/soft_steady.smk"
-include: "workflow/rules/fig4.smk"
 include: "workflow/rules/onset_space.smk"
-include: "workflow/rules/onset.smk"
-include: "workflow/rules/report.smk"
-include: "workflow/rules/stability.smk"
-include: "workflow/rules/error_vs_cost.smk"
+
+
+# Every other rule file of workflow/rules/, in name order: a new one needs no line here.
+for _path in sorted(Path(workflow.basedir, "workflow", "rules").glob("*.smk")):
+    if _path.name not in ("common.smk", "onset_space.smk"):
+        include: f"workflow/rules/{_path.name}"
 
 
 # Every step's params.code: the hash of the package code its own script runs (code_of),
