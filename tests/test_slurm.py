@@ -121,11 +121,10 @@ def test_every_job_went_through_slurm(runs, cluster):
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
     for scene in SCENES:  # every job the local run made for these targets
         grouped = grouped_cases(config, scene)  # one job per case (rule simulate_{scene})
-        per_replica = f"simulate_{scene}_per_replica" if grouped else "simulate"
         for f in (local / "runs" / scene).glob("*/seed*.h5"):
             case = f.parent.name
             expected.add(f"rule_simulate_{scene}_wildcards_{scene}_{case}" if case in grouped
-                         else f"rule_{per_replica}_wildcards_{scene}_{case}_"
+                         else f"rule_simulate_wildcards_{scene}_{case}_"
                               f"{f.stem.removeprefix('seed')}")
     assert squeue_records(cluster) == dict.fromkeys(expected, "COMPLETED")
     # The plugin's own log of each job, kept by the profile (slurm-keep-successful-logs).
