@@ -178,14 +178,13 @@ def test_one_job_per_case_list_groups_only_the_cases_it_names(tmp_path):
     job = ("simulate_fig4", "scene=fig4, case=b_stochastic")
     assert sims[job][0] == f"results/paper/benchmarks/simulate/fig4/b_stochastic/seeds0-{n - 1}.tsv"
     others = [c for c in fig4["cases"] if c != "b_stochastic"]
-    assert set(sims) == {job} | {("simulate_fig4_per_replica",
-                                  f"scene=fig4, case={c}, seed={s}")
+    assert set(sims) == {job} | {("simulate", f"scene=fig4, case={c}, seed={s}")
                                  for c in others for s in range(n)}
     per_replica = single[("simulate", "scene=fig4, case=b_stochastic, seed=0")][1]
     assert sims[job][1] == pytest.approx(n * per_replica, rel=1e-12)
     for c in others:  # the ungrouped cases are scheduled as before
         key = f"scene=fig4, case={c}, seed=0"
-        assert sims[("simulate_fig4_per_replica", key)][1] == single[("simulate", key)][1]
+        assert sims[("simulate", key)][1] == single[("simulate", key)][1]
 
 
 @pytest.mark.parametrize("value,pattern", [
