@@ -245,4 +245,5 @@ def test_fig6_profiles_start_at_the_segment_of_t_steady():
     for name in ("rho", "T", "rho_err", "T_err"):
         np.testing.assert_array_equal(prof[name], ref[name])
     assert not np.array_equal(prof["rho"], replica_profiles(reps, 6, 1000)["rho"])
-    assert np.mean(prof["rho"]) == pytest.approx(1.0) and np.allclose(prof["T"], 0.5)
+    # Poisson counts about rho = 1: the mean over bins within 5 sd (6e-4) of 1
+    assert np.mean(prof["rho"]) == pytest.approx(1.0, abs=3e-3) and np.allclose(prof["T"], 0.5)
