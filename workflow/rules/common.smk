@@ -160,7 +160,7 @@ def scene_then_case(pairs):
                     for name, c in cases.items()) or "(?!)"
 
 
-# The runs of one job per replica (rule simulate): every case that is not grouped.
+# The runs made one job per replica (rule simulate), every case that is not grouped.
 PER_REPLICA = [(name, case) for name, block in config["scenes"].items()
                for case in block["cases"] if case not in GROUPED[name]]
 
