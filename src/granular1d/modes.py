@@ -3,8 +3,8 @@ velocity distributions of cooling, against McNamara & Young's bimodal rigid gas;
 particle's velocities against the Maxwellian at T_wall).
 
 ``velocity_shape``: v / sqrt(<v^2>) of every particle at the last time (each replica by its
-own <v^2>), pooled over replicas and centred (``lab_frame``); its excess kurtosis and Sarle's bimodality
-coefficient BC = (skew^2 + 1) / (excess kurtosis + 3 (n - 1)^2 / ((n - 2)(n - 3))) (> 5/9
+own <v^2>, ``lab_frame``), pooled over replicas and centred; its excess kurtosis and Sarle's
+bimodality coefficient BC = (skew^2 + 1) / (excess kurtosis + 3 (n - 1)^2 / ((n - 2)(n - 3))) (> 5/9
 suggests two modes; 1/3 for a Gaussian, 1 for two points). BC passes 5/9 for a flat top too
 (a uniform sample: 0.555), so the dip between a mode either side of the mean
 (``two_mode_dip``) is the test of two modes: of the lab pool, of the pool in each replica's
