@@ -134,8 +134,9 @@ def test_version(capsys):
 
 def test_show_prints_parameters_provenance_and_recordings(capsys, tmp_path):
     path = tmp_path / "r.h5"
-    run_case("rigid", {"N": 20, "t_end": 5.0, "sample_dt": 0.5}, ["temperature", "com"], 4,
-             "s", "c", 2, path)
+    run_case(engine="rigid", run_params={"N": 20, "t_end": 5.0, "sample_dt": 0.5},
+             observables=["temperature", "com"], base_seed=4, scene_name="s", case="c",
+             replica=2, out=path)
     code, out, _ = run(capsys, "show", str(path))
     assert code == 0 and "checksums ok" in out
     for text in ("replica                  2", "base_seed                4", "git_commit",
@@ -162,8 +163,10 @@ def test_scene_replica_is_the_pipeline_replica_of_the_config(capsys, tmp_path):
                        "2", "--fidelity", "quick", "--config", str(config))
     assert code == 0, err
     ref = tmp_path / "ref.h5"
-    run_case("rigid", {"N": 20, "thermostat": "gaussian", "t_end": 4.0, "sample_dt": 0.5},
-             ["temperature", "com"], 5, "s", "g", 2, ref)
+    run_case(engine="rigid",
+             run_params={"N": 20, "thermostat": "gaussian", "t_end": 4.0, "sample_dt": 0.5},
+             observables=["temperature", "com"], base_seed=5, scene_name="s", case="g",
+             replica=2, out=ref)
     (a, attrs, _), (b, _, _) = read_run(out), read_run(ref)
     assert attrs["fidelity"] == "quick" and attrs["scene"] == "s" and set(a) == {"t", "T", "com"}
     assert all(np.array_equal(a[k], b[k]) for k in a)
@@ -199,14 +202,15 @@ def test_a_scene_in_segments_is_run_in_the_pipelines_segments(capsys, tmp_path):
     assert code == 0, err
     rep = scenes.replica(config, "s", "st", 0, "quick")
     ref = tmp_path / "ref.h5"
-    run_case(rep["engine"], rep["params"], rep["observables"], rep["base_seed"], "s", "st", 0,
-             ref, extra_attrs={"fidelity": "quick"}, segments=rep["segments"], log=print)
+    spec = dict(engine=rep["engine"], run_params=rep["params"], observables=rep["observables"],
+                base_seed=rep["base_seed"], scene_name="s", case="st", replica=0,
+                extra_attrs={"fidelity": "quick"})
+    run_case(**spec, out=ref, segments=rep["segments"], log=print)
     (a, attrs, _), (b, _, _) = read_run(cli_file), read_run(ref)
     assert set(a) == set(b) and "segment_profile_counts" in a and attrs["segments"] == 4
     assert all(np.array_equal(a[k], b[k]) for k in a)
     assert list(collect.runs_by_case([cli_file], config)) == ["st"]
-    run_case(rep["engine"], rep["params"], rep["observables"], rep["base_seed"], "s", "st", 0,
-             cli_file, extra_attrs={"fidelity": "quick"})  # one segment: another layout
+    run_case(**spec, out=cli_file)  # one segment: another layout
     with pytest.raises(OSError, match="attribute segments = 1 but the config gives 4"):
         collect.runs_by_case([cli_file], config)
 

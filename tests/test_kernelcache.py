@@ -76,6 +76,7 @@ def test_the_run_file_records_the_key_of_the_kernels_that_ran(tmp_path):
     from granular1d.store import read_run
 
     out = tmp_path / "run.h5"
-    run_case("rigid", {"N": 4, "t_end": 1.0, "sample_dt": 0.5}, ["temperature"], 0, "s", "c",
-             0, out, log=lambda *a: None)
+    run_case(engine="rigid", run_params={"N": 4, "t_end": 1.0, "sample_dt": 0.5},
+             observables=["temperature"], base_seed=0, scene_name="s", case="c", replica=0,
+             out=out, log=lambda *a: None)
     assert read_run(out)[1]["engine_code"] == kernelcache.engine_code("rigid")

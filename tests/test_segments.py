@@ -95,7 +95,8 @@ import sys
 from granular1d.runner import run_case
 p = dict(N=200, rho=0.2, gamma=0.01, T0=1.0, thermostat="wall_particle_nh",
          n_steps=40 * 20000, sample_every=100)
-run_case("soft", p, {obs!r}, 1998, "test", "kill", 0, sys.argv[1], segments=40)
+run_case(engine="soft", run_params=p, observables={obs!r}, base_seed=1998, scene_name="test",
+         case="kill", replica=0, out=sys.argv[1], segments=40)
 """
 
 

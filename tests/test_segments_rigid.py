@@ -40,7 +40,8 @@ RUN = """
 import sys
 from granular1d.runner import run_case
 p = dict(N=100, e=0.001, thermostat="stochastic", t_end=4000.0, sample_dt=1.0)
-run_case("rigid", p, {obs!r}, 1998, "test", "kill", 0, sys.argv[1], segments=40)
+run_case(engine="rigid", run_params=p, observables={obs!r}, base_seed=1998, scene_name="test",
+         case="kill", replica=0, out=sys.argv[1], segments=40)
 """
 
 

@@ -10,14 +10,19 @@ PARAMS = {"N": 50, "t_end": 20.0, "sample_dt": 0.5, "thermostat": "stochastic"}
 OBS = ["temperature", "com", "speed_hist"]
 
 
+def run_rigid(replica, out, scene="s", case="c"):
+    return run_case(engine="rigid", run_params=PARAMS, observables=OBS, base_seed=7,
+                    scene_name=scene, case=case, replica=replica, out=out)
+
+
 def datasets(path):
     with h5py.File(path, "r") as f:
         return {name: f["series"][name][()] for name in f["series"]}
 
 
 def test_same_seed_gives_identical_datasets(tmp_path):
-    a = run_case("rigid", PARAMS, OBS, 7, "s", "c", 3, tmp_path / "a.h5")
-    run_case("rigid", PARAMS, OBS, 7, "s", "c", 3, tmp_path / "b.h5")
+    a = run_rigid(3, tmp_path / "a.h5")
+    run_rigid(3, tmp_path / "b.h5")
     da, db = datasets(tmp_path / "a.h5"), datasets(tmp_path / "b.h5")
     assert set(da) == {"t", "T", "com", "speed_hist", "speed_hist_edges"}
     for name in da:
@@ -26,15 +31,15 @@ def test_same_seed_gives_identical_datasets(tmp_path):
 
 
 def test_replicas_and_cases_are_independent_streams(tmp_path):
-    run_case("rigid", PARAMS, OBS, 7, "s", "c", 0, tmp_path / "0.h5")
-    run_case("rigid", PARAMS, OBS, 7, "s", "c", 1, tmp_path / "1.h5")
+    run_rigid(0, tmp_path / "0.h5")
+    run_rigid(1, tmp_path / "1.h5")
     assert not np.array_equal(datasets(tmp_path / "0.h5")["T"], datasets(tmp_path / "1.h5")["T"])
     assert replica_seed(7, "s", "c", 0).entropy == replica_seed(7, "s", "d", 0).entropy
     assert replica_seed(7, "s", "c", 0).spawn_key != replica_seed(7, "s", "d", 0).spawn_key
 
 
 def test_provenance_attributes(tmp_path):
-    run_case("rigid", PARAMS, OBS, 7, "scene", "case", 2, tmp_path / "r.h5")
+    run_rigid(2, tmp_path / "r.h5", scene="scene", case="case")
     series, attrs, params = store.read_run(tmp_path / "r.h5")
     for key in ("package_version", "git_commit", "wall_s", "base_seed", "spawn_key",
                 "count_collisions", "param_N", "params_json", "observables"):

@@ -33,8 +33,9 @@ def pipeline_file(root, case, k, config=CONFIG, fidelity="quick"):
     """Write replica k of a case where the pipeline would, the way its simulate rule does."""
     rep = replica(config, "mini", case, k, fidelity)
     path = root / fidelity / "runs" / "mini" / case / f"seed{k}.h5"
-    run_case(rep["engine"], rep["params"], rep["observables"], rep["base_seed"], "mini", case,
-             k, path, extra_attrs={"fidelity": fidelity})
+    run_case(engine=rep["engine"], run_params=rep["params"], observables=rep["observables"],
+             base_seed=rep["base_seed"], scene_name="mini", case=case, replica=k, out=path,
+             extra_attrs={"fidelity": fidelity})
     return path
 
 

@@ -225,8 +225,9 @@ def cmd_run(args):
     stream = io.StringIO() if args.quiet else sys.stderr
     started = progress.start(engine, completed, observables, stream, scene=scene, case=case,
                              replica=replica, base_seed=seed, **extra)
-    result = run_case(engine, run_params, observables, seed, scene, case, replica, args.out,
-                      extra_attrs=extra, segments=segments,
+    result = run_case(engine=engine, run_params=run_params, observables=observables,
+                      base_seed=seed, scene_name=scene, case=case, replica=replica,
+                      out=args.out, extra_attrs=extra, segments=segments,
                       log=lambda line: progress.say(line, stream))
     progress.summary(result, started, stream)
     print(f"wrote {args.out}")

@@ -76,9 +76,11 @@ def replica_seed(base_seed, scene_name, case, replica):
     return np.random.SeedSequence(base_seed, spawn_key=(key, int(replica)))
 
 
-def run_case(engine, run_params, observables, base_seed, scene_name, case, replica, out,
+def run_case(*, engine, run_params, observables, base_seed, scene_name, case, replica, out,
              extra_attrs=None, segments=1, log=print):
-    """Run one replica and write it to `out`; return the engine result.
+    """Run one replica and write it to `out`; return the engine result. Keywords only:
+    engine, run_params, observables; base_seed with scene_name, case and replica (the
+    replica's seed and identity, `replica_seed`); out.
 
     segments > 1: the run goes in checkpointed segments (granular1d.segments) kept beside
     `out` until the run file is written, so a rerun after a kill resumes; wall_s is then

@@ -22,8 +22,9 @@ for seed, output, log in zip(seeds, sm.output, sm.log, strict=True):
                                      case=sm.wildcards.case, replica=seed,
                                      fidelity=sm.params.fidelity, base_seed=sm.params.base_seed)
             result = run_case(
-                engine, dict(sm.params.run), observables, sm.params.base_seed,
-                sm.wildcards.scene, sm.wildcards.case, seed, output,
+                engine=engine, run_params=dict(sm.params.run), observables=observables,
+                base_seed=sm.params.base_seed, scene_name=sm.wildcards.scene,
+                case=sm.wildcards.case, replica=seed, out=output,
                 extra_attrs={"fidelity": sm.params.fidelity}, segments=int(sm.params.segments),
                 log=lambda line: print(line, flush=True),
             )
