@@ -22,8 +22,8 @@ def work_estimate(engine, params):
     particle_units = steps x N. rigid: collisions of an ideal gas at the larger of T0 and
     T_wall, N^2 sqrt(T / pi) t_end / L (mean relative speed 2 sqrt(T / pi); an upper
     bound when a thermostatted gas cools); particle_units = collisions. Between reflecting
-    walls an inelastic gas cools by Haff's law, sqrt(T) = sqrt(T0) / (1 + C t) with
-    C = 4 rho e (1 - e) sqrt(T0 / pi), so t_end counts as ln(1 + C t_end) / C.
+    walls an inelastic gas cools by Haff's law, sqrt(T) = sqrt(T0) / (1 + C t) with C the
+    Haff rate (`cooling.haff_rate`), so t_end counts as ln(1 + C t_end) / C.
     """
     if engine == "soft":
         if params.get("h_mode") == "adaptive":
@@ -32,10 +32,12 @@ def work_estimate(engine, params):
         return params["n_steps"], "steps", params["n_steps"] * params["N"]
     T = max(params["T0"], params["T_wall"])
     t = params["t_end"]
-    haff = 4 * params["N"] / params["L"] * params["e"] * (1 - params["e"]) * math.sqrt(
-        params["T0"] / math.pi)
-    if params.get("thermostat") == "reflecting" and haff > 0:
-        T, t = params["T0"], math.log1p(haff * t) / haff
+    if params.get("thermostat") == "reflecting" and params["e"] > 0:
+        from .cooling import haff_rate  # only here: cooling imports pandas and scipy
+
+        haff = haff_rate(params["N"] / params["L"], params["e"], params["T0"])
+        if haff > 0:
+            T, t = params["T0"], math.log1p(haff * t) / haff
     collisions = params["N"] ** 2 * math.sqrt(T / math.pi) * t / params["L"]
     return collisions, "collisions (about)", collisions
 

@@ -26,6 +26,8 @@ import numpy as np
 import pandas as pd
 from scipy import optimize, stats
 
+from .cooling import haff_rate
+
 CONFIDENCE = 0.6827
 
 
@@ -130,15 +132,15 @@ def nmin_table(points, paper_N_min):
 def point_row(params, replicas, paper_N_min):
     """onset.csv's row of one point of the space: the fraction of its replicas that
     collapsed before t_end with its Clopper-Pearson 68 % interval, their collapse times
-    (median, range; the median also in units of the Haff time 1 / C, C = 4 rho e (1 - e)
-    sqrt(T0 / pi), rho = N / L), whether N lies above the paper's N_min, and the wall
+    (median, range; the median also in units of the Haff time 1 / C, C = `cooling.haff_rate`
+    at rho = N / L), whether N lies above the paper's N_min, and the wall
     seconds of all its replicas."""
     p, reps = params, replicas
     n = len(reps)
     k = sum(r["collapsed"] for r in reps)
     lo, hi = fraction_ci(k, n)
     t = np.array([r["t"] for r in reps if r["collapsed"]])
-    C = 4 * p["N"] / p["L"] * p["e"] * (1 - p["e"]) * np.sqrt(p["T0"] / np.pi)
+    C = haff_rate(p["N"] / p["L"], p["e"], p["T0"])
     return {
         "N": p["N"], "e": p["e"], "collapse_tol": p["collapse_tol"], "n_replicas": n,
         "n_collapsed": k, "fraction": k / n, "fraction_lo": lo, "fraction_hi": hi,

@@ -5,7 +5,7 @@ cut time) and the figure, beside the paper's quoted N_min for e = 0.005 (config/
 Per point of the space (N, collapse_tol; granular1d.onset.onset_table): the fraction of
 replicas in which the engine detects inelastic collapse before t_end, with its
 Clopper-Pearson 68 % interval (scipy), and the collapse times of those that did (median,
-range; also in units of the Haff time 1 / C, C = 4 rho e (1 - e) sqrt(T0 / pi), rho = N / L).
+range; also in units of the Haff time 1 / C, C = granular1d.cooling.haff_rate, rho = N / L).
 The detector's tolerance is a column of the space: a collapse found at the same time with a
 tolerance 1e4 times smaller (where the collision-rate backstop fires instead) is not an
 artefact of it.
