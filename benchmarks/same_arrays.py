@@ -4,12 +4,13 @@
 
 Runs every soft scene case of config/config.yaml (replica 0 of the quick lengths, cut to
 about `--budget` particle-steps) and a few extra cases (all observables, plain wall
-reflection, other dissipation exponents, a wall-particle run continued over 4 segments)
-with the engine at `--against` and the working copy's, from the same seed, and compares
-every series array, count, attribute (timings aside) and the final state with
-np.array_equal / ==. Prints one line per case and exits 1 on any difference. `--mode`
-forces the working copy's step to the chains in contact (`chains`) or the whole line
-(`line`) at every step instead of its switch between the two (soft.DENSE).
+reflection, other dissipation exponents, a lattice start with pairs in contact, a
+wall-particle run continued over 4 segments) with the engine at `--against` and the
+working copy's, from the same seed, and compares every series array, count, attribute
+(timings aside) and the final state with np.array_equal / ==. Prints one line per case
+and exits 1 on any difference. `--mode` forces the working copy's step to the chains in
+contact (`chains`) or the whole line (`line`) at every step instead of its switch between
+the two (soft.DENSE).
 """
 
 import argparse
@@ -63,6 +64,8 @@ def cases(budget):
                  "wall_particle_nh"):
         yield f"all observables/{kind}", dict(base, thermostat=kind, period_steps=7), ALL, 1
     yield "dense rho 1 (auto switch)", dict(base, rho=1.0, thermostat="stochastic"), ALL, 1
+    # pairs in contact at the lattice start (the stability table's rho = 0.9): its half kick
+    yield "start in contact rho 0.9", dict(base, rho=0.9, thermostat="reflecting"), ALL, 1
     yield "plain reflection", dict(base, thermostat="stochastic", wall_reflection="plain"), ALL, 1
     for p in (1.0, 1.5, 0.7):
         yield f"dis_exponent {p}", dict(base, thermostat="gaussian", dis_exponent=p), ALL, 1
@@ -75,11 +78,10 @@ def cases(budget):
                                              eq_steps=0), ALL, 4
 
 
-def _old_state(st):
-    return {"x": st["x"], "v_half": st["v_half"], "wall": st["wall"], "t": st["t"]}
-
-
-def _new_state(st):
+def _state(st):
+    """The final state as a dict (refs before soft.State returned one)."""
+    if isinstance(st, dict):
+        return {"x": st["x"], "v_half": st["v_half"], "wall": st["wall"], "t": st["t"]}
     return {"x": st.x, "v_half": st.v_half, "wall": np.array([st.x_w, st.p_w, st.zeta]),
             "t": st.t}
 
@@ -109,12 +111,12 @@ def run_pair(old, params, obs, n_seg):
     elif n_seg > 1:
         p["n_steps"] //= n_seg
     out = []
-    for engine, conv in ((old, _old_state), (soft, _new_state)):
+    for engine in (old, soft):
         rng, state, res = np.random.default_rng(0), None, []
         for _ in range(n_seg):
             r = engine.simulate(p, obs, rng, state=state, return_state=True)
             state = r["state"]
-            r["state"] = conv(state)
+            r["state"] = _state(state)
             res.append(r)
         out.append(res)
     return out

@@ -57,6 +57,23 @@ def test_thomas_equals_solve_banded():
     np.testing.assert_allclose(soft.thomas(lower, diag, upper, rhs), ref, rtol=1e-13, atol=1e-14)
 
 
+def test_wca_force_is_minus_the_slope_of_the_potential_and_both_vanish_at_rc():
+    """The loop's WCA force and energy (`_wca_force`, `_wca_energy`, behind `wca_force` and
+    `wca_potential`): F = -dU/dr over the core (central differences, d = 1e-6: error ~1e-9),
+    U = F = 0 at the cut rc = 2^(1/6); the start's vectorised force (`_forces`) agrees to
+    the last bits."""
+    r = np.linspace(0.9, soft.RC - 1e-3, 200)
+    d = 1e-6
+    slope = (soft.wca_potential(r + d) - soft.wca_potential(r - d)) / (2 * d)
+    np.testing.assert_allclose(soft.wca_force(r), -slope, rtol=1e-7, atol=1e-6)
+    at_rc = np.array([soft.RC * (1 - 1e-12)])
+    assert abs(soft.wca_potential(at_rc)[0]) < 1e-9 and abs(soft.wca_force(at_rc)[0]) < 1e-9
+    x = np.cumsum(np.r_[0.5, 1.0 + 0.12 * np.random.default_rng(0).random(30)])
+    a, _ = soft._forces(x, soft.X_TETHER, False)
+    F = soft.wca_force(np.diff(x))
+    np.testing.assert_allclose(a, np.r_[-F, 0.0] + np.r_[0.0, F], rtol=1e-13, atol=1e-12)
+
+
 def _spec_step(x, v, h, gamma, p):
     """One step of SPEC's tridiagonal system, dense, in NumPy."""
     n = len(x)
@@ -90,6 +107,25 @@ def test_compiled_step_equals_dense_spec_system():
     x_ref, v_ref = _spec_step(x, v, h, 3.0, 0.5)
     np.testing.assert_allclose(out["state"].v_half, v_ref, rtol=1e-12, atol=1e-13)
     np.testing.assert_allclose(out["state"].x, x_ref, rtol=1e-14, atol=1e-13)
+
+
+@pytest.mark.parametrize("thermostat", ["stochastic", "wall_particle_nh"])
+def test_whole_line_step_gives_the_arrays_of_the_chains_step(monkeypatch, thermostat):
+    """The dense step (`_sweep_all`, `_back_drift`: the whole line) and the chains' step
+    (`_kick`) are one sweep: either forced at every step gives the same arrays bit for bit
+    (rho = 0.95: most pairs in contact, some not)."""
+    params = base(N=64, rho=0.95, gamma=0.1, thermostat=thermostat, T_wall=1.5, n_steps=3000,
+                  sample_every=50, eq_steps=1000)
+    out = []
+    for dense in (np.inf, -1.0):  # chains only, the whole line only
+        monkeypatch.setattr(soft, "DENSE", dense)
+        out.append(soft.simulate(params, list(soft.OBSERVABLES), np.random.default_rng(3),
+                                 return_state=True))
+    chains, line = out
+    for key, value in chains["series"].items():
+        assert np.array_equal(value, line["series"][key]), key
+    assert chains["counts"] == line["counts"]
+    assert np.array_equal(chains["state"].v_half, line["state"].v_half)
 
 
 def _runs(touch, wall):

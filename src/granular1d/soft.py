@@ -81,14 +81,19 @@ Maxwell-Boltzmann velocities at T0, total momentum zero, rescaled so (1/N) sum v
 exactly. A lattice closer than sigma = 1 (rho > 1) is an overlapping start.
 
 Code: `init(params, rng) -> State` and `run(state, params, observables, rng) -> (State,
-result)` over typed records (`State`, `Model`, `Clock`, `Recorders`, `Work`, `Carry`: NamedTuples
-numba compiles and caches); `simulate` is the two in one call. The time loop `_kernel` calls
-one small inlined function per job: `_advance` (the particles' step: `_contacts`, the
-contact bookkeeping; `_kick`, the implicit step of the chains in contact, made of
-`_sweep_forward` (forces + Thomas forward sweep) and the back substitution; `_drift`; or
-`_sweep_all` + `_back_drift` for the whole line, compiled apart rather than inlined: as
-fast, measured), `_sample` + `_record` (sums and
-recordings at sample steps), `_resync` (adaptive step), `_left_boundary`, `_right_wall`.
+result)` over typed records (`State`, `Model`, `Clock`, `Recorders`, `Work`, `Carry`, `Step`:
+NamedTuples numba compiles and caches); `simulate` is the two in one call. The time loop
+`_kernel` (its result: `Outcome`) calls one small inlined function per job, each given the
+step's values (`Step`): `_advance` (the particles' step: `_contacts`, the contact
+bookkeeping; `_kick`, the implicit step of the chains in contact, per chain `_sweep`
+(forces + Thomas forward sweep) and `_back_substitute`; `_drift`; or the same two passes
+over the whole line, `_sweep_all` + `_back_drift`, compiled apart rather than inlined),
+`_sample` + `_record` (sums and recordings at sample steps), `_resync` (adaptive step),
+`_left_boundary`, `_right_wall`. Each formula is written once: the WCA force and energy
+(`_wca_force`, `_wca_energy`, also behind `wca_force` and `wca_potential`; the start's half
+kick keeps its own vectorised force, `_forces`), a row of the implicit system
+(`_thomas_row`), the sweeps over a chain or the whole line (`_sweep`, `_back_substitute`),
+the drift x + h v (`_moved`).
 
 Performance: pay only for contacts. A particle out of contact on both sides has the identity
 as its row of the tridiagonal system (g = 0, no force), so v(t + h/2) = v(t - h/2) and it
@@ -98,13 +103,13 @@ vectorised pass, then a scan that skips 8 pairs without contact per test) and so
 those; the Thomas
 sweep's rows start afresh at a chain's first particle (no division chain across chains).
 When nearly all pairs are in contact (> DENSE) one sweep of the whole line (no chain ends
-to find) runs instead. The loop is compiled without numba's reference counting
-(it allocates nothing): with it, every call of a small function on arrays costs ~4 ns per
-array. And with numba's error_model "numpy": no test for zero before every division (a
-division by zero gives inf; a gap of 0 then fails the gap check before v is written).
-Figures: benchmarks/bench.py, docs/validation.md. numba's on-disk cache holds the compiled
-loop; call `warmup()` once before starting parallel jobs so they load it instead of
-racing to write it.
+to find) runs instead. The loop is compiled without numba's reference counting (it
+allocates nothing, and the small functions then take arrays and records for free) and with
+numba's error_model "numpy": no test for zero before every division (a division by zero
+gives inf; a gap of 0 then fails the gap check before v is written). What these choices
+measured: docs/numerics.md, "Measured costs of the compiled loops"; figures:
+benchmarks/bench.py. numba's on-disk cache holds the compiled loop; call `warmup()` once
+before starting parallel jobs so they load it instead of racing to write it.
 
 Stability: the run stops with `InstabilityError` (cause and a smaller h) when a gap r falls
 below r_crit(h), where h * sqrt(2 U''(r)) = 1.5 (the collision is resolved by < ~4 steps
@@ -112,10 +117,9 @@ per oscillation period; leap-frog diverges at 2), when particles pass through ea
 leave the box, or when anything becomes non-finite. Nothing NaN is ever returned.
 It also stops when a pair in contact has h gamma D^p > DAMP_MAX = 3: the implicit midpoint
 step multiplies the pair's relative velocity by (1 - x)/(1 + x), which for x > 3 is below
--1/2, a spurious reversal (the contact bounces instead of being overdamped). Found by the
-stability table: gamma = 1e5, h = 0.002, N = 100, rho = 0.83, reflecting walls completed
-with T(t = 40) = 1.17e-3, 5.4 times the h-converged 2.18e-4 (h = 5e-4 and 2e-5 agree to
-0.1 %), the energy falling throughout, so nothing flagged it.
+-1/2, a spurious reversal (the contact bounces instead of being overdamped): such a run
+completes, its energy falling throughout, with a wrong temperature (the stability table's
+case: docs/numerics.md, "Checks before any job").
 `preflight` (run by the pipeline at parse time and by every runner.run_case) refuses in
 advance what is known to fail: rho > 1 (overlapping lattice), h > h_limit(T) for the
 hottest expected temperature (a 25 kT collision must stay within the run-time limit),
@@ -141,9 +145,8 @@ OMEGA_H_MAX = 1.5  # stop when h * omega(closest gap) exceeds this
 # pair's relative velocity by (1 - x) / (1 + x) < -1/2, a reversal instead of a decay
 DAMP_MAX = 3.0
 # Above this fraction of pairs in contact a step sweeps the whole line (`_sweep_all`) instead
-# of the chains in contact (`_contacts`, `_kick`). The fraction is probed every PROBE_EVERY
-# steps (and at samples). Crossover between 90 % (chains 3 % faster) and 98 % (line 2 %
-# faster): docs/validation.md, "Speed".
+# of the chains in contact (`_contacts`, `_kick`), near where the two cost the same
+# (docs/numerics.md). The fraction is probed every PROBE_EVERY steps (and at samples).
 DENSE = 0.94
 PROBE_EVERY = 64
 
@@ -161,10 +164,10 @@ F_SAMPLED = sum(_FLAG_OF[name]
 F_SERIES = sum(_FLAG_OF[name] for name in observe.names("soft", observe.SERIES))
 X_TETHER = -RC  # the wall particle's tether (wall_particle_nh)
 
-# The compiled loops index with unsigned integers (`np.uint64(i)`, `i + U1`): numba puts a
-# negative-index fix-up on every access with a signed index (3 instructions and a register
-# each; rho = 0.83: 11.0 -> 8.4 ns per particle for the scan and solve, docs/validation.md).
-U1 = np.uint64(1)
+# The compiled loops index with unsigned integers (`np.uint64(i)`, `i + U1`, `U0`): numba
+# puts a negative-index fix-up on every access with a signed index (3 instructions and a
+# register each; what it cost: docs/numerics.md).
+U0, U1 = np.uint64(0), np.uint64(1)
 
 # status codes of the kernel
 OK, ERR_GAP, ERR_BOX, ERR_NAN, ERR_BUDGET, ERR_DAMP = 0, 1, 2, 3, 4, 5
@@ -172,9 +175,15 @@ OK, ERR_GAP, ERR_BOX, ERR_NAN, ERR_BUDGET, ERR_DAMP = 0, 1, 2, 3, 4, 5
 
 # --------------------------------------------------------------------------- physics helpers
 def wca_potential(r):
+    """U(r) of the WCA pair potential (0 from rc on) for a number or an array (`_wca_energy`)."""
     r = np.asarray(r, dtype=float)
-    ir6 = r**-6.0
-    return np.where(r < RC, 4.0 * (ir6 * ir6 - ir6) + 1.0, 0.0)
+    return _wca_of(r.ravel(), False).reshape(r.shape)
+
+
+def wca_force(r):
+    """-U'(r) of the WCA pair potential (0 from rc on) for a number or an array (`_wca_force`)."""
+    r = np.asarray(r, dtype=float)
+    return _wca_of(r.ravel(), True).reshape(r.shape)
 
 
 def suggest_h(h, gap=None, T=None):
@@ -190,10 +199,8 @@ def suggest_h(h, gap=None, T=None):
 
 # A head-on pair collision in a 1D gas at temperature T has relative kinetic energy E with
 # P(> E) = exp(-E / T) (flux-weighted relative velocity). 25 kT: probability 1.4e-11 per
-# collision, so a run of 1e9 collisions meets it with probability ~1 %. Measured with the
-# 20 kT limit h20 (N = 100, rho = 0.83, stochastic wall, T0 = T_wall = T in 1..1000): h20
-# ran 1e5 steps at every T, 1.5 h20 tripped the run-time check within 1.1e4 steps; the
-# 25 kT limit is 0.88-0.89 h20.
+# collision, so a run of 1e9 collisions meets it with probability ~1 % (the margin measured
+# at the 20 kT and 25 kT limits: docs/numerics.md, "Checks before any job").
 RARE_COLLISION_KT = 25.0
 
 
@@ -348,6 +355,36 @@ class Carry(NamedTuple):
     fresh: bool
 
 
+class Step(NamedTuple):
+    """The step the loop takes: its number i, start time t, size h and the closest gap it
+    resolves (r_crit(h)); whether it samples x(t), v(t), counts for the averages (from
+    eq_steps / t_eq on) and for the boundary energy; the wall particle's push on particle 0
+    at x(t) (0 without one)."""
+    i: int
+    t: float
+    h: float
+    rcrit: float
+    sample: bool
+    in_eq: bool
+    boundary: bool
+    f_w0: float
+
+
+class Outcome(NamedTuple):
+    """What the time loop returns: status (OK or ERR_*), the step it stopped at (OK: the
+    steps taken), the failure's index and value, the wall particle (x_w, p_w, zeta), the step
+    size h of the last step and the time of the last sample (adaptive)."""
+    status: int
+    step: int
+    index: int
+    value: float
+    x_w: float
+    p_w: float
+    zeta: float
+    h: float
+    t_sample: float
+
+
 # counters of the loop (Recorders.counts), by slot; the last three (and the sums) only over
 # the steps after eq_steps that the boundary energy counts
 COUNTERS = ("wall_hits_left", "wall_hits_right", "thermostat_events",
@@ -377,6 +414,22 @@ def _wca_energy(r):
     ir2 = 1.0 / (r * r)
     ir6 = ir2 * ir2 * ir2
     return 4.0 * (ir6 * ir6 - ir6) + 1.0
+
+
+@numba.njit(cache=True)
+def _wca_of(r, force):
+    """`_wca_force` (force) or `_wca_energy` of each gap in the array r, 0 from rc on."""
+    out = np.zeros(r.shape[0])
+    for i in range(r.shape[0]):
+        if r[i] < RC:
+            out[i] = _wca_force(r[i]) if force else _wca_energy(r[i])
+    return out
+
+
+@numba.njit(cache=True, inline="always")
+def _moved(x, v, h):
+    """The leap-frog's drift: x(t + h) = x(t) + h v(t + h/2)."""
+    return x + h * v
 
 
 @numba.njit(cache=True)
@@ -473,24 +526,19 @@ def dissipative_step(x, v, a, h, gamma, p):
 
 
 @numba.njit(cache=True, inline="always")
-def _thomas_row(v_i, v_prev, v_next, gl, gr, a, h, cq_prev, dp_prev):
-    """Row i of the implicit step (hg / 2 couplings gl to the left, gr to the right, force a):
-    its Thomas coefficients (cq, dp) from those of row i - 1 (a chain's first row: gl = 0,
-    cq_prev = dp_prev = 0 give 1 / (1 + gr) and rhs / (1 + gr) exactly)."""
-    rhs = v_i * (1.0 - gl - gr) + gl * v_prev + gr * v_next + h * a
-    inv = 1.0 / (1.0 + gl + gr - gl * cq_prev)
-    return gr * inv, (rhs + gl * dp_prev) * inv
-
-
-@numba.njit(cache=True, inline="always")
-def _thomas_row_line(v_i, v_prev, v_next, gl, gr, a, h, cq_prev, dp_prev):
-    """`_thomas_row` for a sweep of the whole line: a row with gl = 0 (a chain's first) does
-    not depend on the one before (same result), and the branch breaks the division chain."""
-    if gl == 0.0:
-        rhs = v_i * (1.0 - gl - gr) + gl * v_prev + gr * v_next + h * a
+def _thomas_row(v_i, v_prev, v_next, gl, gr, ha, prev, first):
+    """Row i of the implicit step ((h/2) g couplings gl to the left, gr to the right, velocity
+    kick ha = h a): its Thomas coefficients (cq, dp) from those of row i - 1, prev (a chain's
+    first row: gl = 0, prev = (0, 0) give 1 / (1 + gr) and rhs / (1 + gr) exactly). `first`
+    (gl = 0) takes that result without prev: the same numbers, and no wait for the division
+    of the row before (the whole-line sweep, where rows out of contact are many)."""
+    rhs = v_i * (1.0 - gl - gr) + gl * v_prev + gr * v_next + ha
+    if first:
         inv = 1.0 / (1.0 + gr)
         return gr * inv, rhs * inv
-    return _thomas_row(v_i, v_prev, v_next, gl, gr, a, h, cq_prev, dp_prev)
+    cq_prev, dp_prev = prev
+    inv = 1.0 / (1.0 + gl + gr - gl * cq_prev)
+    return gr * inv, (rhs + gl * dp_prev) * inv
 
 
 @numba.njit(cache=True, inline="always")
@@ -529,128 +577,117 @@ def _contacts(x, wall_contact, flags, words, edges, fresh):
 
 
 @numba.njit(cache=True, inline="always")
-def _sweep_forward(x, v, cq, dp, lo, hi, f_left, h, m, gmin, imin):
-    """Pass 1 over one chain lo..hi (f_left: the force on particle lo from its left): the
-    pair forces at x(t), the couplings (h/2) gamma D^p and the Thomas forward sweep, fused.
-    Returns (status, index, value, gmin, imin): ERR_DAMP at the first pair with
-    h gamma D^p > DAMP_MAX; gmin, imin the closest pair so far. lo, hi: np.uint64 (`U1`)."""
+def _sweep(x, v, w, chain, f_left, h, m, line):
+    """Pass 1 over one chain lo..hi (np.uint64, `U1`; f_left: the force on particle lo from
+    its left): the pair forces at x(t), the couplings (h/2) gamma D^p and the Thomas forward
+    sweep, fused, into w.cq, w.dp. `line`: the chain is the whole line, whose pairs out of
+    contact get no force and no coupling (a chain's pairs are all in contact). Returns
+    (status, index, value): ERR_DAMP at the first pair with h gamma D^p > DAMP_MAX, else OK
+    with the closest pair and its gap."""
+    lo, hi = chain
+    cq, dp = w.cq, w.dp
     h2 = 0.5 * h
     dissip = m.gamma > 0.0
+    gmin = np.inf
+    imin = -1
     gl = 0.0
-    cq_prev = 0.0
-    dp_prev = 0.0
-    v_prev = v[lo - U1] if lo > np.uint64(0) else 0.0
+    row = (0.0, 0.0)
+    v_prev = v[lo - U1] if lo > U0 else 0.0
     v_i = v[lo]
-    for i in range(lo, hi):  # the rows in contact with their right neighbour
+    for i in range(lo, hi):  # the rows with a right neighbour in the chain
         v_next = v[i + U1]
         r = x[i + U1] - x[i]
         if r < gmin:
             gmin = r
             imin = np.int64(i)
-        F = _wca_force(r)
+        F = 0.0
         gr = 0.0
-        if dissip:
-            gr = h2 * _g_of(RC - r, m.gamma, m.pmode, m.p)
-            if gr > 0.5 * DAMP_MAX:
-                return ERR_DAMP, np.int64(i), 2.0 * gr, gmin, imin
-        cq_prev, dp_prev = _thomas_row(v_i, v_prev, v_next, gl, gr, f_left - F, h,
-                                       cq_prev, dp_prev)
-        cq[i] = cq_prev
-        dp[i] = dp_prev
+        if not line or r < RC:
+            F = _wca_force(r)
+            if dissip:
+                gr = h2 * _g_of(RC - r, m.gamma, m.pmode, m.p)
+                if gr > 0.5 * DAMP_MAX:
+                    return ERR_DAMP, np.int64(i), 2.0 * gr
+        row = _thomas_row(v_i, v_prev, v_next, gl, gr, h * (f_left - F), row,
+                          line and gl == 0.0)
+        cq[i], dp[i] = row
         f_left = F
         gl = gr
         v_prev = v_i
         v_i = v_next
     v_next = v[hi + U1] if hi + U1 < np.uint64(x.shape[0]) else 0.0  # the last row: no contact
-    cq_prev, dp_prev = _thomas_row(v_i, v_prev, v_next, gl, 0.0, f_left - 0.0, h, cq_prev,
-                                   dp_prev)
-    cq[hi] = cq_prev
-    dp[hi] = dp_prev
-    return OK, -1, 0.0, gmin, imin
+    row = _thomas_row(v_i, v_prev, v_next, gl, 0.0, h * (f_left - 0.0), row, line and gl == 0.0)
+    cq[hi], dp[hi] = row
+    return OK, imin, gmin
 
 
 @numba.njit(cache=True, inline="always")
-def _kick(x, v, cq, dp, edges, n, f_w0, h, m, rcrit):
-    """v(t + h/2) of every chain (forward sweeps, then back substitutions from the right);
-    the particles in free flight keep their velocity (their row of the system is the
+def _back_substitute(x, v, w, chain, h, drift):
+    """Pass 2 over one chain lo..hi (np.uint64) from its right end: v(t + h/2) = dp + cq v_next
+    (the last row's cq is 0: no contact to its right); with `drift`, x(t + h) in the same
+    pass."""
+    lo, hi = chain
+    cq, dp = w.cq, w.dp
+    vn = v[hi + U1] if hi + U1 < np.uint64(x.shape[0]) else 0.0
+    for j in range(hi - lo + U1):  # i = hi, ..., lo
+        i = hi - np.uint64(j)
+        vn = dp[i] + cq[i] * vn
+        v[i] = vn
+        if drift:
+            x[i] = _moved(x[i], vn, h)
+
+
+@numba.njit(cache=True, inline="always")
+def _chain(edges, k):
+    """Chain k's first and last particle (np.uint64)."""
+    return np.uint64(edges[2 * k]), np.uint64(edges[2 * k + 1])
+
+
+@numba.njit(cache=True, inline="always")
+def _kick(x, v, w, n, now, m):
+    """v(t + h/2) of the n chains in w.edges (forward sweeps, then back substitutions from the
+    right); the particles in free flight keep their velocity (their row of the system is the
     identity). Returns (status, index, value): ERR_DAMP, or ERR_GAP at the closest pair if it
-    is below rcrit; v is untouched on an error."""
+    is below now.rcrit; v is untouched on an error."""
     gmin = np.inf
     imin = -1
     for k in range(n):
-        lo, hi = edges[2 * k], edges[2 * k + 1]
-        status, index, value, gmin, imin = _sweep_forward(
-            x, v, cq, dp, np.uint64(lo), np.uint64(hi), f_w0 if lo == 0 else 0.0, h, m, gmin,
-            imin)
+        chain = _chain(w.edges, k)
+        status, index, value = _sweep(x, v, w, chain, now.f_w0 if chain[0] == U0 else 0.0,
+                                      now.h, m, False)
         if status != OK:
             return status, index, value
-    if not gmin > rcrit:
+        if value < gmin:
+            gmin = value
+            imin = index
+    if not gmin > now.rcrit:
         return ERR_GAP, imin, gmin
-    N = np.uint64(x.shape[0])
     for k in range(n - 1, -1, -1):
-        lo, hi = edges[2 * k], edges[2 * k + 1]
-        b = np.uint64(hi)
-        vn = v[b + U1] if b + U1 < N else 0.0
-        for j in range(hi - lo + 1):  # i = hi, ..., lo
-            i = b - np.uint64(j)
-            vn = dp[i] + cq[i] * vn
-            v[i] = vn
+        _back_substitute(x, v, w, _chain(w.edges, k), now.h, False)
     return OK, -1, 0.0
 
 
-@numba.njit(cache=True, error_model="numpy")
-def _sweep_all(x, v, cq, dp, f_left, h, m, rcrit):
-    """Pass 1 of a dense step (most pairs in contact): `_sweep_forward` over all particles,
-    checking every pair (f_left: the force on particle 0 from the wall particle). Returns
-    (status, index, value): ERR_DAMP at the first pair with h gamma D^p > DAMP_MAX,
-    ERR_GAP at the closest pair if it is below rcrit."""
-    N = x.shape[0]
-    h2 = 0.5 * h
-    dissip = m.gamma > 0.0
-    gmin = np.inf
-    imin = -1
-    gl = 0.0
-    cq_prev = 0.0
-    dp_prev = 0.0
-    v_prev = 0.0
-    v_i = v[0]
-    for i in range(N):
-        v_next = 0.0
-        F = 0.0
-        gr = 0.0
-        if i < N - 1:
-            v_next = v[i + 1]
-            r = x[i + 1] - x[i]
-            if r < gmin:
-                gmin = r
-                imin = i
-            if r < RC:
-                F = _wca_force(r)
-                if dissip:
-                    gr = h2 * _g_of(RC - r, m.gamma, m.pmode, m.p)
-                    if gr > 0.5 * DAMP_MAX:
-                        return ERR_DAMP, i, 2.0 * gr
-        cq_prev, dp_prev = _thomas_row_line(v_i, v_prev, v_next, gl, gr, f_left - F, h,
-                                            cq_prev, dp_prev)
-        cq[i] = cq_prev
-        dp[i] = dp_prev
-        f_left = F
-        gl = gr
-        v_prev = v_i
-        v_i = v_next
-    if not gmin > rcrit:
-        return ERR_GAP, imin, gmin
+# The whole-line passes are compiled apart rather than inlined (as fast), and, allocating
+# nothing, like the loop without reference counting.
+@numba.njit(cache=True, _nrt=False, error_model="numpy")
+def _sweep_all(x, v, w, now, m):
+    """Pass 1 of a dense step (most pairs in contact): `_sweep` over the whole line, every
+    pair checked (now.f_w0: the wall particle's push on particle 0). Returns (status, index,
+    value): ERR_DAMP as `_sweep`, ERR_GAP at the closest pair if it is below now.rcrit."""
+    status, index, value = _sweep(x, v, w, (U0, np.uint64(x.shape[0] - 1)),
+                                  now.f_w0, now.h, m, True)
+    if status != OK:
+        return status, index, value
+    if not value > now.rcrit:
+        return ERR_GAP, index, value
     return OK, -1, 0.0
 
 
-@numba.njit(cache=True, error_model="numpy")
-def _back_drift(x, v, cq, dp, h):
-    """Pass 2 of a dense step without a sample: back substitution v(t + h/2), drift x(t + h)."""
-    vn = 0.0
-    for i in range(x.shape[0] - 1, -1, -1):
-        vn = dp[i] + cq[i] * vn
-        v[i] = vn
-        x[i] += h * vn
+@numba.njit(cache=True, _nrt=False, error_model="numpy")
+def _back_drift(x, v, w, h):
+    """Pass 2 of a dense step without a sample: `_back_substitute` over the whole line, with
+    the drift x(t + h)."""
+    _back_substitute(x, v, w, (U0, np.uint64(x.shape[0] - 1)), h, True)
 
 
 @numba.njit(cache=True, inline="always")
@@ -659,37 +696,36 @@ def _drift(x, v, h, flags):
     same pass over x."""
     N = x.shape[0]
     for i in range(N - 1):  # x(t + h) of i + 1 computed twice: no dependence, vectorised
-        xi = x[i] + h * v[i]
-        flags[i] = 1 if (x[i + 1] + h * v[i + 1]) - xi < RC else 0
+        xi = _moved(x[i], v[i], h)
+        flags[i] = 1 if _moved(x[i + 1], v[i + 1], h) - xi < RC else 0
         x[i] = xi
-    x[N - 1] += h * v[N - 1]
+    x[N - 1] = _moved(x[N - 1], v[N - 1], h)
 
 
 @numba.njit(cache=True, inline="always")
-def _advance(x, v, w, f_w0, h, m, c, rcrit, sample, step, carry):
+def _advance(x, v, w, now, m, c, carry):
     """The particles' step: v(t + h/2), and x(t + h) unless at a sample (v(t - h/2) is then
-    kept in v_old). Only the chains in contact are solved and the rest drifts; when more than
-    c.dense (c: the `Clock`) of the pairs were in contact at the last probe (every
-    PROBE_EVERY steps and at samples), the whole line is swept at once. f_w0: the wall
+    kept in w.v_old). Only the chains in contact are solved and the rest drifts; when more
+    than c.dense (c: the `Clock`) of the pairs were in contact at the last probe (every
+    PROBE_EVERY steps and at samples), the whole line is swept at once. now.f_w0: the wall
     particle's push on particle 0, which starts a chain when nonzero (a contact whose force
     rounds to 0 leaves particle 0's row the identity: free flight, as the whole-line sweep
     has it too); w: the `Work` arrays; carry: the last step's `Carry`. Returns (status,
     index, value, carry)."""
-    cq, dp, v_old, edges, flags, words = w
-    probe = sample or step % PROBE_EVERY == 0
+    probe = now.sample or now.i % PROBE_EVERY == 0
     if carry.dense and not probe:
-        status, index, value = _sweep_all(x, v, cq, dp, f_w0, h, m, rcrit)
+        status, index, value = _sweep_all(x, v, w, now, m)
         if status == OK:
-            _back_drift(x, v, cq, dp, h)
+            _back_drift(x, v, w, now.h)
         return status, index, value, Carry(True, False)
-    if sample:
+    if now.sample:
         for i in range(x.shape[0]):
-            v_old[i] = v[i]
-    n, pairs = _contacts(x, f_w0 != 0.0, flags, words, edges, carry.fresh)
+            w.v_old[i] = v[i]
+    n, pairs = _contacts(x, now.f_w0 != 0.0, w.flags, w.words, w.edges, carry.fresh)
     dense = pairs > c.dense * (x.shape[0] - 1) if probe else carry.dense
-    status, index, value = _kick(x, v, cq, dp, edges, n, f_w0, h, m, rcrit)
-    if status == OK and not sample:
-        _drift(x, v, h, flags)
+    status, index, value = _kick(x, v, w, n, now, m)
+    if status == OK and not now.sample:
+        _drift(x, v, now.h, w.flags)
         return status, index, value, Carry(dense, True)
     return status, index, value, Carry(dense, False)
 
@@ -705,11 +741,13 @@ def _hist_add(hist, value, vmax, scale, nb):
 
 
 @numba.njit(cache=True, inline="always")
-def _sample(x, v_old, v, h, m, rec, in_eq, adaptive):
-    """A sample step after the kick: at x(t) and v(t) = [v(t-h/2) + v(t+h/2)]/2 (v_old: v(t-h/2))
-    the sums (v^2, x, pair energy, dissipated power) and the per-particle recordings; then
-    the drift (adaptive: v(t) is left in v_old for `_resync`). Returns the four sums."""
+def _sample(x, v_old, v, now, m, rec, adaptive):
+    """A sample step `now` after the kick: at x(t) and v(t) = [v(t-h/2) + v(t+h/2)]/2 (v_old:
+    v(t-h/2)) the sums (v^2, x, pair energy, dissipated power) and the per-particle
+    recordings; then, in the same pass, the drift (adaptive: v(t) is left in v_old for
+    `_resync`). Returns the four sums."""
     N = x.shape[0]
+    h, in_eq = now.h, now.in_eq
     fl = rec.flags
     do_en = (fl & F_EN) != 0
     do_dis = (fl & F_DIS) != 0 and m.gamma > 0.0
@@ -755,30 +793,38 @@ def _sample(x, v_old, v, h, m, rec, in_eq, adaptive):
         if adaptive:
             v_old[i] = vt  # the drift follows once the new step is known
         else:
-            x[i] = xi + h * vn
+            x[i] = _moved(xi, vn, h)
     return s_v2, s_x, s_pe, s_dis
 
 
 @numba.njit(cache=True, inline="always")
-def _wall_particle_kick(x_w, p_w, zeta, f_w0, h, m):
-    """The wall particle's p(t + h/2): tether and WCA force, implicit Nose-Hoover friction."""
+def _wall_particle_kick(wall, f_w0, h, m):
+    """The wall particle's p(t + h/2) (wall = x_w, p_w = p(t - h/2), zeta at t): tether and
+    WCA force, implicit Nose-Hoover friction."""
+    x_w, p_w, zeta = wall
     h2 = 0.5 * h
     f = -m.tether_k * (x_w - m.x_tether) - f_w0
     return (p_w * (1.0 - h2 * zeta) + h * f) / (1.0 + h2 * zeta)
 
 
 @numba.njit(cache=True, inline="always")
-def _record(rec, k, t, N, sums, nh, wall, f_w0, x0, h, m, in_eq):
-    """Write sample k at time t from the sums of `_sample` (x0: particle 0 at t), and the
-    wall particle's velocity to its histogram."""
+def _wall_particle_v(wall, f_w0, h, m):
+    """The wall particle's p(t) = [p(t - h/2) + p(t + h/2)] / 2."""
+    return 0.5 * (wall[1] + _wall_particle_kick(wall, f_w0, h, m))
+
+
+@numba.njit(cache=True, inline="always")
+def _record(rec, k, sums, N, now, wall, x0, m):
+    """Write sample k at the time of step `now` from the sums of `_sample` (x0: particle 0 at
+    t), and the wall particle's velocity to its histogram."""
     s_v2, s_x, s_pe, s_dis = sums
-    x_w, p_w, zeta = wall
     fl = rec.flags
-    if nh and in_eq and (fl & F_WH) != 0:
-        p_new = _wall_particle_kick(x_w, p_w, zeta, f_w0, h, m)
-        rec.counts[C_WH_OVER] += _hist_add(rec.wall_v_hist, 0.5 * (p_w + p_new), rec.vmax,
-                                           rec.nb / (2.0 * rec.vmax), rec.nb)
-    rec.t[k] = t
+    nh = m.kind == walls.WALL_PARTICLE_NH
+    if nh and now.in_eq and (fl & F_WH) != 0:
+        rec.counts[C_WH_OVER] += _hist_add(rec.wall_v_hist,
+                                           _wall_particle_v(wall, now.f_w0, now.h, m),
+                                           rec.vmax, rec.nb / (2.0 * rec.vmax), rec.nb)
+    rec.t[k] = now.t
     if fl & F_T:
         rec.T[k] = s_v2 / N
     if fl & F_COM:
@@ -789,8 +835,9 @@ def _record(rec, k, t, N, sums, nh, wall, f_w0, x0, h, m, in_eq):
         ke = 0.5 * s_v2
         rec.particle_energy[k] = ke + s_pe  # the particles alone, without the wall particle
         if nh:
-            pt = 0.5 * (p_w + _wall_particle_kick(x_w, p_w, zeta, f_w0, h, m))
+            pt = _wall_particle_v(wall, now.f_w0, now.h, m)
             ke += 0.5 * pt * pt
+            x_w = wall[0]
             s_pe += 0.5 * m.tether_k * (x_w - m.x_tether) * (x_w - m.x_tether)
             r = x0 - x_w
             if r < RC:
@@ -801,23 +848,23 @@ def _record(rec, k, t, N, sums, nh, wall, f_w0, x0, h, m, in_eq):
 
 
 @numba.njit(cache=True, inline="always")
-def _resync(x, v, vt, h, c, T_now, t, last):
-    """Adaptive step at the sample at time t (v(t) in vt; last: no sample interval follows
-    but the run's rest): the step of the next interval,
+def _resync(x, v, vt, now, c, T_now, last):
+    """Adaptive step at the sample `now` (v(t) in vt; last: no sample interval follows but
+    the run's rest): the step of the next interval,
     h' = min(h_max, h_ref sqrt(T_ref / T)) fitted to it, and the leap-frog re-synchronised,
     v(t + h'/2) = v(t) + (h'/h) [v(t + h/2) - v(t)] (same implicit force), x(t + h') =
     x(t) + h' v(t + h'/2). Returns (h', steps of the interval)."""
     h_t = c.h_max
     if T_now > 0.0:
         h_t = min(c.h_max, c.h_ref * math.sqrt(c.T_ref / T_now))
-    seg = c.t_end - t if last else c.sample_dt
+    seg = c.t_end - now.t if last else c.sample_dt
     n_seg = max(1, int(math.ceil(seg / h_t)))
     h_new = seg / n_seg
-    ratio = h_new / h
+    ratio = h_new / now.h
     for i in range(x.shape[0]):
         vn = vt[i] + ratio * (v[i] - vt[i])
         v[i] = vn
-        x[i] += h_new * vn
+        x[i] = _moved(x[i], vn, h_new)
     return h_new, n_seg
 
 
@@ -902,18 +949,20 @@ def _wall_particle_force(r, touching, counting, cnt):
 
 
 @numba.njit(cache=True, inline="always")
-def _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt, sums):
+def _left_boundary(x, v, old0, wall, now, m, rng, rec):
     """The left boundary after the drift: the wall particle's step (wall = x_w, p_w, zeta;
-    returned updated), or the hard wall's reflection; then the frequency thermostat's draw.
-    sums: the boundary energy's (length 0 when this step does not count for it)."""
-    x_w, p_w, zeta = wall
-    be = sums.shape[0] > 0
+    returned updated), or the hard wall's reflection (old0: particle 0's x(t), v(t - h/2));
+    then the frequency thermostat's draw. The boundary energy's sums gain what the step
+    hands over when it counts for them (now.boundary)."""
+    x0_old, v0_old = old0
+    h, f_w0, step, be = now.h, now.f_w0, now.i, now.boundary
+    cnt, sums = rec.counts, rec.sums
     if m.kind == walls.WALL_PARTICLE_NH:
-        p_new = _wall_particle_kick(x_w, p_w, zeta, f_w0, h, m)
+        p_new = _wall_particle_kick(wall, f_w0, h, m)
         if be:
             _add_energy(sums, f_w0 * 0.5 * (v0_old + v[0]) * h)
-        zeta += h * (1.0 / (m.nh_tau * m.nh_tau)) * (p_new * p_new / m.T_wall - 1.0)
-        return x_w + h * p_new, p_new, zeta
+        zeta = wall[2] + h * (1.0 / (m.nh_tau * m.nh_tau)) * (p_new * p_new / m.T_wall - 1.0)
+        return _moved(wall[0], p_new, h), p_new, zeta
     if x[0] < 0.0:
         cnt[C_LEFT] += 1
         dE = _left_wall(x, v, x0_old, v0_old, h, m, rng)
@@ -931,16 +980,16 @@ def _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt, sums)
     return wall
 
 
-# _nrt=False: the loop allocates nothing, and without numba's reference counting the calls of
-# the small functions on arrays cost nothing (with it: ~4 ns per array and call, 15 ns per
-# chain at rho = 0.83). error_model="numpy": no zero test before each division (rho = 0.83:
-# 5-7 % of a step; a zero gap gives inf and fails the gap check, T = 0 gives h = h_max)
+# _nrt=False: the loop allocates nothing, and without numba's reference counting the small
+# functions take arrays and records for free. error_model="numpy": no zero test before each
+# division (a zero gap gives inf and fails the gap check, T = 0 gives h = h_max). Their
+# measured costs: docs/numerics.md.
 @numba.njit(cache=True, _nrt=False, error_model="numpy")
 def _kernel(st, m, c, rec, rng, w):
     """The time loop from state `st` (its x and v_half are advanced in place; w: the `Work`
-    scratch arrays). Returns (status, step, index, value, x_w, p_w, zeta, h, t_sample): the
-    first failure (status OK: step = steps taken), the wall particle, the step h of the last
-    step and the time of the last sample (adaptive)."""
+    scratch arrays). Returns (status, step, index, value, x_w, p_w, zeta, h, t_sample) (the
+    fields of `Outcome`): the first failure (status OK: step = steps taken), the wall
+    particle, the step h of the last step and the time of the last sample (adaptive)."""
     x = st.x
     v = st.v_half
     N = x.shape[0]
@@ -948,11 +997,7 @@ def _kernel(st, m, c, rec, rng, w):
     v_old = w.v_old
     do_sample = (rec.flags & F_SAMPLED) != 0
     do_be = (rec.flags & F_BE) != 0
-    # the arrays every step touches, out of rec (passing rec on costs a reference count per
-    # array and call: 90 ns a step)
     cnt = rec.counts
-    sums = rec.sums
-    no_sums = sums[:0]
     h = c.h
     rcrit = r_crit(h)
     wall = (st.x_w, st.p_w, st.zeta)
@@ -975,39 +1020,39 @@ def _kernel(st, m, c, rec, rng, w):
             sample = do_sample and step % c.sample_every == 0
             t_now = step * h
             in_eq = step >= c.eq_steps
+        boundary = in_eq and do_be  # the step counts for the boundary energy
         f_w0 = 0.0
         if nh:
             r = x[0] - wall[0]
             if not r > rcrit:
                 return (ERR_GAP, step, -1, r) + wall + (h, t_seg)
-            f_w0, touching = _wall_particle_force(r, touching, in_eq and do_be, cnt)
+            f_w0, touching = _wall_particle_force(r, touching, boundary, cnt)
+        now = Step(step, t_now, h, rcrit, sample, in_eq, boundary, f_w0)
         x0_old, xN_old, v0_old, vN_old = x[0], x[N - 1], v[0], v[N - 1]
-        status, index, value, carry = _advance(x, v, w, f_w0, h, m, c, rcrit, sample, step,
-                                               carry)
+        status, index, value, carry = _advance(x, v, w, now, m, c, carry)
         if status != OK:
             return (status, step, index, value) + wall + (h, t_seg)
         if sample:
-            totals = _sample(x, v_old, v, h, m, rec, in_eq, c.adaptive)
+            totals = _sample(x, v_old, v, now, m, rec, c.adaptive)
             if not math.isfinite(totals[0]):
                 return (ERR_NAN, step, -1, totals[0]) + wall + (h, t_seg)
-            _record(rec, k, t_now, N, totals, nh, wall, f_w0, x0_old, h, m, in_eq)
+            _record(rec, k, totals, N, now, wall, x0_old, m)
             k += 1
             cnt[C_SAMPLES] += 1
             if in_eq:
                 cnt[C_SAMPLES_EQ] += 1
             if c.adaptive:
-                h_new, seg_left = _resync(x, v, v_old, h, c, totals[0] / N, t_now,
-                                          k >= c.n_samples)
+                h_new, seg_left = _resync(x, v, v_old, now, c, totals[0] / N, k >= c.n_samples)
                 v0_old = 2.0 * v_old[0] - v[0]
                 vN_old = 2.0 * v_old[N - 1] - v[N - 1]
                 if h_new != h:
                     h = h_new
                     rcrit = r_crit(h)
+                now = Step(step, t_now, h, rcrit, sample, in_eq, boundary, f_w0)
                 rec.h[k - 1] = h
                 jseg = 0
                 t_seg = t_now
-        wall = _left_boundary(x, v, x0_old, v0_old, wall, f_w0, h, m, rng, step, cnt,
-                              sums if do_be and in_eq else no_sums)
+        wall = _left_boundary(x, v, (x0_old, v0_old), wall, now, m, rng, rec)
         if x[N - 1] > m.L:
             cnt[C_RIGHT] += 1
             _right_wall(x, v, xN_old, vN_old, h, m)
@@ -1015,9 +1060,9 @@ def _kernel(st, m, c, rec, rng, w):
             return (ERR_BOX, step, 0, x[0]) + wall + (h, t_seg)
         if not x[N - 1] <= m.L:
             return (ERR_BOX, step, N - 1, x[N - 1]) + wall + (h, t_seg)
-        if do_be and in_eq:
-            sums[S_BE_STEPS] += 1.0
-            sums[S_BE_TIME] += h
+        if boundary:
+            rec.sums[S_BE_STEPS] += 1.0
+            rec.sums[S_BE_TIME] += h
         seg_left -= 1
         jseg += 1
     if c.adaptive and (seg_left > 0 or k < c.n_samples):
@@ -1041,13 +1086,18 @@ def maxwell_boltzmann(N, T, rng):
 
 
 def _forces(x, xw, nh):
-    """WCA accelerations at x (and the wall particle's force on particle 0), vectorised: the
-    start's half kick only (the time loop has its own, `_wca_force`)."""
+    """WCA accelerations at x (and the wall particle's force on particle 0) for the start's
+    half kick, vectorised. Its force is written apart from the loop's `_wca_force` on
+    purpose: the two differ in the last bit, and the starts with pairs in contact that the
+    pipeline records (the stability table's rho = 0.9 lattice) are this formula's."""
+    def force(r):
+        ir6 = r**-6.0
+        return 24.0 * ir6 * (2.0 * ir6 - 1.0) / r
+
     r = np.diff(x)
     F = np.zeros_like(r)
     m = r < RC
-    ir6 = r[m] ** -6.0
-    F[m] = 24.0 * ir6 * (2.0 * ir6 - 1.0) / r[m]
+    F[m] = force(r[m])
     a = np.zeros_like(x)
     a[:-1] -= F
     a[1:] += F
@@ -1055,8 +1105,7 @@ def _forces(x, xw, nh):
     if nh:
         rw = x[0] - xw
         if rw < RC:
-            ir6 = rw**-6.0
-            fw0 = 24.0 * ir6 * (2.0 * ir6 - 1.0) / rw
+            fw0 = force(rw)
         a[0] += fw0
     return a, fw0
 
@@ -1268,9 +1317,11 @@ def _counts(q, flags, cnt, acc, steps):
     return counts
 
 
-def _attrs(q, flags, model, acc, steps, wall_time, h_first, h_last, zeta, h_used):
-    """The attributes of a finished loop (run's result["attrs"]): h_first, h_last the loop's
-    first and last step, h_used the adaptive steps recorded at the samples."""
+def _attrs(q, rec, model, acc, out, wall_time, h_first):
+    """The attributes of a finished loop (run's result["attrs"]) from its `Outcome` (out)
+    and `Recorders` (rec): h_first the loop's first step, out.h its last, rec.h the adaptive
+    steps recorded at the samples."""
+    flags, steps, h_used = rec.flags, int(out.step), rec.h
     h = q["h"]
     adaptive = q["h_mode"] == "adaptive"
     nh = model.kind == walls.WALL_PARTICLE_NH
@@ -1295,13 +1346,13 @@ def _attrs(q, flags, model, acc, steps, wall_time, h_first, h_last, zeta, h_used
         attrs.update({
             "h_mode": "adaptive",
             "h_max": q["h_max"],
-            "h_final": float(h_last),
+            "h_final": float(out.h),
             "h_min_used": float(h_used.min()),
             "h_max_used": float(h_used.max()),
             "t_end": q["t_end"],
         })
     if nh:
-        attrs["zeta_final"] = float(zeta)
+        attrs["zeta_final"] = float(out.zeta)
     if flags & F_BE:
         net, absolute, t_be = (acc[k] for k in ("boundary_energy_total",
                                                 "boundary_energy_abs_total", "boundary_time"))
@@ -1341,21 +1392,21 @@ def run(state, params, observables, rng):
     clock = clock._replace(h=st.h)
     t_start = time.perf_counter()
     with compiled_loop():  # Ctrl-C ends the process at once (granular1d.sigint)
-        status, step, index, value, x_w, p_w, zeta, h_last, t_sample = _kernel(
-            st, model, clock, rec, rng, Work.empty(N))
+        out = Outcome(*_kernel(st, model, clock, rec, rng, Work.empty(N)))
     wall_time = time.perf_counter() - t_start
     x, v = st.x, st.v_half
-    if status != OK:
+    if out.status != OK:
         T_last = float(np.mean(v * v)) if np.all(np.isfinite(v)) else float("nan")
+        fail = (out.status, out.step, out.index, out.value)
         if adaptive:
-            _raise(status, step, index, value, h_last, T_last, t=t_sample)
-        _raise(status, step, index, value, h, T_last)
-    steps = int(step)
+            _raise(*fail, out.h, T_last, t=out.t_sample)
+        _raise(*fail, h, T_last)
+    steps = int(out.step)
     cnt = dict(zip(COUNTERS, rec.counts.tolist()))
     acc = dict(zip(SUMS, rec.sums.tolist()))
     series = _series(rec, q, flags, cnt, st.t)
     counts = _counts(q, flags, cnt, acc, steps)
-    attrs = _attrs(q, flags, model, acc, steps, wall_time, clock.h, h_last, zeta, rec.h)
+    attrs = _attrs(q, rec, model, acc, out, wall_time, clock.h)
     for key, val in attrs.items():
         if isinstance(val, float) and not math.isfinite(val):
             raise InstabilityError(f"{key} is not finite; try h <= {suggest_h(h)}")
@@ -1366,7 +1417,7 @@ def run(state, params, observables, rng):
         series["x_final"] = x.copy()
         series["v_final"] = v.copy()  # the leap-frog's v(t_end - h/2)
     t_end = st.t + (q["t_end"] if adaptive else q["n_steps"] * h)
-    new = State(x, v, float(x_w), float(p_w), float(zeta), t_end, float(h_last),
+    new = State(x, v, float(out.x_w), float(out.p_w), float(out.zeta), t_end, float(out.h),
                 st.steps + steps)
     return new, {"series": series, "counts": counts, "attrs": attrs, "params": q}
 
