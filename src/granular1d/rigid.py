@@ -121,7 +121,7 @@ class Recorder(NamedTuple):
 
 # ---------------------------------------------------------------- event times and tree
 # The compiled loop indexes with unsigned integers (`np.uint64(k)`, `k + U1`): numba puts a
-# negative-index fix-up on every access with a signed index (docs/validation.md, "Speed").
+# negative-index fix-up on every access with a signed index (docs/numerics.md).
 U1 = np.uint64(1)
 
 
@@ -192,8 +192,7 @@ def _tree_update(s, lo, hi, t, L):
     the tournament tree; returns the root's (time, slot), the next tree event. The new
     nodes go up in registers, two a level (a, b = a + 1) until their paths meet, then
     one: the next event's slot comes out of this chain, and each level waits for one min
-    with a sibling, not for the store and reload of the level below (docs/validation.md,
-    "Speed")."""
+    with a sibling, not for the store and reload of the level below (docs/numerics.md)."""
     tt, ti = s.tree_t, s.tree_k
     P = np.uint64(tt.shape[0] >> 1)
     for k in range(lo, hi + U1):
@@ -240,8 +239,8 @@ def _tree_build(tt, ti, x, v, tl, L):
 
 # ---------------------------------------------------------------- events
 # Each changes the particles it involves; the loop then updates their slots in the tree,
-# at one call site (updating inside every event function measured 25 % slower: numba's
-# reference counting of the inlined array arguments).
+# at one call site (updating inside every event function pays numba's reference counting
+# of the inlined array arguments: docs/numerics.md).
 
 @numba.njit(cache=True, inline="always")
 def _left_wall(s, p, rec, counts, rng, t):
