@@ -2,7 +2,7 @@
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import min_version, validate
 
-from granular1d import configcheck, snakemake_compat
+from granular1d.pipeline import configcheck, snakemake_compat
 from granular1d.errors import ConfigError
 
 min_version("9.0")
@@ -14,7 +14,7 @@ configfile: "config/config.yaml"
 
 # Before any job: the config files read strictly (a key given twice), numbers as written
 # (5e1), the fidelity required (a --config on the command line replaces the profile's);
-# then the schema; then what the schema cannot say (granular1d.configcheck).
+# then the schema; then what the schema cannot say (granular1d.pipeline.configcheck).
 try:
     configcheck.prepare(config, workflow.configfiles)
     validate(config, "workflow/schemas/config.schema.yaml")

@@ -33,7 +33,7 @@ def _params(N, e, t_end):
 def ns_per_collision(N, e, repeats=3, engines=None):
     """Best ns per collision of each engine module in `engines` (default: this one)."""
     if engines is None:
-        from granular1d import rigid
+        from granular1d.engine import rigid
 
         engines = [rigid]
     # Collision rate of the elastic gas at T = 1 is about 0.56 N^2 / L per unit time.
@@ -53,7 +53,8 @@ def ns_per_collision(N, e, repeats=3, engines=None):
 
 def compile_seconds():
     """First call in a fresh process with an empty numba cache, and with a warm one."""
-    code = ("import time, numpy as np; t = time.perf_counter(); from granular1d import rigid; "
+    code = ("import time, numpy as np; t = time.perf_counter(); "
+            "from granular1d.engine import rigid; "
             "rigid.simulate({'N': 4, 't_end': 1.0, 'sample_dt': 0.5}, ['temperature'], "
             "np.random.default_rng(0)); print(time.perf_counter() - t)")
     with tempfile.TemporaryDirectory() as cache:
@@ -66,7 +67,7 @@ def compile_seconds():
 def run(old=None):
     """Rows of {"engine", "N", "case", "ns_per_unit", "unit"}; the collision rows gain
     "ns_old" and "ratio" (old / new) when `old` (a rigid module) is given."""
-    from granular1d import rigid
+    from granular1d.engine import rigid
 
     engines = [rigid] + ([old] if old else [])
     cold, warm = compile_seconds()

@@ -5,7 +5,7 @@
 Soft engine, rho = 0.2, gamma = 0.01, wall particle + NH (the Fig. 5 setting), samples every
 500 steps. Times (best of 3): one call recording the temperature only; one call with the
 Fig. 5 observables (temperature, energy, profiles, boundary_energy, dissipation); the same
-in `--segments` checkpointed segments (granular1d.segments, checkpoints in a temporary
+in `--segments` checkpointed segments (granular1d.engine.segments, checkpoints in a temporary
 directory). Prints seconds and the ratios to the first.
 """
 
@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from granular1d import segments, soft
+from granular1d.engine import segments, soft
 
 FIG5 = ["temperature", "energy", "profiles", "boundary_energy", "dissipation"]
 

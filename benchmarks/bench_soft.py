@@ -31,13 +31,13 @@ import tempfile
 
 import numpy as np
 
-from granular1d import soft
+from granular1d.engine import soft
 
 PARTICLE_STEPS = 5e7
 
 _FIRST_CALL = (
     "import time; t = time.perf_counter(); "
-    "from granular1d import soft; soft.warmup(); "
+    "from granular1d.engine import soft; soft.warmup(); "
     "print(time.perf_counter() - t)"
 )
 

@@ -17,9 +17,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import gitref  # noqa: E402
 
-from granular1d import observe, rigid, scenes  # noqa: E402
+from granular1d.engine import observe, rigid  # noqa: E402
+from granular1d.pipeline import scenes  # noqa: E402
 from granular1d.errors import CollapseError  # noqa: E402
-from granular1d.runner import replica_seed  # noqa: E402
+from granular1d.engine.runner import replica_seed  # noqa: E402
 
 TIMINGS = {"loop_wall_s", "wall_time_s"}
 

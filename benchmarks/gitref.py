@@ -13,11 +13,14 @@ import tarfile
 import tempfile
 from pathlib import Path
 
+from granular1d.engine.params import ENGINE_MODULES
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def engine_at(ref, module="soft"):
-    """Module `granular1d.<module>` as of git `ref`."""
+def engine_at(ref, engine="soft"):
+    """The module of `engine` (rigid, soft) as of git `ref`: where the working copy has
+    it, or at the package's top (the flat layout of the refs before its subpackages)."""
     sha = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--verify", f"{ref}^{{commit}}"],
                          check=True, capture_output=True, text=True).stdout.strip()[:12]
     base = Path(tempfile.gettempdir()) / f"granular1d-at-{sha}"
@@ -32,4 +35,6 @@ def engine_at(ref, module="soft"):
             (Path(tmp) / "src" / "granular1d").rename(package)
     if str(base) not in sys.path:
         sys.path.insert(0, str(base))
-    return importlib.import_module(f"granular1d_{sha}.{module}")
+    inner = ENGINE_MODULES[engine].split(".", 1)[1]
+    name = inner if (package / f"{inner.replace('.', '/')}.py").exists() else engine
+    return importlib.import_module(f"granular1d_{sha}.{name}")

@@ -9,7 +9,7 @@ the makespan of those times on `--cores` cores (longest job first onto the least
 core; Snakemake's "Elapsed time" is the real figure), and the engines' own CPU seconds
 (the run files' cpu_s). The TSV's `cpu_time` is not used: Snakemake samples it every
 0.5 s, then every 30 s, and misses the last interval (a 90 s job shows ~70 s).
-Predicted: each simulate job's CPU seconds per unit of work (granular1d.cost.work_estimate:
+Predicted: each simulate job's CPU seconds per unit of work (granular1d.engine.cost.work_estimate:
 particle-steps or collisions) measured in that folder's run files, per scene and case,
 times the other fidelity's work (a case whose replicas run in one job, `one_job_per_case`:
 one job of their sum); aggregation jobs as measured. Adaptive soft runs and
@@ -28,8 +28,9 @@ import h5py
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from granular1d import cost, scenes  # noqa: E402
-from granular1d.runner import check_params  # noqa: E402
+from granular1d.engine import cost  # noqa: E402
+from granular1d.pipeline import scenes  # noqa: E402
+from granular1d.engine.runner import check_params  # noqa: E402
 
 
 def measured_jobs(results):

@@ -23,7 +23,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import gitref  # noqa: E402
-from granular1d import scenes, soft  # noqa: E402
+from granular1d.pipeline import scenes  # noqa: E402
+from granular1d.engine import soft  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 TIMINGS = {"wall_time_s", "ns_per_particle_step"}

@@ -18,7 +18,8 @@ sys.path.insert(0, str(ROOT / "src"))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from gitref import engine_at  # noqa: E402
-from granular1d import scenes, soft  # noqa: E402
+from granular1d.pipeline import scenes  # noqa: E402
+from granular1d.engine import soft  # noqa: E402
 
 CASES = [("cooling_soft", "rho0.83_gamma0.001"), ("cooling_soft", "rho0.2_gamma0.001"),
          ("cooling_soft", "rho0.2_gamma0.01"), ("cooling_soft", "rho0.83_gamma0.01"),

@@ -193,8 +193,8 @@ scenes:
 
   # Figs. 5 and 6 and the energy loading: soft, inelastic, rho = 0.2, from a T0 = 1 start,
   # wall particle + NH against the stochastic wall (docs/steady_state.md). Runs go in
-  # checkpointed segments (granular1d.segments: a killed job resumes); the steady window is
-  # found afterwards by the rule of granular1d.steady on the replica-mean T(t) and only its
+  # checkpointed segments (granular1d.engine.segments: a killed job resumes); the steady window is
+  # found afterwards by the rule of granular1d.paper.steady on the replica-mean T(t) and only its
   # segments are averaged; errors are replica errors (Student t, workflow/scripts/fig5.py).
   # Quick: N = 100 (L = 500), t = 2000, 20 segments of 100 time units, 2 replicas; most
   # panels do not reach the steady state then, and the table and figure say so. Paper:
@@ -212,8 +212,8 @@ scenes:
       stochastic_gamma0.001: {thermostat: stochastic, gamma: 0.001}
       stochastic_gamma0.01: {thermostat: stochastic, gamma: 0.01}
       stochastic_gamma0.1: {thermostat: stochastic, gamma: 0.1}
-    # steady-state rule (granular1d.steady.steady_window), the Fig. 6 fit range in X/L and
-    # the rules of the panel claims (workflow/scripts/fig5.py, granular1d.clump.soft_claims)
+    # steady-state rule (granular1d.paper.steady.steady_window), the Fig. 6 fit range in X/L and
+    # the rules of the panel claims (workflow/scripts/fig5.py, granular1d.paper.clump.soft_claims)
     fit: {z_max: 3.0, min_segments: 4, fig6_x_range: [0.0, 0.5], late_fraction: 0.2}
     lengths:
       paper:
@@ -359,7 +359,7 @@ onset:
     quick: {t_end: 10000.0, replicas: 3}
 
 # Numerical stability on stiff and extreme cases (rule stability -> tables/stability.csv).
-# Each case is run for real (granular1d.stability): `expect` is the outcome it must give,
+# Each case is run for real (granular1d.paper.stability): `expect` is the outcome it must give,
 # "stable", "inaccurate" (runs, but misses the accuracy bound), "mixed" (seeds differ) or
 # the exact error (ConfigError before any work, InstabilityError or CollapseError during
 # the run); `preflight: false` skips the checks made before any work, to show the engine's

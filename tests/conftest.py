@@ -50,7 +50,7 @@ def kill_and_resume(script, tmp_path):
     with SIGKILL as soon as its first checkpoint is on disk, then rerun the killed one.
     Returns (path of the run never killed, path of the resumed run, the rerun's stdout);
     asserts that no run file exists after the kill and that the rerun succeeded."""
-    from granular1d import segments
+    from granular1d.engine import segments
 
     def start(out):
         return subprocess.Popen([sys.executable, "-c", script, str(out)],
@@ -79,7 +79,7 @@ def kill_and_resume(script, tmp_path):
 
 def assert_same_run(a, b):
     """Every series and count of two run files equal, bit for bit; returns both reads."""
-    from granular1d.store import read_run
+    from granular1d.engine.store import read_run
 
     s_a, attrs_a, _ = read_run(a)
     s_b, attrs_b, _ = read_run(b)

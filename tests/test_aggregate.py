@@ -6,11 +6,11 @@ import math
 import numpy as np
 import pytest
 
-from granular1d.analysis import mean_curve
-from granular1d.collect import velocity_snapshots
-from granular1d.cooling import alpha_fit, eq17_rate, haff_rate, table2
-from granular1d.fit import slope_spread
-from granular1d.temperatures import rigid_average, soft_average, table1, unit_speed_fraction
+from granular1d.stats.analysis import mean_curve
+from granular1d.pipeline.collect import velocity_snapshots
+from granular1d.paper.cooling import alpha_fit, eq17_rate, haff_rate, table2
+from granular1d.stats.fit import slope_spread
+from granular1d.paper.temperatures import rigid_average, soft_average, table1, unit_speed_fraction
 
 ALPHA = 1.5
 
@@ -165,7 +165,7 @@ def test_velocity_snapshots_of_one_run_and_of_a_run_in_segments():
 def test_per_particle_temperatures_and_their_replica_means():
     """2 KE_i of three replicas of four particles: the system mean T and the wall particle's
     T_1 are replica means of the per-replica values with their standard errors."""
-    from granular1d.temperatures import per_particle_summary, per_particle_T
+    from granular1d.paper.temperatures import per_particle_summary, per_particle_T
     ke = [np.array([0.1, 0.3, 0.3, 0.3]), np.array([0.2, 0.3, 0.4, 0.3]),
           np.array([0.15, 0.35, 0.3, 0.4])]
     per_particle = per_particle_T([({"particle_ke": k}, {}, {}) for k in ke])
@@ -183,7 +183,7 @@ def test_transient_ended_reads_mser_against_eq_steps(rng):
     """T(t) relaxing from 3 to 1 within the first 100 samples, then white noise: MSER ends
     the transient near sample 100 (step 1e4 at sample_every 100), so eq_steps 2e4 holds
     and 5e3 does not; a series still falling at its end has no end of transient."""
-    from granular1d.temperatures import transient_ended
+    from granular1d.paper.temperatures import transient_ended
     k = np.arange(2000)
     relaxing = {"T": 1 + 2 * np.exp(-k / 20.0) + 0.01 * rng.standard_normal(k.size)}
     assert transient_ended(relaxing, {"sample_every": 100, "eq_steps": 20000})
@@ -193,7 +193,7 @@ def test_transient_ended_reads_mser_against_eq_steps(rng):
 
 
 def test_boundary_energy_is_the_replica_mean_per_case():
-    from granular1d.temperatures import boundary_energy
+    from granular1d.paper.temperatures import boundary_energy
     runs = {"stochastic": [({}, {"boundary_energy_per_step": e, "boundary_energy_abs_per_step":
                                  2 * e}, {}) for e in (1.0, 2.0, 4.0)],
             "gaussian": [({}, {"boundary_energy_per_step": -0.5,

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.signal import lfilter
 
-from granular1d.analysis import (
+from granular1d.stats.analysis import (
     NotEquilibratedError,
     block_average,
     blocking_levels,
@@ -144,7 +144,7 @@ def test_z_score():
 def test_mtest_chi2_quantile_is_scipy_stats_to_the_bit():
     from scipy import stats
 
-    from granular1d.analysis import _chi2_quantile
+    from granular1d.stats.analysis import _chi2_quantile
 
     for q in (0.5, 0.9, 0.95, 0.99, 0.6827):
         for df in range(1, 40):

@@ -2,7 +2,7 @@
 with the exit code it gets and a fragment of its message, before any work.
 
 Pipeline cases run the Snakefile's parse-time checks in this process (`parse`:
-granular1d.configcheck around the schema, as the Snakefile calls them; Snakemake exits 1
+granular1d.pipeline.configcheck around the schema, as the Snakefile calls them; Snakemake exits 1
 on any of them); three `snakemake -n` runs check that the real command line agrees. CLI
 cases call granular1d.cli.main in this process. The README's "Exit codes" paragraph says
 what each class of input gets.
@@ -19,7 +19,8 @@ import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from granular1d import cli, configcheck, yamlfile
+from granular1d import cli
+from granular1d.pipeline import configcheck, yamlfile
 from granular1d.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -151,7 +152,7 @@ def test_duplicate_key(tmp_path, case, name, edit, fragment):
     path.write_text(text.replace(edit[0], edit[1], 1))
     if name == "config.yaml":  # the Snakefile rereads every config file Snakemake read
         code, message = parse({**yaml.safe_load(path.read_text()), "fidelity": "quick"}, [path])
-    else:  # workflow/rules/common.smk reads paper.yaml with granular1d.yamlfile
+    else:  # workflow/rules/common.smk reads paper.yaml with granular1d.pipeline.yamlfile
         with pytest.raises(ConfigError) as err:
             yamlfile.load(path)
         code, message = PIPELINE_ERROR, str(err.value)
@@ -220,7 +221,7 @@ def run_file(tmp_path_factory):
 
 
 def test_cli_accepts_e_1e_minus_7(run_file):
-    from granular1d.store import read_run
+    from granular1d.engine.store import read_run
 
     assert read_run(run_file)[2]["e"] == 1e-7
 
@@ -291,14 +292,14 @@ rule all:
 @pytest.mark.parametrize("patched", [True, False])
 def test_script_rule_under_a_path_with_a_space(tmp_path, patched):
     """The .venv (so sys.executable) under a folder with a space: a script rule runs with
-    the Snakefile's quoting (granular1d.snakemake_compat), and fails without it."""
+    the Snakefile's quoting (granular1d.pipeline.snakemake_compat), and fails without it."""
     assert "snakemake_compat.quote_script_interpreter()" in (ROOT / "Snakefile").read_text()
     spaced = tmp_path / "my checkout"
     spaced.mkdir()
     (spaced / ".venv").symlink_to(Path(sys.prefix))
     work = spaced / "wf"
     work.mkdir()
-    patch = ("from granular1d import snakemake_compat\n"
+    patch = ("from granular1d.pipeline import snakemake_compat\n"
              "snakemake_compat.quote_script_interpreter()\n") if patched else ""
     (work / "Snakefile").write_text(SCRIPT_SNAKEFILE.format(patch=patch))
     (work / "write.py").write_text("open(snakemake.output[0], 'w').write('ok')\n")

@@ -8,9 +8,10 @@ import h5py
 import numpy as np
 import pytest
 
-from granular1d import cli, params, soft
-from granular1d.runner import run_case
-from granular1d.store import read_run
+from granular1d import cli
+from granular1d.engine import params, soft
+from granular1d.engine.runner import run_case
+from granular1d.engine.store import read_run
 
 RIGID = ["--set", "N=20", "t_end=5", "sample_dt=0.5"]
 
@@ -176,10 +177,11 @@ def test_scene_replica_is_the_pipeline_replica_of_the_config(capsys, tmp_path):
 
 
 def test_every_parameter_has_a_units_entry():
-    from granular1d.units import PARAMETERS
+    from granular1d.engine.units import PARAMETERS
 
     for table in (params.RIGID, params.SOFT):
-        assert set(table) - set(PARAMETERS) == set(), "add them to granular1d.units.PARAMETERS"
+        assert set(table) - set(PARAMETERS) == set(), \
+            "add them to granular1d.engine.units.PARAMETERS"
 
 
 def test_a_scene_in_segments_is_run_in_the_pipelines_segments(capsys, tmp_path):
@@ -187,7 +189,7 @@ def test_a_scene_in_segments_is_run_in_the_pipelines_segments(capsys, tmp_path):
     the per-segment series and the same sample times, bit for bit, as the pipeline's file
     (the simulate rule: run_case with the scene's segments), which the pipeline's checks
     accept; a one-segment file at that path is refused."""
-    from granular1d import collect, scenes
+    from granular1d.pipeline import collect, scenes
 
     text = ("seed: 3\nscenes:\n  s:\n    engine: soft\n    observables: [temperature, "
             "profiles]\n    params: {N: 10, rho: 0.5, gamma: 0.1, T0: 1.0}\n"
@@ -228,7 +230,8 @@ def test_ctrl_c_in_the_compiled_loop_exits_130_at_once_with_nothing_written(tmp_
     import time
 
     out = tmp_path / "r.h5"
-    script = ("import sys; from granular1d import cli, rigid, soft;"  # kernels loaded first
+    # the kernels are loaded first
+    script = ("import sys; from granular1d import cli; from granular1d.engine import rigid, soft;"
               "rigid.simulate({'N': 5, 't_end': 1.0, 'sample_dt': 0.5}, ['temperature'],"
               " __import__('numpy').random.default_rng(0));"
               "soft.simulate({'N': 5, 'rho': 0.5, 'gamma': 0.0, 'T0': 1.0, 'n_steps': 10,"

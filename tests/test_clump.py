@@ -1,9 +1,9 @@
-"""Fig. 4's statistics and verdict rules (granular1d.clump) on series whose answers are
+"""Fig. 4's statistics and verdict rules (granular1d.paper.clump) on series whose answers are
 known: a sine's period, a gas all in the right-most tenth, a uniform one."""
 import numpy as np
 import pytest
 
-from granular1d import clump
+from granular1d.paper import clump
 
 BINS = 50  # profile bins (a multiple of 10, as the pipeline checks)
 

@@ -11,8 +11,8 @@ import yaml
 from snakemake.utils import validate
 
 from granular1d.errors import ConfigError
-from granular1d.params import check_rigid
-from granular1d.scenes import grouped_cases
+from granular1d.engine.params import check_rigid
+from granular1d.pipeline.scenes import grouped_cases
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = str(ROOT / "workflow/schemas/config.schema.yaml")
@@ -226,7 +226,7 @@ def test_pipeline_refuses_own_replicas_for_a_grouped_case(tmp_path):
 def test_a_case_may_set_its_own_replicas():
     """lengths.per_case.<case>.replicas: that case's replica count (run files, the CLI's
     range check), not a run parameter; the other cases keep the scene's."""
-    from granular1d import scenes
+    from granular1d.pipeline import scenes
     config = yaml.safe_load(Path("config/config.yaml").read_text())
     assert scenes.case_replicas(config, "fig5", "nh_gamma0.01", "paper") == 1
     assert scenes.case_replicas(config, "fig5", "stochastic_gamma0.1", "paper") == 4

@@ -1,4 +1,4 @@
-"""Error against cost (granular1d.convergence, granular1d.claim_errors) on series with
+"""Error against cost (granular1d.stats.convergence, granular1d.paper.claim_errors) on series with
 known statistics."""
 import math
 
@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from granular1d import claim_errors
-from granular1d.convergence import (compare, drift_rate, error_vs_replicas, fit_error_slope,
-                                    fit_levels, jackknife, subwindow_errors)
+from granular1d.paper import claim_errors
+from granular1d.stats.convergence import (compare, drift_rate, error_vs_replicas, fit_error_slope,
+                                          fit_levels, jackknife, subwindow_errors)
 
 
 def ar1(phi, n, rng):

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from granular1d.fit import (
+from granular1d.stats.fit import (
     fit_cooling_law,
     fit_cooling_law_free,
     fit_exponential_profile,
@@ -154,7 +154,7 @@ def test_local_slope_regression_is_linregress_to_the_bit():
     of scipy.stats.linregress, constant windows (NaN r) included."""
     from scipy import stats
 
-    from granular1d.fit import _slope_stderr
+    from granular1d.stats.fit import _slope_stderr
 
     rng = np.random.default_rng(11)
     for k in range(300):

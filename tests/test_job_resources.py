@@ -1,8 +1,8 @@
-"""The pipeline's resource model (granular1d.job_resources): time limits, memory and
+"""The pipeline's resource model (granular1d.pipeline.job_resources): time limits, memory and
 priorities of simulate jobs, against values worked out by hand from its formulas."""
 import pytest
 
-from granular1d import job_resources as jr
+from granular1d.pipeline import job_resources as jr
 
 # soft, fixed h: work = n_steps x N = 1.234e11 particle-steps
 LONG_SOFT = {"N": 1234, "n_steps": 100_000_000, "sample_every": 100}

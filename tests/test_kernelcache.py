@@ -6,18 +6,19 @@ import shutil
 import subprocess
 import sys
 
-from granular1d import codehash, kernelcache
+from granular1d.engine import codehash, kernelcache
 
 from conftest import ROOT
 
 # One short stochastic-wall run in the package found on PYTHONPATH; prints T and the cache key.
 RUN = """
 import json, numpy as np
-from granular1d import kernelcache, rigid
+from granular1d.engine import kernelcache, rigid
 r = rigid.simulate({"N": 100, "t_end": 50, "sample_dt": 0.5, "thermostat": "stochastic"},
                    ["temperature"], np.random.default_rng(1))
 T = r["series"]["T"]
-print(json.dumps({"T": float(T[len(T) // 2:].mean()), "key": kernelcache.engine_code("rigid")}))
+key = kernelcache.engine_code("granular1d.engine.rigid")
+print(json.dumps({"T": float(T[len(T) // 2:].mean()), "key": key}))
 """
 LAW = "return math.sqrt(-2.0 * T_wall"
 DOUBLED = "return 2.0 * math.sqrt(-2.0 * T_wall"  # outgoing speed x 2: temperature x 4
@@ -30,7 +31,7 @@ def test_edit_run_revert_run_each_runs_its_own_law(tmp_path):
     stamps match): then only the edited law compiles."""
     pkg = tmp_path / "src" / "granular1d"
     shutil.copytree(ROOT / "src" / "granular1d", pkg)
-    walls = pkg / "walls.py"
+    walls = pkg / "engine" / "walls.py"
     original = walls.read_text()
     assert LAW in original
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
@@ -57,26 +58,27 @@ def test_edit_run_revert_run_each_runs_its_own_law(tmp_path):
 def test_every_cached_kernel_module_installs_the_keyed_locator():
     """A module with cache=True kernels that compiled before importing kernelcache would
     be cached by numba's own per-file locator again."""
-    for path in sorted(codehash.PACKAGE.glob("*.py")):
+    for path in sorted(codehash.PACKAGE.rglob("*.py")):
         text = path.read_text()
         if "@numba.njit(cache=True" in text:
             first_kernel = text.index("@numba.njit(cache=True")
-            assert "from . import kernelcache" in text[:first_kernel], path.name
+            assert "import kernelcache" in text[:first_kernel], path.name
 
 
 def test_the_cache_folder_follows_the_code_of_the_module_and_its_imports():
-    key = kernelcache.engine_code("rigid")
-    assert key == codehash.code_hash(["rigid"])
-    assert {"walls", "rigid"} <= set(codehash.closure(["rigid"]))
-    assert kernelcache.cache_folder("rigid").name == f"rigid-{key[:16]}"
+    rigid = "granular1d.engine.rigid"
+    key = kernelcache.engine_code(rigid)
+    assert key == codehash.code_hash([rigid])
+    assert {"granular1d.engine.walls", rigid} <= set(codehash.closure([rigid]))
+    assert kernelcache.cache_folder(rigid).name == f"{rigid}-{key[:16]}"
 
 
 def test_the_run_file_records_the_key_of_the_kernels_that_ran(tmp_path):
-    from granular1d.runner import run_case
-    from granular1d.store import read_run
+    from granular1d.engine.runner import run_case
+    from granular1d.engine.store import read_run
 
     out = tmp_path / "run.h5"
     run_case(engine="rigid", run_params={"N": 4, "t_end": 1.0, "sample_dt": 0.5},
              observables=["temperature"], base_seed=0, scene_name="s", case="c", replica=0,
              out=out, log=lambda *a: None)
-    assert read_run(out)[1]["engine_code"] == kernelcache.engine_code("rigid")
+    assert read_run(out)[1]["engine_code"] == kernelcache.engine_code("granular1d.engine.rigid")

@@ -1,10 +1,10 @@
-"""Shapes of velocity distributions (granular1d.modes) on samples with known answers:
+"""Shapes of velocity distributions (granular1d.stats.modes) on samples with known answers:
 the tables velocity_dist.csv and wall_particle.csv are made of these numbers."""
 import numpy as np
 import pytest
 from scipy import stats
 
-from granular1d.modes import bimodality_coefficient, maxwellian_check, velocity_shape
+from granular1d.stats.modes import bimodality_coefficient, maxwellian_check, velocity_shape
 
 
 def sarle_limit(excess_kurtosis, n):

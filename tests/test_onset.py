@@ -1,12 +1,12 @@
-"""Collapse-onset statistics (granular1d.onset) on data with known answers."""
+"""Collapse-onset statistics (granular1d.paper.onset) on data with known answers."""
 import math
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from granular1d.onset import (cut_times, half_crossing, mcnamara_young_N, nmin_table,
-                              onset_summary, onset_table, point_row)
+from granular1d.paper.onset import (cut_times, half_crossing, mcnamara_young_N, nmin_table,
+                                    onset_summary, onset_table, point_row)
 
 
 def test_mcnamara_young_formula_gives_the_quoted_599():

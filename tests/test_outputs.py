@@ -1,4 +1,4 @@
-"""granular1d.outputs: figures keep one layout across formats and carry provenance."""
+"""granular1d.pipeline.outputs: figures keep one layout across formats and carry provenance."""
 
 import json
 
@@ -9,7 +9,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from PIL import Image  # noqa: E402
 
-from granular1d.outputs import save_figure  # noqa: E402
+from granular1d.pipeline.outputs import save_figure  # noqa: E402
 
 
 def _legend_box(fig, ax):

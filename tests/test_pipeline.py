@@ -15,7 +15,7 @@ import pytest
 import yaml
 from conftest import snakemake
 
-from granular1d import claims, report_inputs, report_rows, verdicts
+from granular1d.report import claims, inputs as report_inputs, rows as report_rows, verdicts
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "config/config.yaml").read_text())
@@ -129,7 +129,7 @@ def test_rigid_cooling_exponent_is_two(results):
                                                   ("cooling_soft", "rho0.83_gamma0.1", 3)])
 def test_cli_reproduces_a_pipeline_replica(workdir, results, tmp_path, scene, case, replica):
     """`granular1d run --scene --case --replica` gives the pipeline file's arrays exactly."""
-    from granular1d.store import read_run
+    from granular1d.engine.store import read_run
 
     out = tmp_path / "cli.h5"
     done = subprocess.run([sys.executable, "-m", "granular1d", "run", str(out), "--scene",
@@ -356,7 +356,7 @@ def test_error_vs_cost_table(results):
 
 
 def dry_run_after(workdir, tmp_path, edits, remove=()):
-    """{(rule, scene or engine)} that a dry run would run after `edits` ({module: (old, new)}
+    """{(rule, scene or engine)} that a dry run would run after `edits` ({dotted module: (old, new)}
     text replacements, old None = append new) to a copy of the package, and with the files
     `remove` (paths in the working directory) deleted, in a copy of the pipeline's finished
     working directory (mtimes and Snakemake's metadata kept)."""
@@ -367,7 +367,7 @@ def dry_run_after(workdir, tmp_path, edits, remove=()):
     src = work / "src"
     shutil.copytree(ROOT / "src", src, ignore=shutil.ignore_patterns("__pycache__"))
     for module, (old, new) in edits.items():
-        path = src / "granular1d" / f"{module}.py"
+        path = src.joinpath(*module.split(".")).with_suffix(".py")
         text = path.read_text()
         assert old is None or old in text, (module, old)
         path.write_text(text + new if old is None else text.replace(old, new, 1))
@@ -392,8 +392,10 @@ SOFT_SCENES = {name for name, s in CONFIG["scenes"].items()
 
 @pytest.mark.pipeline
 def test_docstring_and_comment_edits_rerun_nothing(results, workdir, tmp_path):
-    edits = {"soft": ('"""', '"""Edited docstring. '), "rigid": (None, "# a comment\n"),
-             "fit": ('"""', '"""Edited. '), "walls": ("import math\n", "import math  # why\n")}
+    edits = {"granular1d.engine.soft": ('"""', '"""Edited docstring. '),
+             "granular1d.engine.rigid": (None, "# a comment\n"),
+             "granular1d.stats.fit": ('"""', '"""Edited. '),
+             "granular1d.engine.walls": ("import math\n", "import math  # why\n")}
     assert dry_run_after(workdir, tmp_path, edits) == set()
 
 
@@ -408,7 +410,7 @@ def test_a_deleted_run_file_is_remade_with_the_steps_that_read_it(results, workd
 
 @pytest.mark.pipeline
 def test_soft_physics_edit_reruns_soft_simulations_only(results, workdir, tmp_path):
-    jobs = dry_run_after(workdir, tmp_path, {"soft": (None, "_EDITED = 1.0\n")})
+    jobs = dry_run_after(workdir, tmp_path, {"granular1d.engine.soft": (None, "_EDITED = 1.0\n")})
     simulated = ({scene for rule, scene in jobs if rule == "simulate"}  # a job per replica
                  | {scene for rule, scene in jobs if rule.startswith("simulate_")})  # per case
     assert simulated == SOFT_SCENES, jobs
@@ -420,7 +422,8 @@ def test_soft_physics_edit_reruns_soft_simulations_only(results, workdir, tmp_pa
 
 @pytest.mark.pipeline
 def test_fit_edit_reruns_exactly_the_steps_that_fit(results, workdir, tmp_path):
-    rules = {rule for rule, _ in dry_run_after(workdir, tmp_path, {"fit": (None, "_EDITED = 1\n")})}
+    edit = {"granular1d.stats.fit": (None, "_EDITED = 1\n")}
+    rules = {rule for rule, _ in dry_run_after(workdir, tmp_path, edit)}
     assert {"table2", "eq17", "local_slope", "fig3"} <= rules
     assert not {"compile_engine", "table1", "fig1", "fig2"} & rules, rules
     assert not [rule for rule in rules if rule.startswith("simulate")], rules

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from snakemake.utils import validate
 
-from granular1d import soft
+from granular1d.engine import soft
 from granular1d.errors import ConfigError
-from granular1d.runner import check_params
+from granular1d.engine.runner import check_params
 from test_config import CONFIG, SCHEMA, snakemake_dry_run
 
 SOFT = {"N": 100, "rho": 0.83, "gamma": 0.0, "T0": 1.0, "thermostat": "stochastic",
@@ -93,7 +93,7 @@ def test_step_limit_dry_run(tmp_path):
 
 # ----------------------------------------------------------------------------- N bound
 def test_particle_number_bounded_before_any_job(tmp_path):
-    """The CLI's memory and work bound (granular1d.cost) also runs at parse time."""
+    """The CLI's memory and work bound (granular1d.engine.cost) also runs at parse time."""
     config = copy.deepcopy(CONFIG)
     config["scenes"]["fig1"]["params"]["N"] = 10**9
     refuses_before_any_job(snakemake_dry_run(tmp_path, config),

@@ -4,7 +4,7 @@ import re
 
 import numpy as np
 
-from granular1d import cost, progress, rigid
+from granular1d.engine import cost, progress, rigid
 
 
 class Clock:

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import yaml
 
-from granular1d import doctables, observe, params, rigid, soft, walls
+from granular1d.engine import doctables, observe, params, rigid, soft, walls
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
@@ -143,16 +143,16 @@ def test_figure_scripts_take_thermostat_labels_from_the_registry():
 
 def test_docs_tables_are_the_registries():
     """docs/data.md's observables, datasets and counts and docs/model.md's thermostats are
-    written from the registries; `python -m granular1d.doctables` rewrites a stale one."""
+    written from the registries; `python -m granular1d.engine.doctables` rewrites a stale one."""
     assert doctables.stale() == []
 
 
 def test_parameter_resolution_imports_no_engine():
-    code = ("import sys, granular1d.params as p; "
+    code = ("import sys, granular1d.engine.params as p; "
             "p.resolve('soft', {'N': 4, 'rho': 0.5, 'gamma': 0, 'T0': 1, "
             "'thermostat': 'reflecting', 't_end': 1.0, 'sample_dt': 0.5}); "
             "p.resolve('rigid', {'t_end': 1.0, 'sample_dt': 0.5}); "
             "print(sorted(m for m in sys.modules if m.startswith('granular1d')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout
-    assert "granular1d.soft" not in out and "granular1d.rigid" not in out, out
+    assert "granular1d.engine.soft" not in out and "granular1d.engine.rigid" not in out, out

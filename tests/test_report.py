@@ -1,5 +1,5 @@
 """The comparison report: claims parsed and checked as data, the rules that judge them, and
-the rows and pages made from a results folder (granular1d.claims, verdicts, report_rows,
+the rows and pages made from a results folder (granular1d.report.claims, verdicts, report_rows,
 report)."""
 import math
 from pathlib import Path
@@ -9,8 +9,9 @@ import pandas as pd
 import pytest
 import yaml
 
-from granular1d import claims, report, report_inputs, report_rows, verdicts
-from granular1d.verdicts import AGREES, EXPLAINED, NOT_RUN, PROVISIONAL, UNEXPLAINED
+from granular1d.report import (claims, render as report, inputs as report_inputs,
+                               rows as report_rows, verdicts)
+from granular1d.report.verdicts import AGREES, EXPLAINED, NOT_RUN, PROVISIONAL, UNEXPLAINED
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "config/paper.yaml"
@@ -228,7 +229,7 @@ def test_the_law_exponent_is_explained_only_by_a_drifting_prefactor_of_homogeneo
 def test_a_flat_top_is_not_two_modes(rng):
     """Sarle's coefficient of a uniform sample exceeds 5/9 about half the time; the dip
     test tells it from two modes."""
-    from granular1d.modes import two_mode_dip
+    from granular1d.stats.modes import two_mode_dip
     c = BY_KEY["velocity_dist.no_bimodal"]
     flat = two_mode_dip(rng.uniform(-1, 1, 4000))
     two = two_mode_dip(pd.concat([pd.Series(rng.normal(-1, 0.6, 2000)),
@@ -254,7 +255,7 @@ def test_replicas_moving_as_a_whole_pooled_make_a_dip_their_own_frames_do_not(rn
     units of their thermal spread 0.6): pooled in the lab frame they show two modes, each
     alone and both pooled in their own frames one; the rule judges the latter and says
     the lab-frame dip is the pooling."""
-    from granular1d.modes import lab_frame, pooled_dip, rest_frame, two_mode_dip
+    from granular1d.stats.modes import lab_frame, pooled_dip, rest_frame, two_mode_dip
     c = BY_KEY["velocity_dist.no_bimodal"]
     snaps = [rng.normal(u, 0.6, 4000) for u in (-1.0, 1.0)]
     lab, rest = pooled_dip(snaps, lab_frame), pooled_dip(snaps, rest_frame)

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from granular1d import claims
+from granular1d.report import claims
 
 ROOT = Path(__file__).resolve().parents[1]
 WIDTH = 1400

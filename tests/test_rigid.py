@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from granular1d import rigid, walls
+from granular1d.engine import rigid, walls
 from granular1d.errors import CollapseError, ConfigError
-from granular1d.fit import late_exponent
+from granular1d.stats.fit import late_exponent
 
 
 def run(rng, observables=("temperature",), **params):

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from conftest import assert_same_run, kill_and_resume
 
-from granular1d import segments, soft
+from granular1d.engine import segments, soft
 from granular1d.errors import ConfigError
-from granular1d.runner import check_segments
+from granular1d.engine.runner import check_segments
 
 OBS = ["temperature", "profiles", "boundary_energy", "dissipation", "final_state"]
 
@@ -92,7 +92,7 @@ def test_resume_after_an_exception_and_stale_checkpoints(tmp_path):
 
 RUN = """
 import sys
-from granular1d.runner import run_case
+from granular1d.engine.runner import run_case
 p = dict(N=200, rho=0.2, gamma=0.01, T0=1.0, thermostat="wall_particle_nh",
          n_steps=40 * 20000, sample_every=100)
 run_case(engine="soft", run_params=p, observables={obs!r}, base_seed=1998, scene_name="test",

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from conftest import assert_same_run, kill_and_resume
 
-from granular1d import rigid, segments
+from granular1d.engine import rigid, segments
 
 OBS = ["temperature", "com", "profiles", "final_state", "wall_energy"]
 
@@ -38,7 +38,7 @@ def test_segmented_rigid_run_equals_one_long_run(extra, tmp_path):
 
 RUN = """
 import sys
-from granular1d.runner import run_case
+from granular1d.engine.runner import run_case
 p = dict(N=100, e=0.001, thermostat="stochastic", t_end=4000.0, sample_dt=1.0)
 run_case(engine="rigid", run_params=p, observables={obs!r}, base_seed=1998, scene_name="test",
          case="kill", replica=0, out=sys.argv[1], segments=40)

@@ -16,7 +16,7 @@ import yaml
 from conftest import copy_workflow, snakemake
 from matplotlib.image import imread
 
-from granular1d.scenes import grouped_cases
+from granular1d.pipeline.scenes import grouped_cases
 
 ROOT = Path(__file__).resolve().parents[1]
 SLURM_LOCAL = ROOT / "bin/slurm-local"

@@ -12,8 +12,8 @@ import pytest
 import scipy.linalg
 import yaml
 
-from granular1d import soft
-from granular1d.analysis import block_average, equilibration_index
+from granular1d.engine import soft
+from granular1d.stats.analysis import block_average, equilibration_index
 from granular1d.errors import ConfigError, InstabilityError
 
 ROOT = Path(__file__).resolve().parents[1]

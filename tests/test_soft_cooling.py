@@ -9,7 +9,7 @@ chaos, so a per-trajectory comparison would test nothing).
 import numpy as np
 import pytest
 
-from granular1d import soft
+from granular1d.engine import soft
 from granular1d.errors import ConfigError
 
 

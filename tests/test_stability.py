@@ -1,12 +1,12 @@
-"""Stability cases: classification of real runs (granular1d.stability), fixed seeds."""
+"""Stability cases: classification of real runs (granular1d.paper.stability), fixed seeds."""
 import math
 import re
 
 import pytest
 import yaml
 
-from granular1d import soft
-from granular1d.stability import cases_from_config, classify, run_stability_case
+from granular1d.engine import soft
+from granular1d.paper.stability import cases_from_config, classify, run_stability_case
 from test_config import ROOT
 
 CASES = cases_from_config(yaml.safe_load((ROOT / "config/config.yaml").read_text())["stability"])
@@ -73,7 +73,7 @@ def test_overdamped_midpoint_reversal_detected(name):
 
 
 def test_accuracy_rule_on_known_numbers():
-    from granular1d.stability import judge_accuracy
+    from granular1d.paper.stability import judge_accuracy
     assert judge_accuracy([3e-6, 4e-6, 5e-6, 4e-6])[2]  # 4e-6 +- 0.41e-6: inside 1e-5
     mean, err, ok = judge_accuracy([2e-5, -2e-5, 3e-5, -3e-5])  # mean 0, err 1.47e-5
     assert mean == 0 and math.isclose(err, 1.472e-5, rel_tol=1e-3) and not ok

@@ -4,8 +4,8 @@ energy balance of the inelastic steady state (boundary input = dissipation + dE/
 import numpy as np
 import pytest
 
-from granular1d import segments, soft
-from granular1d.steady import boundary_rates, energy_balance, steady_profiles, steady_window
+from granular1d.engine import segments, soft
+from granular1d.paper.steady import boundary_rates, energy_balance, steady_profiles, steady_window
 
 OBS = ["temperature", "energy", "profiles", "boundary_energy", "dissipation"]
 
@@ -131,7 +131,7 @@ def test_boundary_counts_cover_the_same_steps_as_the_energy():
 def test_loading_ratios_propagate_errors_and_read_the_claim_per_event():
     import pandas as pd
 
-    from granular1d.steady import loading_ratios
+    from granular1d.paper.steady import loading_ratios
 
     def row(thermostat, per_event, err):
         return {"gamma": 0.01, "thermostat": thermostat, "steady": True,
@@ -169,8 +169,8 @@ def test_panel_statistics_over_replicas_and_the_claim_rules():
     """Four replicas about 0.5: the steady rule holds, T_err is the Student-t half-width of
     the replica means (1.20 sem for 4); a flat profile is uniform and no clump; 0.4 of the
     particles in the right-most tenth is a wall clump and not uniform."""
-    from granular1d.panels import panel_stats, tenths
-    from granular1d.windows import t_quantile_err
+    from granular1d.paper.panels import panel_stats, tenths
+    from granular1d.paper.windows import t_quantile_err
     rng = np.random.default_rng(1)
     flat = np.ones(50)
     reps = [fake_replica(rng, 0.5, flat) for _ in range(4)]
@@ -191,8 +191,8 @@ def test_panel_statistics_over_replicas_and_the_claim_rules():
 
 
 def test_replica_loading_rows_combine_into_means_with_the_larger_error():
-    from granular1d.steady import combine_loading_rows
-    from granular1d.windows import t_quantile_err
+    from granular1d.paper.steady import combine_loading_rows
+    from granular1d.paper.windows import t_quantile_err
     rows = [{"case": "x", "steady": True, "rate": r, "rate_err": 0.01, "n_hits": 10}
             for r in (1.0, 1.2, 1.1, 1.3)]
     out = combine_loading_rows(rows)
@@ -219,7 +219,7 @@ def test_fig6_decay_length_of_an_exact_exponential_profile():
     """T(X) = 2 exp(-X / (0.3 L)) with 1 % errors, fitted on the left half: l = 0.3 L,
     slope -1/0.3, T0 = 2, chi^2 zero (so the scaled error is the plain one); a profile
     rising with X has no decay length, and says why."""
-    from granular1d.panels import decay_length
+    from granular1d.paper.panels import decay_length
     x = (np.arange(50) + 0.5) / 50
     T = 2.0 * np.exp(-x / 0.3)
     cols, fit = decay_length(x, T, 0.01 * T, (0.0, 0.5), L=500.0)
@@ -236,7 +236,7 @@ def test_fig6_decay_length_of_an_exact_exponential_profile():
 
 
 def test_fig6_profiles_start_at_the_segment_of_t_steady():
-    from granular1d.panels import profiles_from, replica_profiles
+    from granular1d.paper.panels import profiles_from, replica_profiles
     rng = np.random.default_rng(2)
     reps = [fake_replica(rng, 0.5, np.ones(50)) for _ in range(2)]
     starts = reps[0][0]["segment_t_start"]

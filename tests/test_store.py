@@ -3,8 +3,8 @@ import h5py
 import numpy as np
 import pytest
 
-from granular1d import store
-from granular1d.runner import replica_seed, run_case
+from granular1d.engine import store
+from granular1d.engine.runner import replica_seed, run_case
 
 PARAMS = {"N": 50, "t_end": 20.0, "sample_dt": 0.5, "thermostat": "stochastic"}
 OBS = ["temperature", "com", "speed_hist"]

@@ -8,10 +8,11 @@ import h5py
 import numpy as np
 import pytest
 
-from granular1d import collect, store
+from granular1d.pipeline import collect
+from granular1d.engine import store
 from granular1d.errors import RunFileError
-from granular1d.runner import run_case
-from granular1d.scenes import replica
+from granular1d.engine.runner import run_case
+from granular1d.pipeline.scenes import replica
 
 CONFIG = {
     "fidelity": "quick",
@@ -125,10 +126,10 @@ def test_every_dataset_has_unit_description_and_checksum(runs):
 
 
 def test_every_dataset_an_engine_writes_is_in_the_registry(rng):
-    """A new recording needs its entry in the registry (granular1d.observe.DATASETS)."""
-    from granular1d import params as tables
-    from granular1d import rigid, soft
-    from granular1d.observe import DATASETS
+    """A new recording needs its entry in the registry (granular1d.engine.observe.DATASETS)."""
+    from granular1d.engine import params as tables
+    from granular1d.engine import rigid, soft
+    from granular1d.engine.observe import DATASETS
 
     written = set(rigid.simulate({"N": 10, "t_end": 2.0, "sample_dt": 0.5, "thermostat":
                                   "stochastic"}, tables.RIGID_OBSERVABLES, rng)["series"])
@@ -213,7 +214,7 @@ def test_disk_full_is_one_clear_error_and_leaves_nothing(tmp_path):
     import sys
 
     script = ("import resource, signal, sys, numpy;"
-              "from granular1d import rigid; from granular1d.cli import main;"
+              "from granular1d.engine import rigid; from granular1d.cli import main;"
               "rigid.simulate({'N': 5, 't_end': 1.0, 'sample_dt': 0.5}, ['temperature'],"
               " numpy.random.default_rng(0));"  # kernels loaded (or cached) before the limit
               "signal.signal(signal.SIGXFSZ, signal.SIG_IGN);"

@@ -1,12 +1,12 @@
-"""Window dependence of cooling exponents and the no-steady-state decay (granular1d.windows),
+"""Window dependence of cooling exponents and the no-steady-state decay (granular1d.paper.windows),
 on curves whose answers are known in closed form."""
 import math
 
 import numpy as np
 import pytest
 
-from granular1d.windows import (alpha_window_grid, inverse_log_decay,
-                                inverse_log_decay_replicas, slope_crossing, t_quantile_err)
+from granular1d.paper.windows import (alpha_window_grid, inverse_log_decay,
+                                      inverse_log_decay_replicas, slope_crossing, t_quantile_err)
 
 
 def haff(t, C=1.0):
@@ -68,7 +68,7 @@ def test_inverse_log_decay_errors_come_from_the_replicas(rng):
 def test_a_least_squares_slope_is_a_positively_weighted_mean_of_the_secant_slopes():
     """The identity behind "no fit window exceeds the local slope's peak": for any samples
     (uneven spacing, noisy f) the fitted slope equals sum w_j s_j with w_j >= 0, sum 1."""
-    from granular1d.windows import secant_weights
+    from granular1d.paper.windows import secant_weights
     rng = np.random.default_rng(3)
     u = np.sort(rng.uniform(0, 5, 60))
     f = np.sin(u) + 0.3 * rng.standard_normal(u.size)
@@ -81,7 +81,7 @@ def test_a_least_squares_slope_is_a_positively_weighted_mean_of_the_secant_slope
 def test_no_window_gives_an_alpha_above_the_local_slope_peak():
     """A curve whose local slope rises to 1.8 and falls (T = t^-a(t)): the largest alpha
     over every window stays below the peak, and an exact power law gives its exponent."""
-    from granular1d.windows import max_window_alpha
+    from granular1d.paper.windows import max_window_alpha
     t = np.geomspace(1e-1, 1e3, 3000)
     lt = np.log(t)
     slope = 1.0 + 0.8 * np.exp(-((lt - 2.0) ** 2) / 2.0)  # peak 1.8 at ln t = 2
@@ -95,7 +95,7 @@ def test_master_slope_collapses_curves_of_f_of_gamma_t_and_finds_every_crossing(
     """T = (1 + gamma t)^-2 at two gammas is one curve of gamma t: the master curve has no
     spread between them, the local slope 2x/(1+x) crosses 1.5 once, rising, at x = 3;
     the crossing's error is the band over the steepness (delta method)."""
-    from granular1d.windows import crossings, master_slope
+    from granular1d.paper.windows import crossings, master_slope
     rng = np.random.default_rng(0)
     cases = {}
     for g in (0.01, 0.1):

@@ -1,5 +1,5 @@
 # The columns each table of results/{fidelity}/tables/ guarantees: config/paper.yaml's claims
-# are checked against them at parse time (granular1d.claims), and tests/test_pipeline.py
+# are checked against them at parse time (granular1d.report.claims), and tests/test_pipeline.py
 # checks them against the tables the quick profile writes. A step may write more columns;
 # list one here before a claim reads it.
 table1: [system, thermostat, paper, paper_err, ours, ours_err, z, n_replicas, sim_time, wall_s,

@@ -30,14 +30,16 @@ import tempfile
 import traceback
 from pathlib import Path
 
-from . import __version__, cost, observe, progress, scenes, yamlfile
-from . import params as param_tables
-from .params import SEED_MAX
+from . import __version__
+from .engine import cost, observe, progress
+from .pipeline import scenes, yamlfile
+from .engine import params as param_tables
+from .engine.params import SEED_MAX
 from .errors import ConfigError, RunFileError, SimulationError
-from .runner import ENGINES, check_params, check_segments, run_case
-from .segments import checkpoint_dir
-from .store import git_commit, read_run
-from .units import UNIT_SYSTEMS, dataset_attrs, parameter_unit
+from .engine.runner import ENGINES, check_params, check_segments, run_case
+from .engine.segments import checkpoint_dir
+from .engine.store import git_commit, read_run
+from .engine.units import UNIT_SYSTEMS, dataset_attrs, parameter_unit
 
 EXIT_OK, EXIT_INTERNAL, EXIT_BAD_INPUT, EXIT_NUMERICAL = 0, 1, 2, 3
 EXIT_BROKEN_PIPE = 141  # 128 + SIGPIPE, what a shell reports for a reader that left
@@ -63,7 +65,7 @@ def parse_assignments(items):
         key, sep, value = item.partition("=")
         if not sep or not key:
             raise ConfigError(f"--set {item!r}: expected KEY=VALUE")
-        try:  # 1e-7 and 1e9 read as numbers (YAML 1.2's rule; granular1d.yamlfile)
+        try:  # 1e-7 and 1e9 read as numbers (YAML 1.2's rule; granular1d.pipeline.yamlfile)
             out[key] = yamlfile.loads(value)
         except ConfigError:
             raise ConfigError(f"{key}: cannot read the value {value!r}") from None

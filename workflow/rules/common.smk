@@ -5,12 +5,13 @@ import re
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
-from granular1d import claims, configcheck, job_resources, yamlfile
-from granular1d import params as param_checks
-from granular1d import scenes
-from granular1d.codehash import code_hash, script_hash
-from granular1d.report import TEMPLATES
-from granular1d.runner import check_params
+from granular1d.report import claims
+from granular1d.pipeline import configcheck, job_resources, yamlfile
+from granular1d.engine import params as param_checks
+from granular1d.pipeline import scenes
+from granular1d.engine.codehash import code_hash, script_hash
+from granular1d.report.render import TEMPLATES
+from granular1d.engine.runner import check_params
 
 FIDELITY = config["fidelity"]
 # Results of each fidelity live side by side: a quick run never touches paper results.
@@ -21,7 +22,7 @@ def out(path):
     """Path of a generated file under the chosen fidelity's results folder."""
     return f"{RESULTS}/{path}"
 
-try:  # read strictly: a key given twice is refused (granular1d.yamlfile)
+try:  # read strictly: a key given twice is refused (granular1d.pipeline.yamlfile)
     # The artifact registry: name (= rule) -> outputs, what it shows.
     ARTIFACTS = yamlfile.load(workflow.source_path("../artifacts.yaml"))
 except param_checks.ConfigError as err:
@@ -39,8 +40,9 @@ except claims.ClaimError as err:
 # What a result depends on, as hashes of code without docstrings and comments (rule params,
 # so Snakemake reruns a step exactly when the code it runs changed): each engine's
 # simulations its own modules, each aggregation step the package modules its script imports.
-ENGINE_CODE = {engine: code_hash([engine, "runner"], exclude=set(param_checks.ENGINES) - {engine})
-               for engine in param_checks.ENGINES}
+ENGINE_CODE = {engine: code_hash([module, "granular1d.engine.runner"],
+                                 exclude=set(param_checks.ENGINE_MODULES.values()) - {module})
+               for engine, module in param_checks.ENGINE_MODULES.items()}
 SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
 
 
@@ -52,11 +54,11 @@ def code_of(script):
     path = SCRIPTS / Path(script).name
     if not path.is_file():
         raise WorkflowError(f"script {script}: not in {SCRIPTS}")
-    return script_hash(path, exclude=param_checks.ENGINES)
+    return script_hash(path, exclude=param_checks.ENGINE_MODULES.values())
 
 
 def scene(name, fidelity=FIDELITY):
-    """The scene block with a fidelity's lengths applied (granular1d.scenes, shared with
+    """The scene block with a fidelity's lengths applied (granular1d.pipeline.scenes, shared with
     the CLI and the aggregation checks)."""
     try:
         return scenes.scene(config, name, fidelity)
@@ -98,7 +100,7 @@ def case_files(name, case):
 
 
 def fit_settings(name, fidelity=FIDELITY):
-    """A scene's fit block for a fidelity (granular1d.configcheck.fit_settings; the
+    """A scene's fit block for a fidelity (granular1d.pipeline.configcheck.fit_settings; the
     Snakefile has checked every window against every run)."""
     try:
         return configcheck.fit_settings(config, name, fidelity)
@@ -165,7 +167,7 @@ PER_REPLICA = [(name, case) for name, block in config["scenes"].items()
                for case in block["cases"] if case not in GROUPED[name]]
 
 
-# Job resources and priorities (granular1d.job_resources: every rule declares threads and
+# Job resources and priorities (granular1d.pipeline.job_resources: every rule declares threads and
 # resources, so the same rules run on 2 cores or through profiles/slurm; aggregation and
 # plotting rules take AGGREGATE).
 AGGREGATE = job_resources.AGGREGATE

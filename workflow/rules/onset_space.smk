@@ -1,6 +1,6 @@
 # The parameter space of the collapse-onset sweep (config `onset`) as a Paramspace, the
 # run parameters of one point (every point is checked before any job: the Snakefile's
-# granular1d.configcheck.check_onset).
+# granular1d.pipeline.configcheck.check_onset).
 import itertools
 
 import pandas as pd

@@ -1,5 +1,5 @@
 # The comparison report: every published number and claim of config/paper.yaml beside ours
-# with a verdict, from the result files only (granular1d.report). A claim whose table is
+# with a verdict, from the result files only (granular1d.report.render). A claim whose table is
 # not made yet is "not run"; the onset sweep's table is read when `snakemake onset` made it.
 
 # The Jinja2 templates of the installed package, by their contents (a param, not an input:

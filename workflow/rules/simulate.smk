@@ -4,7 +4,7 @@
 rule compile_engine:
     # Compile an engine's numba kernels once, before parallel jobs would race to fill the
     # cache; reruns when the engine's code changes (params). The cache itself is keyed on
-    # that code (granular1d.kernelcache), so no stale kernel is ever loaded.
+    # that code (granular1d.engine.kernelcache), so no stale kernel is ever loaded.
     # One rule per engine: a file dependency carries every rerun downstream (Snakemake's
     # ancient() would stop that, but then drops the downstream jobs from the DAG).
     output:

@@ -1,5 +1,5 @@
 # Numerical stability on stiff and extreme cases: each case of the config's `stability`
-# block run for real and classified (granular1d.stability).
+# block run for real and classified (granular1d.paper.stability).
 
 
 rule stability:

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   granular1d pipeline configuration: one block per scene. Checked by
   snakemake.utils.validate before any job runs; each run's parameters are checked
-  again by granular1d.params (cross-key rules such as sample_dt <= t_end).
+  again by granular1d.engine.params (cross-key rules such as sample_dt <= t_end).
 type: object
 additionalProperties: false
 required: [scenes, onset, stability]
@@ -51,7 +51,7 @@ properties:
     type: object
     additionalProperties: false
     required: [cases]
-    description: stiff and extreme cases run by rule stability (granular1d.stability)
+    description: stiff and extreme cases run by rule stability (granular1d.paper.stability)
     properties:
       accuracy_tol: {type: number, exclusiveMinimum: 0, description: "energy error per particle and unit time (relative to max(T0, T_wall)) an elastic soft case may have to be stable (default 1e-5)"}
       soft_defaults: {$ref: "#/$defs/run_params_unchecked"}
@@ -100,7 +100,7 @@ $defs:
         uniqueItems: true
         items:
           type: string
-          # granular1d.observe.OBSERVABLES, in its order (tests/test_registry.py)
+          # granular1d.engine.observe.OBSERVABLES, in its order (tests/test_registry.py)
           enum: [temperature, com, energy, particle_ke, speed_hist, wall_v_hist,
                  boundary_energy, profiles, dissipation, final_state, wall_energy, wall_speeds]
         default: [temperature]
@@ -171,7 +171,7 @@ $defs:
       window_decades: {type: number, exclusiveMinimum: 0, description: "local slope smoothing in decades"}
       min_replicas: {type: integer, minimum: 1, description: "fewer replicas also get a block bootstrap error"}
       n_boot: {type: integer, minimum: 1, description: "block bootstrap resamples"}
-      z_max: {type: number, exclusiveMinimum: 0, description: "steady-state rule: halves of the window agree within z_max errors (granular1d.steady)"}
+      z_max: {type: number, exclusiveMinimum: 0, description: "steady-state rule: halves of the window agree within z_max errors (granular1d.paper.steady)"}
       min_segments: {type: integer, minimum: 1, description: "steady-state rule: segments the steady window needs at least"}
       late_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, description: "Fig. 5 claims: the late state is the last late_fraction of the run (whole segments)"}
       fig6_x_range:
@@ -213,7 +213,7 @@ $defs:
     type: object
     additionalProperties: false
     properties:
-      N: {type: integer, minimum: 2, description: "number of particles (upper bound: granular1d.cost, memory and work)"}
+      N: {type: integer, minimum: 2, description: "number of particles (upper bound: granular1d.engine.cost, memory and work)"}
       L: {type: number, exclusiveMinimum: 0, description: box length (rigid)}
       rho: {type: number, exclusiveMinimum: 0, maximum: 1, description: "density N/L (soft; the lattice start overlaps above 1)"}
       e: {type: number, minimum: 0, maximum: 0.5, description: "friction parameter (1-r)/2, [0, 0.5]"}
@@ -227,7 +227,7 @@ $defs:
       T_wall: {type: number, exclusiveMinimum: 0, description: thermostat temperature}
       thermostat:
         type: string
-        # granular1d.walls.THERMOSTATS, in its order (tests/test_registry.py)
+        # granular1d.engine.walls.THERMOSTATS, in its order (tests/test_registry.py)
         enum: [reflecting, gaussian, stochastic, constant, frequency, wall_particle_nh]
         description: left boundary (the right wall always reflects)
       period: {type: number, exclusiveMinimum: 0, description: frequency thermostat period (rigid, time)}

@@ -12,13 +12,13 @@ sm = snakemake  # noqa: F821
 engine = sm.wildcards.engine
 start = time.perf_counter()
 if engine == "rigid":
-    from granular1d import rigid
+    from granular1d.engine import rigid
 
     rigid.simulate({"N": 4, "t_end": 1.0, "sample_dt": 0.5},
                    ["temperature", "com", "particle_ke", "speed_hist", "wall_energy"],
                    np.random.default_rng(0))
 else:
-    from granular1d import soft
+    from granular1d.engine import soft
 
     soft.warmup()
 print(f"{engine} engine compiled in {time.perf_counter() - start:.2f} s")

@@ -4,14 +4,14 @@ at each gamma of Fig. 5, over the steady windows found for Fig. 5 (rule energy_l
 Per unit time (the input power), per boundary event (a wall hit; a step in contact with
 the wall particle, the paper's "per step") and per contact with the wall particle (one
 collision, many steps), each with its error (ratio estimators over the window's
-segments, granular1d.steady.boundary_rates); events are counted over the same steps as
-the energy. The energy balance (input = dissipation + dE/dt, granular1d.steady.
+segments, granular1d.paper.steady.boundary_rates); events are counted over the same steps as
+the energy. The energy balance (input = dissipation + dE/dt, granular1d.paper.steady.
 energy_balance) checks the bookkeeping; once it holds, dissipation + dE/dt is a second,
 less noisy measure of the input per unit time (input_per_time_balance). Ratios
 stochastic / NH with propagated errors. A case of several replicas: every number is the
 mean of the replicas' rows over the same window, its error the larger of the Student-t
 68 % error of that mean and the propagated within-replica errors
-(granular1d.steady.combine_loading_rows).
+(granular1d.paper.steady.combine_loading_rows).
 """
 import sys
 
@@ -23,9 +23,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.collect import runs_by_case  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.steady import combine_loading_rows, loading_ratios, loading_row  # noqa: E402,E501
+from granular1d.pipeline.collect import runs_by_case  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.paper.steady import combine_loading_rows, loading_ratios, loading_row  # noqa: E402,E501
 
 sm = snakemake  # noqa: F821
 runs = runs_by_case(sm.input.runs, sm.config)

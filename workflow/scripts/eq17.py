@@ -1,5 +1,5 @@
 """Eq. (17) check: rigid cooling T(t) = T0 / (1 + C t)^2 against C = 2 e rho U0 and the Haff
-rate. The fits are granular1d.cooling.eq17_table's; this script reads the runs, writes the
+rate. The fits are granular1d.paper.cooling.eq17_table's; this script reads the runs, writes the
 table and draws the replica-mean curves beside both laws."""
 import sys
 
@@ -11,10 +11,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from granular1d.analysis import mean_curve  # noqa: E402
-from granular1d.collect import cooling_curves, runs_by_case  # noqa: E402
-from granular1d.cooling import eq17_table  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.stats.analysis import mean_curve  # noqa: E402
+from granular1d.pipeline.collect import cooling_curves, runs_by_case  # noqa: E402
+from granular1d.paper.cooling import eq17_table  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
 runs = runs_by_case(sm.input.runs, sm.config)

@@ -1,5 +1,5 @@
-"""Error against cost (rule error_vs_cost): granular1d.claim_errors (its docstring says how
-each claim is rebuilt and measured) and granular1d.convergence; this script reads runs,
+"""Error against cost (rule error_vs_cost): granular1d.paper.claim_errors (its docstring says how
+each claim is rebuilt and measured) and granular1d.stats.convergence; this script reads runs,
 writes the three tables and draws the two figures."""
 import sys
 import textwrap
@@ -14,10 +14,10 @@ import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d import claim_errors as ce  # noqa: E402
-from granular1d.collect import runs_by_case  # noqa: E402
-from granular1d.convergence import timestep_rows  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.paper import claim_errors as ce  # noqa: E402
+from granular1d.pipeline.collect import runs_by_case  # noqa: E402
+from granular1d.stats.convergence import timestep_rows  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
 RIGID_T = r"$L\sqrt{m/k_BT_{wall}}$"

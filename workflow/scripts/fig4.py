@@ -1,7 +1,7 @@
 """Fig. 4 and fig4.csv (rule fig4): the rigid inelastic gas, N = 100: (a) e = 0.005
 reflecting walls, (b) e = 0.005 stochastic wall, (c) e = 1e-7 stochastic wall, and the
 text's variant (as c, evenly spaced start with only the left-most particle moving).
-The statistics and verdict rules are granular1d.clump's; this script reads runs, writes
+The statistics and verdict rules are granular1d.paper.clump's; this script reads runs, writes
 the table and draws the figure."""
 import sys
 
@@ -14,9 +14,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy import signal  # noqa: E402
 
-from granular1d.clump import RULES, fig4_table  # noqa: E402
-from granular1d.collect import runs_by_case  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.paper.clump import RULES, fig4_table  # noqa: E402
+from granular1d.pipeline.collect import runs_by_case  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
 PANELS = dict(sm.params.panels)  # panel -> case

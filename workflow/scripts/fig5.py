@@ -2,8 +2,8 @@
 wall particle + NH (a-c) and stochastic wall (d-f), gamma = 0.001, 0.01, 0.1 (rule fig5),
 and the table of the panels' claims (fig5_claims.csv).
 
-Each panel's replicas are recorded in segments. Statistics in granular1d.panels: the steady
-window by the rule of granular1d.steady.steady_window on the replica-mean T(t); the mean T
+Each panel's replicas are recorded in segments. Statistics in granular1d.paper.panels: the steady
+window by the rule of granular1d.paper.steady.steady_window on the replica-mean T(t); the mean T
 and the profiles over it with replica errors (Student-t 68 % half-widths; a panel of one
 replica: blocking); the late state (the run's last `late_fraction`) for the claims about
 where the gas ends (c: cools to T ~ 0 with uniform density; f: a clump at the right wall).
@@ -23,11 +23,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.analysis import z_score  # noqa: E402
-from granular1d.collect import runs_by_case, wall_seconds  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.panels import RULES, difference, panel_stats  # noqa: E402
-from granular1d.walls import LABELS  # noqa: E402
+from granular1d.stats.analysis import z_score  # noqa: E402
+from granular1d.pipeline.collect import runs_by_case, wall_seconds  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.paper.panels import RULES, difference, panel_stats  # noqa: E402
+from granular1d.engine.walls import LABELS  # noqa: E402
 
 sm = snakemake  # noqa: F821
 PAPER_T = {"b": "nh_gamma_0.01_T", "e": "stochastic_gamma_0.01_T"}
@@ -164,7 +164,7 @@ for panel in "be":
 
 table = pd.DataFrame(rows)
 prov = {"fidelity": sm.params.fidelity, "runs": summaries,
-        "steady_rule": "granular1d.steady.steady_window on the replica-mean T(t): MSER-5, "
+        "steady_rule": "granular1d.paper.steady.steady_window on the replica-mean T(t): MSER-5, "
                        f"whole segments after it (>= {rule['min_segments']}), halves of the "
                        f"window agree within z_max = {rule['z_max']} blocking errors",
         "error_method": "T_err: Student-t 68 % half-width of the replica mean of the window "

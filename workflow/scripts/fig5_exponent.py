@@ -2,8 +2,8 @@
 the evidence for reading the scan's garbled exponent as 1/2.
 
 Both cases: stochastic wall, rho = 0.2, gamma = 0.01, replicas recorded in segments; the
-statistics of granular1d.panels (steady window on the replica-mean T(t), replica errors),
-the exponential decay length of T(X) over the left half (granular1d.fit.
+statistics of granular1d.paper.panels (steady window on the replica-mean T(t), replica errors),
+the exponential decay length of T(X) over the left half (granular1d.stats.fit.
 fit_exponential_profile, as Fig. 6) and z of the mean T against the paper's (config/paper.yaml).
 """
 import sys
@@ -17,11 +17,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.analysis import z_score  # noqa: E402
-from granular1d.collect import runs_by_case, wall_seconds  # noqa: E402
-from granular1d.fit import fit_exponential_profile  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.panels import panel_stats  # noqa: E402
+from granular1d.stats.analysis import z_score  # noqa: E402
+from granular1d.pipeline.collect import runs_by_case, wall_seconds  # noqa: E402
+from granular1d.stats.fit import fit_exponential_profile  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.paper.panels import panel_stats  # noqa: E402
 
 sm = snakemake  # noqa: F821
 rule, ref = sm.params.steady, sm.params.paper
@@ -67,7 +67,7 @@ fig.suptitle(f"Fig. 5 (e): dissipation -gamma D^p dD/dt, p = 1/2 against 3/2 (st
              f"gamma = 0.01, N = {rows[0]['N']}, {sm.params.fidelity})", fontsize=9)
 table = pd.DataFrame(rows)
 prov = {"fidelity": sm.params.fidelity, "runs": summaries,
-        "method": "granular1d.panels.panel_stats; decay length over X/L in [0, 0.5]"}
+        "method": "granular1d.paper.panels.panel_stats; decay length over X/L in [0, 0.5]"}
 write_table(table, sm.output.csv, sm.output.meta, artifact="fig5_exponent", **prov)
 save_figure(fig, sm.output.png, sm.output.pdf, artifact="fig5_exponent", **prov)
 print(table.to_string())

@@ -3,9 +3,9 @@ over the left half (rule fig6).
 
 Profiles over each case's steady window as found for Fig. 5 (fig5.csv: t_steady, steady),
 their mean over the case's replicas with the Student-t 68 % error of that mean
-(granular1d.panels.profiles_from; one replica: the sem over the window's segments), and
+(granular1d.paper.panels.profiles_from; one replica: the sem over the window's segments), and
 the exponential fit T(X) = T0 exp(-X / l) on x = X/L in the configured range
-(granular1d.panels.decay_length: its columns).
+(granular1d.paper.panels.decay_length: its columns).
 """
 import sys
 
@@ -18,10 +18,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.collect import runs_by_case  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.panels import decay_length, profiles_from  # noqa: E402
-from granular1d.walls import LABELS  # noqa: E402
+from granular1d.pipeline.collect import runs_by_case  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.paper.panels import decay_length, profiles_from  # noqa: E402
+from granular1d.engine.walls import LABELS  # noqa: E402
 
 sm = snakemake  # noqa: F821
 runs = runs_by_case(sm.input.runs, sm.config)
@@ -57,7 +57,7 @@ ax.legend(fontsize=8)
 
 table = pd.DataFrame(rows)
 prov = {"fidelity": sm.params.fidelity, "runs": summaries, "paper": sm.params.paper,
-        "fit": "T = T0 exp(-X / l), granular1d.fit.fit_exponential_profile, weighted by "
+        "fit": "T = T0 exp(-X / l), granular1d.stats.fit.fit_exponential_profile, weighted by "
                "the per-bin sem over the steady window's segments"}
 write_table(table, sm.output.csv, sm.output.meta, artifact="fig6", **prov)
 save_figure(fig, sm.output.png, sm.output.pdf, artifact="fig6", **prov)

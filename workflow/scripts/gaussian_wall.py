@@ -1,7 +1,7 @@
 """The rigid Gaussian wall has no steady state: T against ln t (rule gaussian_wall).
 
 Table I's runs of the Gaussian wall (elastic rigid gas, N = 100): the replica-mean T(t)
-against ln t, the line 1/T = a + b ln t over t >= t_eq (granular1d.windows, errors from the
+against ln t, the line 1/T = a + b ln t over t >= t_eq (granular1d.paper.windows, errors from the
 replicas), and the time at which it gives the paper's T = 0.15 (observed when the data
 reach it, else extrapolated along the fitted line).
 """
@@ -16,9 +16,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.collect import runs_by_case  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.windows import inverse_log_decay_replicas  # noqa: E402
+from granular1d.pipeline.collect import runs_by_case  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.paper.windows import inverse_log_decay_replicas  # noqa: E402
 
 sm = snakemake  # noqa: F821
 reps = runs_by_case(sm.input.runs, sm.config)[sm.params.case]

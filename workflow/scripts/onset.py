@@ -2,14 +2,14 @@
 onset_nmin.csv (the N where the collapsed fraction crosses 1/2, per detector tolerance and
 cut time) and the figure, beside the paper's quoted N_min for e = 0.005 (config/paper.yaml).
 
-Per point of the space (N, collapse_tol; granular1d.onset.onset_table): the fraction of
+Per point of the space (N, collapse_tol; granular1d.paper.onset.onset_table): the fraction of
 replicas in which the engine detects inelastic collapse before t_end, with its
 Clopper-Pearson 68 % interval (scipy), and the collapse times of those that did (median,
-range; also in units of the Haff time 1 / C, C = granular1d.cooling.haff_rate, rho = N / L).
+range; also in units of the Haff time 1 / C, C = granular1d.paper.cooling.haff_rate, rho = N / L).
 The detector's tolerance is a column of the space: a collapse found at the same time with a
 tolerance 1e4 times smaller (where the collision-rate backstop fires instead) is not an
 artefact of it.
-onset_nmin.csv: granular1d.onset (logistic fit in ln N, its 68 % interval, the model-free
+onset_nmin.csv: granular1d.paper.onset (logistic fit in ln N, its 68 % interval, the model-free
 bracket, McNamara & Young's formula ln(2/e) / (2e)); the row with is_t_end and the
 largest tolerance is the N_min estimate.
 """
@@ -25,8 +25,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.onset import nmin_table, onset_summary, onset_table  # noqa: E402
-from granular1d.outputs import save_figure, write_table  # noqa: E402
+from granular1d.paper.onset import nmin_table, onset_summary, onset_table  # noqa: E402
+from granular1d.pipeline.outputs import save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
 docs = [json.loads(open(path).read()) for path in sm.input.runs]

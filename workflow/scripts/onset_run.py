@@ -12,8 +12,8 @@ from pathlib import Path
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 
 from granular1d.errors import CollapseError  # noqa: E402
-from granular1d.runner import replica_seed, run_case  # noqa: E402
-from granular1d.store import provenance  # noqa: E402
+from granular1d.engine.runner import replica_seed, run_case  # noqa: E402
+from granular1d.engine.store import provenance  # noqa: E402
 
 sm = snakemake  # noqa: F821
 run = dict(sm.params.run)

@@ -15,10 +15,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.collect import runs_by_case  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.temperatures import unit_speed_fraction  # noqa: E402
-from granular1d.walls import LABELS  # noqa: E402
+from granular1d.pipeline.collect import runs_by_case  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.paper.temperatures import unit_speed_fraction  # noqa: E402
+from granular1d.engine.walls import LABELS  # noqa: E402
 
 sm = snakemake  # noqa: F821
 

@@ -3,7 +3,7 @@
 Plotted as the per-particle temperature 2<KE_i>, so the system mean is T (the paper's:
 config/paper.yaml, fig2.mean_ke_T). Averages start at eq_steps; MSER checks that the
 transient ended before that. fig2.csv: the system mean T and the wall particle's T_1, each
-replica mean +- standard error (granular1d.temperatures.per_particle_summary).
+replica mean +- standard error (granular1d.paper.temperatures.per_particle_summary).
 """
 import sys
 
@@ -16,9 +16,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.collect import runs_by_case  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.temperatures import per_particle_summary, per_particle_T, transient_ended  # noqa: E402,E501
+from granular1d.pipeline.collect import runs_by_case  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.paper.temperatures import per_particle_summary, per_particle_T, transient_ended  # noqa: E402,E501
 
 sm = snakemake  # noqa: F821
 runs = [run for reps in runs_by_case(sm.input.runs, sm.config).values() for run in reps]

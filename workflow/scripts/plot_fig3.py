@@ -10,9 +10,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.analysis import mean_curve  # noqa: E402
-from granular1d.collect import cooling_curves, runs_by_case  # noqa: E402
-from granular1d.outputs import run_summary, save_figure  # noqa: E402
+from granular1d.stats.analysis import mean_curve  # noqa: E402
+from granular1d.pipeline.collect import cooling_curves, runs_by_case  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure  # noqa: E402
 
 sm = snakemake  # noqa: F821
 runs = runs_by_case(sm.input.runs, sm.config)[sm.params.case]

@@ -25,9 +25,9 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from scipy import stats  # noqa: E402
 
-from granular1d.collect import runs_by_case, velocity_snapshots  # noqa: E402
-from granular1d.modes import velocity_shape  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.pipeline.collect import runs_by_case, velocity_snapshots  # noqa: E402
+from granular1d.stats.modes import velocity_shape  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
 groups = {"soft": runs_by_case(sm.input.soft, sm.config),

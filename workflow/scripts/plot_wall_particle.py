@@ -3,8 +3,8 @@ per step from each boundary (soft, Table I runs).
 
 Nose-Hoover on one degree of freedom is known to be non-ergodic; the histogram shows
 whether the tethered wall particle samples the Maxwellian at T_wall here
-(granular1d.modes.maxwellian_check). Boundary energy: net and absolute kinetic energy handed
-to the particles per step (granular1d.temperatures.boundary_energy).
+(granular1d.stats.modes.maxwellian_check). Boundary energy: net and absolute kinetic energy handed
+to the particles per step (granular1d.paper.temperatures.boundary_energy).
 """
 import sys
 
@@ -18,10 +18,10 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from scipy import stats  # noqa: E402
 
-from granular1d.collect import runs_by_case  # noqa: E402
-from granular1d.modes import maxwellian_check  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.temperatures import boundary_energy  # noqa: E402
+from granular1d.pipeline.collect import runs_by_case  # noqa: E402
+from granular1d.stats.modes import maxwellian_check  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.paper.temperatures import boundary_energy  # noqa: E402
 
 sm = snakemake  # noqa: F821
 runs = runs_by_case(sm.input.runs, sm.config)

@@ -1,5 +1,5 @@
 """The comparison report (rule report): Markdown and a self-contained HTML page built by
-granular1d.report from the fidelity's results folder and the claims of config/paper.yaml."""
+granular1d.report.render from the fidelity's results folder and the claims of config/paper.yaml."""
 import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
@@ -7,9 +7,9 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 from importlib.metadata import version  # noqa: E402
 from pathlib import Path  # noqa: E402
 
-from granular1d.outputs import write_text  # noqa: E402
-from granular1d.report import build  # noqa: E402
-from granular1d.store import provenance  # noqa: E402
+from granular1d.pipeline.outputs import write_text  # noqa: E402
+from granular1d.report.render import build  # noqa: E402
+from granular1d.engine.store import provenance  # noqa: E402
 
 sm = snakemake  # noqa: F821
 prov = provenance()

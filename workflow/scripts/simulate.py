@@ -6,8 +6,8 @@ Each replica's log gets the parameters and start time at once, a summary at the 
 import sys
 import traceback
 
-from granular1d import progress
-from granular1d.runner import check_params, run_case
+from granular1d.engine import progress
+from granular1d.engine.runner import check_params, run_case
 
 sm = snakemake  # noqa: F821
 engine, observables = sm.params.engine, list(sm.params.observables)

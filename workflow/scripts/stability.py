@@ -1,4 +1,4 @@
-"""Table and figure of the stability cases (rule stability; granular1d.stability).
+"""Table and figure of the stability cases (rule stability; granular1d.paper.stability).
 
 Left: the soft engine's energy drift per particle and unit time against h (elastic,
 reflecting walls, cases with a fixed h), with an h^2 line through h = 0.002. Right: each
@@ -16,8 +16,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.outputs import save_figure, write_table  # noqa: E402
-from granular1d.stability import (  # noqa: E402
+from granular1d.pipeline.outputs import save_figure, write_table  # noqa: E402
+from granular1d.paper.stability import (  # noqa: E402
     ACCURACY_TOL, STATUSES, cases_from_config, run_stability)
 
 sm = snakemake  # noqa: F821

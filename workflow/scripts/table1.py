@@ -1,13 +1,14 @@
 """Table I: mean final temperature per thermostat against the paper's (rule table1).
 
-The averaging rules are in granular1d.temperatures; this script reads runs, writes the table."""
+The averaging rules are in granular1d.paper.temperatures; this script reads runs, writes the
+table."""
 import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 
-from granular1d.collect import runs_by_case  # noqa: E402
-from granular1d.outputs import run_summary, write_table  # noqa: E402
-from granular1d.temperatures import table1  # noqa: E402
+from granular1d.pipeline.collect import runs_by_case  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, write_table  # noqa: E402
+from granular1d.paper.temperatures import table1  # noqa: E402
 
 sm = snakemake  # noqa: F821
 rigid_runs = runs_by_case(sm.input.rigid, sm.config)

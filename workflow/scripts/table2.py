@@ -1,13 +1,13 @@
 """Table II: cooling exponent alpha of T ~ t^-alpha per density and dissipation (soft).
-The window policy and the statistics are granular1d.cooling's; this script reads the runs
+The window policy and the statistics are granular1d.paper.cooling's; this script reads the runs
 and writes the table."""
 import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 
-from granular1d.collect import runs_by_case  # noqa: E402
-from granular1d.cooling import table2  # noqa: E402
-from granular1d.outputs import run_summary, write_table  # noqa: E402
+from granular1d.pipeline.collect import runs_by_case  # noqa: E402
+from granular1d.paper.cooling import table2  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, write_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
 runs = runs_by_case(sm.input.runs, sm.config)

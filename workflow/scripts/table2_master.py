@@ -2,7 +2,7 @@
 -d ln T / d ln t against gamma t from every gamma together, and every gamma t at which
 it crosses each of the paper's alphas.
 
-Analysis in granular1d.windows: each replica's local slope (``fit.local_slope``, the
+Analysis in granular1d.paper.windows: each replica's local slope (``fit.local_slope``, the
 local_slope figure's half-decade smoothing) on a common grid of gamma t; the master curve
 (curve "all") the mean over every replica of every gamma covering a grid point, with the
 Student-t 68 % half-width of that mean as its band, and each gamma's own curve beside it
@@ -27,10 +27,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.analysis import mean_curve  # noqa: E402
-from granular1d.collect import cooling_curves, runs_by_case  # noqa: E402
-from granular1d.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.windows import crossings, master_slope, max_window_alpha  # noqa: E402
+from granular1d.stats.analysis import mean_curve  # noqa: E402
+from granular1d.pipeline.collect import cooling_curves, runs_by_case  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
+from granular1d.paper.windows import crossings, master_slope, max_window_alpha  # noqa: E402
 
 sm = snakemake  # noqa: F821
 runs = runs_by_case(sm.input.runs, sm.config)
@@ -105,11 +105,11 @@ master = master[["rho"] + [c for c in master.columns if c != "rho"]]
 cross = pd.DataFrame(cross_rows)
 prov = {"runs": [run_summary(a) for reps in runs.values() for _, a, _ in reps],
         "fidelity": sm.params.fidelity,
-        "method": "granular1d.windows.master_slope / crossings; band: Student-t 68 % "
+        "method": "granular1d.paper.windows.master_slope / crossings; band: Student-t 68 % "
                   "half-width of the mean over replicas; crossing error: delta method",
         "window_bound": "a least-squares slope of ln T on ln t over any window is a "
                         "positively weighted mean of the local slope in it "
-                        "(granular1d.windows.secant_weights): no window exceeds the peak"}
+                        "(granular1d.paper.windows.secant_weights): no window exceeds the peak"}
 write_table(master, sm.output.master, sm.output.master_meta, artifact="table2_master", **prov)
 write_table(cross, sm.output.crossings, sm.output.crossings_meta, artifact="table2_crossings",
             **prov)

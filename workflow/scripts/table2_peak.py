@@ -3,7 +3,7 @@ the dissipation exponent (rules table2_peak and table2_peak_referee).
 
 The paper's rho = 0.83 weak-inelasticity alpha (config/paper.yaml) lies above our local
 slope's peak (~1.80), and no fit window can exceed a curve's peak (a least-squares slope
-is a positively weighted mean of the local slope, granular1d.windows.secant_weights).
+is a positively weighted mean of the local slope, granular1d.paper.windows.secant_weights).
 So the question is whether the peak itself moves with N, h or the exponent. Per case:
 each replica's local slope on a grid of
 gamma t (``windows.slope_grid``), their mean; `peak` its largest value with the Student-t
@@ -20,10 +20,10 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.analysis import mean_curve, replica_mean  # noqa: E402
-from granular1d.collect import cooling_curves, runs_by_case  # noqa: E402
-from granular1d.outputs import run_summary, write_table  # noqa: E402
-from granular1d.windows import max_window_alpha, slope_grid, t_quantile_err  # noqa: E402
+from granular1d.stats.analysis import mean_curve, replica_mean  # noqa: E402
+from granular1d.pipeline.collect import cooling_curves, runs_by_case  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, write_table  # noqa: E402
+from granular1d.paper.windows import max_window_alpha, slope_grid, t_quantile_err  # noqa: E402
 
 sm = snakemake  # noqa: F821
 paper = sm.params.paper_alpha
@@ -65,6 +65,6 @@ for r in table.itertuples():
 table["vs_ref"], table["vs_ref_err"] = vs, vs_err
 table["gap_to_paper"] = paper - table.peak
 prov = {"runs": summaries, "fidelity": sm.params.fidelity,
-        "method": "granular1d.windows.slope_grid / max_window_alpha; errors Student-t 68 %"}
+        "method": "granular1d.paper.windows.slope_grid / max_window_alpha; errors Student-t 68 %"}
 write_table(table, sm.output.csv, sm.output.meta, artifact=sm.rule, **prov)
 print(table.to_string())

@@ -1,7 +1,7 @@
 """Table II against the window: alpha of every case over the same windows in gamma t, and
 the gamma t at which our local slope equals the paper's alpha (rule table2_windows).
 
-Analysis in granular1d.windows (alpha_window_grid, slope_crossing); the local slope is
+Analysis in granular1d.paper.windows (alpha_window_grid, slope_crossing); the local slope is
 that of the local_slope figure (replica-mean curve, half-decade smoothing).
 """
 import sys
@@ -11,10 +11,10 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from granular1d.analysis import mean_curve  # noqa: E402
-from granular1d.collect import cooling_curves, runs_by_case  # noqa: E402
-from granular1d.outputs import run_summary, write_table  # noqa: E402
-from granular1d.windows import alpha_window_grid, slope_crossing  # noqa: E402
+from granular1d.stats.analysis import mean_curve  # noqa: E402
+from granular1d.pipeline.collect import cooling_curves, runs_by_case  # noqa: E402
+from granular1d.pipeline.outputs import run_summary, write_table  # noqa: E402
+from granular1d.paper.windows import alpha_window_grid, slope_crossing  # noqa: E402
 
 sm = snakemake  # noqa: F821
 paper = {(row["rho"], row["gamma"]): row["alpha"] for row in sm.params.paper}

@@ -1,0 +1,1 @@
+"""The simulation and run library: engines, walls, observables, parameters, runs."""

@@ -1,0 +1,1 @@
+"""This paper's artifacts: their averaging rules, fit windows and statistics."""

@@ -1,0 +1,1 @@
+"""What the Snakemake workflow stands on: config, replicas, run files, outputs."""

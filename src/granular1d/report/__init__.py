@@ -1,0 +1,1 @@
+"""The comparison report: the paper's claims as data, verdicts, rows, rendering."""

@@ -1,0 +1,1 @@
+"""Statistics and fits of time series and of independent replicas."""
