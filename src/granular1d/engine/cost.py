@@ -15,6 +15,12 @@ BYTES_PER_SAMPLE = 8 * 6  # t, T, com, energies ...
 MAX_WORK = 1e12  # collisions or particle-steps: hours to days on one core (1e7-1e8 per s)
 
 
+def haff_rate(rho, e, T0):
+    """C of the homogeneous-cooling law T = T0 / (1 + C t)^2 (1D point particles):
+    dT/dt = -8 rho e (1 - e) T^(3/2) / sqrt(pi), so C = 4 rho e (1 - e) sqrt(T0 / pi)."""
+    return 4.0 * rho * e * (1.0 - e) * math.sqrt(T0 / math.pi)
+
+
 def work_estimate(engine, params):
     """(amount, unit, particle_units) of a run's work from its completed parameters.
 
@@ -23,7 +29,7 @@ def work_estimate(engine, params):
     T_wall, N^2 sqrt(T / pi) t_end / L (mean relative speed 2 sqrt(T / pi); an upper
     bound when a thermostatted gas cools); particle_units = collisions. Between reflecting
     walls an inelastic gas cools by Haff's law, sqrt(T) = sqrt(T0) / (1 + C t) with C the
-    Haff rate (`cooling.haff_rate`), so t_end counts as ln(1 + C t_end) / C.
+    Haff rate (`haff_rate`), so t_end counts as ln(1 + C t_end) / C.
     """
     if engine == "soft":
         if params.get("h_mode") == "adaptive":
@@ -33,8 +39,6 @@ def work_estimate(engine, params):
     T = max(params["T0"], params["T_wall"])
     t = params["t_end"]
     if params.get("thermostat") == "reflecting" and params["e"] > 0:
-        from ..paper.cooling import haff_rate  # only here: cooling imports pandas and scipy
-
         haff = haff_rate(params["N"] / params["L"], params["e"], params["T0"])
         if haff > 0:
             T, t = params["T0"], math.log1p(haff * t) / haff

@@ -31,14 +31,10 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
+from ..engine.cost import haff_rate  # the engine layer needs it too (the work estimate)
 from ..stats.analysis import replica_mean, z_score
 from ..pipeline.collect import cooling_curves, wall_seconds
 from ..stats.fit import fit_cooling_law, fit_cooling_law_free, fit_power_law_replicas, late_exponent
-
-
-def haff_rate(rho, e, T0):
-    """C of the homogeneous-cooling law T = T0 / (1 + C t)^2 (1D point particles)."""
-    return 4.0 * rho * e * (1.0 - e) * math.sqrt(T0 / math.pi)
 
 
 def eq17_rate(rho, e, U0):
