@@ -240,7 +240,10 @@ def test_ctrl_c_in_the_compiled_loop_exits_130_at_once_with_nothing_written(tmp_
               "print('loaded', file=sys.stderr, flush=True); sys.exit(cli.main())")
     proc = subprocess.Popen([sys.executable, "-c", script, "run", engine, str(out), "--set",
                              *params, "thermostat=stochastic", "--force"],
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True,
+                            # as from a terminal: a job started in the background by a
+                            # script inherits SIGINT ignored, and Python then keeps it so
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     lines = []
     for line in proc.stderr:
         lines.append(line)
