@@ -86,11 +86,6 @@ def imports(path):
 
 
 @cache
-def _module_code(name):  # each module parsed once per process, as its imports
-    return stripped_source(module_path(name))
-
-
-@cache
 def _package_imports(name):
     return frozenset(imports(module_path(name)))
 
@@ -114,7 +109,7 @@ def code_hash(modules, exclude=()):
     """SHA-256 (hex) of the stripped sources of `modules` and everything they import."""
     digest = hashlib.sha256()
     for name in closure(modules, exclude):
-        digest.update(f"{name}\n{_module_code(name)}\n".encode())
+        digest.update(f"{name}\n{stripped_source(module_path(name))}\n".encode())
     return digest.hexdigest()
 
 
