@@ -120,7 +120,7 @@ for ax in axes[1]:
     ax.set_xlabel("X / L")
 
 
-def claim(name, panel, quantity, ours, err, paper, holds, rule_text, evidence):
+def claim(name, panel, quantity, ours, err, paper, *, holds, rule_text, evidence):
     r = rows["abcdef".index(panel[0])]
     return {"claim": name, "panel": panel, "quantity": quantity, "ours": ours, "ours_err": err,
             "paper": paper, "holds": bool(holds), "rule": rule_text,
@@ -132,35 +132,41 @@ diff, diff_err, diff_z = difference(stats["a"], stats["d"])
 a, c, d, f = (stats[k] for k in "acdf")
 claims = [
     claim("a_equals_d", "a=d", "T_a - T_d", diff, diff_err, 0.0,
-          abs(diff_z) <= 3.0, RULES["equal"],
-          f"T_a = {a['T_mean']:.4f} +- {a['T_err']:.4f}, T_d = {d['T_mean']:.4f} +- "
-          f"{d['T_err']:.4f}: difference {diff:.4f} +- {diff_err:.4f} ({diff_z:.1f} errors)"),
-    claim("a_flat", "a", "T_drop", a["T_drop"], a["T_drop_err"], 0.0, a["flat"],
-          RULES["flat"], f"T drops by {a['T_drop']:.3f} +- {a['T_drop_err']:.3f} of T_mean "
-          f"across the box; mirror_corr {a['mirror_corr']:.2f}"),
-    claim("d_flat", "d", "T_drop", d["T_drop"], d["T_drop_err"], 0.0, d["flat"],
-          RULES["flat"], f"T drops by {d['T_drop']:.3f} +- {d['T_drop_err']:.3f} of T_mean "
-          f"across the box; mirror_corr {d['mirror_corr']:.2f}"),
+          holds=abs(diff_z) <= 3.0, rule_text=RULES["equal"],
+          evidence=f"T_a = {a['T_mean']:.4f} +- {a['T_err']:.4f}, T_d = {d['T_mean']:.4f} +- "
+                   f"{d['T_err']:.4f}: difference {diff:.4f} +- {diff_err:.4f} "
+                   f"({diff_z:.1f} errors)"),
+    claim("a_flat", "a", "T_drop", a["T_drop"], a["T_drop_err"], 0.0, holds=a["flat"],
+          rule_text=RULES["flat"],
+          evidence=f"T drops by {a['T_drop']:.3f} +- {a['T_drop_err']:.3f} of T_mean "
+                   f"across the box; mirror_corr {a['mirror_corr']:.2f}"),
+    claim("d_flat", "d", "T_drop", d["T_drop"], d["T_drop_err"], 0.0, holds=d["flat"],
+          rule_text=RULES["flat"],
+          evidence=f"T drops by {d['T_drop']:.3f} +- {d['T_drop_err']:.3f} of T_mean "
+                   f"across the box; mirror_corr {d['mirror_corr']:.2f}"),
     claim("c_cools_to_zero", "c", "T_late", c["T_late"], c["T_late_err"], 0.0,
-          c["cools_to_zero"], RULES["cools_to_zero"],
-          f"T = {c['T_late']:.2g} +- {c['T_late_err']:.2g} over t >= {c['t_late']:.3g}; over the "
-          f"second half T ~ t^-a, a = {c['late_exponent']:.2f} +- {c['late_exponent_err']:.2f}"
-          f"; steady: {rows[2]['steady']}"),
+          holds=c["cools_to_zero"], rule_text=RULES["cools_to_zero"],
+          evidence=f"T = {c['T_late']:.2g} +- {c['T_late_err']:.2g} over t >= "
+                   f"{c['t_late']:.3g}; over the second half T ~ t^-a, a = "
+                   f"{c['late_exponent']:.2f} +- {c['late_exponent_err']:.2f}"
+                   f"; steady: {rows[2]['steady']}"),
     claim("c_uniform_density", "c", "late_max_tenth_deviation", c["late_max_tenth_deviation"],
-          np.nan, 0.0, c["late_uniform"], RULES["uniform"],
-          "late tenths " + ", ".join(f"{c[f'late_tenth{k}']:.3f}" for k in range(10))),
+          np.nan, 0.0, holds=c["late_uniform"], rule_text=RULES["uniform"],
+          evidence="late tenths " + ", ".join(f"{c[f'late_tenth{k}']:.3f}" for k in range(10))),
     claim("f_clump_right_wall", "f", "late_frac_right", f["late_frac_right"],
-          f["late_frac_right_err"], np.nan, f["late_clump"], f["late_clump_rule"],
-          f"right-most tenth holds {f['late_frac_right']:.3f} +- {f['late_frac_right_err']:.3f}"
-          f" of the particles over t >= {f['t_late']:.3g}; density at the wall "
-          f"{f['late_rho_wall']:.2f} x mean"),
+          f["late_frac_right_err"], np.nan, holds=f["late_clump"],
+          rule_text=f["late_clump_rule"],
+          evidence=f"right-most tenth holds {f['late_frac_right']:.3f} +- "
+                   f"{f['late_frac_right_err']:.3f} of the particles over t >= "
+                   f"{f['t_late']:.3g}; density at the wall {f['late_rho_wall']:.2f} x mean"),
 ]
 for panel in "be":
     r = rows["abcdef".index(panel)]
     claims.append(claim(f"{panel}_T", panel, "T_mean", r["T_mean"], r["T_err"], r["paper"],
-                        abs(r["z"]) <= 3.0, "|z| <= 3 (errors of the mean)",
-                        f"T = {r['T_mean']:.4f} +- {r['T_err']:.4f} ({r['err_method']}) against "
-                        f"{r['paper']} +- {r['paper_err']}: z = {r['z']:.1f}"))
+                        holds=abs(r["z"]) <= 3.0, rule_text="|z| <= 3 (errors of the mean)",
+                        evidence=f"T = {r['T_mean']:.4f} +- {r['T_err']:.4f} "
+                                 f"({r['err_method']}) against {r['paper']} +- "
+                                 f"{r['paper_err']}: z = {r['z']:.1f}"))
 
 table = pd.DataFrame(rows)
 prov = {"fidelity": sm.params.fidelity, "runs": summaries,

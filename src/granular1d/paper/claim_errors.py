@@ -60,7 +60,7 @@ def _cpu(rep, t):
     return cpu_seconds(attrs) * work_fraction(series, params, t)
 
 
-def stationary_claim(claim, quantity, case, reps, parts, starts, dt, weights=None,
+def stationary_claim(claim, quantity, case, reps, parts, starts, dt, *, weights=None,
                      smallest=8, measure="T"):
     """(rows, summary) of a time average over `parts` (per replica, from time `starts`,
     dt per sample; weights: a ratio estimator's denominators)."""
@@ -86,7 +86,7 @@ def stationary_claim(claim, quantity, case, reps, parts, starts, dt, weights=Non
     return rows, full
 
 
-def grouped_claim(claim, measure, quantity, case, reps, items, estimate, avg_time, t_needed,
+def grouped_claim(claim, measure, quantity, case, reps, items, estimate, *, avg_time, t_needed,
                   full_err=None):
     """(rows, summary) of an estimate from replica sets: groups of n replicas (items, one
     per replica, estimate(list) -> number); avg_time per replica, t_needed the simulated
@@ -266,11 +266,12 @@ def eq17_claims(runs, fit):
         alpha = [f["alpha"] for f in free_law(C, curves, t_free)]
         out.append(grouped_claim(f"eq17.prefactor.{case}", "C_ratio",
                                  f"Eq. (17) N = {p['N']}: C / C_17", case, reps, ratio,
-                                 np.mean, t_fit, t_fit, replica_mean(ratio)[1]))
+                                 np.mean, avg_time=t_fit, t_needed=t_fit,
+                                 full_err=replica_mean(ratio)[1]))
         out.append(grouped_claim(f"eq17.alpha.{case}", "alpha",
                                  f"rigid cooling N = {p['N']}: alpha", case, reps, alpha,
-                                 np.mean, p["t_end"] - t_free, p["t_end"],
-                                 replica_mean(alpha)[1]))
+                                 np.mean, avg_time=p["t_end"] - t_free, t_needed=p["t_end"],
+                                 full_err=replica_mean(alpha)[1]))
     return out
 
 
@@ -298,17 +299,17 @@ def table2_claims(runs, table2, paper):
                       for t, T in curves]
             out.append(grouped_claim(key, "alpha_window", f"Table II {case}: alpha over gamma t "
                                      f"[{p['gamma'] * lo:.3g}, {p['gamma'] * hi:.3g}]", case,
-                                     reps, alphas, np.mean, hi - lo, hi,
-                                     replica_mean(alphas)[1]))
+                                     reps, alphas, np.mean, avg_time=hi - lo, t_needed=hi,
+                                     full_err=replica_mean(alphas)[1]))
         target = ref.get((p["rho"], p["gamma"]), math.nan)
         peak = _curve_stat(p["gamma"], target, "slope_max")
         out.append(grouped_claim(key, "slope_max", f"Table II {case}: peak of the local slope",
-                                 case, reps, curves, peak, t_end, t_end))
+                                 case, reps, curves, peak, avg_time=t_end, t_needed=t_end))
         cross = _curve_stat(p["gamma"], target, "gt_cross")
         if np.isfinite(cross(curves)):
             out.append(grouped_claim(key, "gt_cross", f"Table II {case}: gamma t where the "
                                      f"local slope reaches {target}", case, reps, curves, cross,
-                                     t_end, t_end))
+                                     avg_time=t_end, t_needed=t_end))
     return out
 
 
