@@ -56,3 +56,20 @@ def test_interrupted_write_leaves_no_file(tmp_path):
     with pytest.raises(KeyboardInterrupt):
         store.write_run(tmp_path / "x.h5", result, {})
     assert list(tmp_path.iterdir()) == []
+
+
+def test_atomic_write_keeps_the_old_file_until_the_new_one_is_whole(tmp_path):
+    """The one atomic write of run files, checkpoints, tables and figures: a failure, a
+    Ctrl-C included, leaves the previous content and no temporary; success replaces it."""
+    path = tmp_path / "out" / "t.csv"
+    with store.atomic_write(path) as tmp:
+        assert tmp.parent == path.parent and tmp.suffix == ".csv" and tmp != path
+        tmp.write_text("old")
+    for error in (KeyboardInterrupt, OSError):
+        with pytest.raises(error), store.atomic_write(path) as tmp:
+            tmp.write_text("half")
+            raise error
+        assert path.read_text() == "old" and list(path.parent.iterdir()) == [path]
+    with store.atomic_write(path) as tmp:
+        tmp.write_text("new")
+    assert path.read_text() == "new" and list(path.parent.iterdir()) == [path]

@@ -7,13 +7,13 @@ import os
 import sys
 import tempfile
 import time
-from pathlib import Path
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 
 from granular1d.errors import CollapseError  # noqa: E402
 from granular1d.engine.runner import replica_seed, run_case  # noqa: E402
 from granular1d.engine.store import provenance  # noqa: E402
+from granular1d.pipeline.outputs import write_text  # noqa: E402
 
 sm = snakemake  # noqa: F821
 run = dict(sm.params.run)
@@ -38,10 +38,7 @@ with tempfile.TemporaryDirectory() as scratch:
         print(record, flush=True)
         replicas.append(record)
 
-out = Path(sm.output[0])
-tmp = out.with_name(out.name + ".part")
 doc = {**provenance(), "artifact": "onset_run", "fidelity": sm.params.fidelity,
        "point": sm.params.point, "params": run, "base_seed": sm.params.base_seed,
        "replicas": replicas}
-tmp.write_text(json.dumps(doc, indent=1))
-os.replace(tmp, out)
+write_text(json.dumps(doc, indent=1), sm.output[0])

@@ -30,10 +30,8 @@ every rerun); "segment_t_start" and "segment_t_end" hold each segment's time spa
 import hashlib
 import inspect
 import json
-import os
 import pickle
 import shutil
-import tempfile
 import time
 from pathlib import Path
 
@@ -44,6 +42,7 @@ from ..errors import ConfigError, RunFileError
 # from the registry: series sampled in time (concatenated across segments), the state at
 # the run's end (the last segment's)
 from .observe import FINAL_STATE, TIME_SERIES
+from .store import atomic_write
 
 # Attributes that time the run, not the physics: per segment in attrs, not in the series.
 TIMINGS = ("wall_time_s", "ns_per_particle_step")
@@ -114,18 +113,12 @@ def fingerprint(params, observables, n, rng, simulate=None):
 
 
 def _write_atomic(path, obj):
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".part", dir=path.parent)
     try:
-        with os.fdopen(fd, "wb") as f:
+        with atomic_write(path) as tmp, open(tmp, "wb") as f:
             pickle.dump(obj, f, protocol=pickle.HIGHEST_PROTOCOL)
-        os.replace(tmp, path)
     except OSError as err:  # disk full: the checkpoints before this one stay valid
-        Path(tmp).unlink(missing_ok=True)
         raise RunFileError(f"{path}: cannot write the checkpoint ({err.strerror or err}); "
                            "free space, then rerun: the run resumes") from None
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 class DamagedCheckpoint(RunFileError):

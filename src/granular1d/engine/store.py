@@ -29,6 +29,7 @@ import os
 import platform
 import subprocess
 import tempfile
+from contextlib import contextmanager
 from datetime import datetime, timezone
 from pathlib import Path
 
@@ -109,14 +110,32 @@ def _file_mode():
     return 0o666 & ~mask
 
 
+@contextmanager
+def atomic_write(path):
+    """Write `path` all or nothing: yields a temporary path beside it (its directory made if
+    needed; name `<name>.<random>.part<suffix>`, so a writer that reads the format from
+    the suffix still does; mode 0666 less the umask, as open() would give), renamed over
+    `path` when the block ends. Any exception, KeyboardInterrupt included, removes the
+    temporary and leaves `path` as it was (absent, or its previous content)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".part" + path.suffix,
+                               dir=path.parent)
+    os.close(fd)
+    tmp = Path(tmp)
+    try:
+        os.chmod(tmp, _file_mode())  # mkstemp makes 0600
+        yield tmp
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
 def write_run(path, result, attrs):
     """Write an engine result ({"series", "counts", "attrs", "params"}) and `attrs`."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".part", dir=path.parent)
-    os.close(fd)
     try:
-        os.chmod(tmp, _file_mode())  # mkstemp makes 0600
         meta = {**provenance(), "created_utc": datetime.now(timezone.utc).isoformat(
             timespec="seconds"), **result["attrs"], **attrs}
         # HDF5 writes into memory, Python writes the bytes: a full disk is then a plain
@@ -144,16 +163,11 @@ def write_run(path, result, attrs):
             record = json.dumps({key: _plain(v) for key, v in f.attrs.items()}, sort_keys=True)
             f.attrs["record_json"] = record
             f.attrs["record_sha256"] = hashlib.sha256(record.encode()).hexdigest()
-        with open(tmp, "wb") as out:
+        with atomic_write(path) as tmp, open(tmp, "wb") as out:
             out.write(buffer.getbuffer())
-        os.replace(tmp, path)
     except OSError as err:  # disk full, quota, file size limit: say so, leave nothing behind
-        Path(tmp).unlink(missing_ok=True)
         raise RunFileError(f"{path}: cannot write the run file ({err.strerror or err}); "
                            "free space or choose another folder, then rerun") from None
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
     return path
 
 

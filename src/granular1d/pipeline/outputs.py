@@ -6,22 +6,14 @@ renamed when complete.
 """
 
 import json
-import os
 from pathlib import Path
 
-from ..engine.store import provenance
+from ..engine.store import atomic_write, provenance
 
 
 def _atomic(path, write):
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".part" + path.suffix)
-    try:
+    with atomic_write(path) as tmp:
         write(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
 
 
 def write_table(frame, csv_path, meta_path, **extra):
@@ -73,5 +65,5 @@ def run_summary(attrs):
 
 
 def write_text(text, path):
-    """Write a text file (a report page) atomically."""
+    """Write a text file (a report page, a JSON record) atomically."""
     _atomic(path, lambda p: Path(p).write_text(text))
