@@ -74,8 +74,9 @@ def test_wca_force_is_minus_the_slope_of_the_potential_and_both_vanish_at_rc():
     np.testing.assert_allclose(a, np.r_[-F, 0.0] + np.r_[0.0, F], rtol=1e-13, atol=1e-12)
 
 
-def _spec_step(x, v, h, gamma, p):
-    """One step of SPEC's tridiagonal system, dense, in NumPy."""
+def _appendix_step(x, v, h, gamma, p):
+    """One leap-frog step of the paper's Appendix, its tridiagonal system for v(t + h/2)
+    (docs/model.md, "Soft particles") solved dense, in NumPy."""
     n = len(x)
     r = np.diff(x)
     c = r < soft.RC
@@ -97,14 +98,14 @@ def _spec_step(x, v, h, gamma, p):
     return x + h * vn, vn
 
 
-def test_compiled_step_equals_dense_spec_system():
+def test_compiled_step_equals_the_dense_appendix_system():
     rng = np.random.default_rng(1)
     N, L, h = 12, 200.0, 0.002
     x = 90.0 + np.cumsum(np.r_[0.0, 1.0 + 0.15 * rng.random(N - 1)])  # most pairs in contact
     v = rng.standard_normal(N)
     params = base(N=N, rho=N / L, gamma=3.0, n_steps=1, sample_every=1, h=h)
     out = soft.simulate(params, [], rng, state=soft.State(x, v), return_state=True)
-    x_ref, v_ref = _spec_step(x, v, h, 3.0, 0.5)
+    x_ref, v_ref = _appendix_step(x, v, h, 3.0, 0.5)
     np.testing.assert_allclose(out["state"].v_half, v_ref, rtol=1e-12, atol=1e-13)
     np.testing.assert_allclose(out["state"].x, x_ref, rtol=1e-14, atol=1e-13)
 

@@ -1,8 +1,8 @@
 """Units of the recorded datasets and the run parameters, spelt out per engine.
 
 Units are named by dimension (a dataset's in the observable registry, `observe.DATASETS`; a
-parameter's in `PARAMETERS`) and spelt out per engine here (SPEC, "Units and observables";
-m = kB = 1 in both engines): rigid lengths in the box length L, velocities in
+parameter's in `PARAMETERS`) and spelt out per engine here (docs/model.md, "Units and
+observables"; m = kB = 1 in both engines): rigid lengths in the box length L, velocities in
 sqrt(kB T_wall / m) (the pipeline's L = 1 and T_wall = 1); soft in WCA units
 sigma = epsilon = m = 1. Behind the `unit` and `description` attributes of every dataset in a
 run file, `granular1d params` and docs/data.md.
