@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import yaml
 
-from granular1d.engine import doctables, observe, params, rigid, soft, walls
+from granular1d.engine import doctables, observe, params, rigid, segments, soft, units, walls
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
@@ -60,9 +60,10 @@ def test_each_observable_writes_and_records_what_the_registry_says(engine):
     for name in observe.names(engine):
         out = run(engine, [name], **(extra if name == "wall_v_hist" else {}))
         assert set(out["series"]) == set(observe.series_of(name)), name
-        assert set(observe.attrs_of(name)) <= set(out["attrs"]), name
+        attrs = [k for k in observe.attrs_of(name) if not observe.DATASETS[k].adaptive]
+        assert set(attrs) <= set(out["attrs"]), name
         recorded = [out["series"][k] for k in observe.series_of(name) if k not in FROM_PARAMS]
-        recorded += [out["attrs"][k] for k in observe.attrs_of(name)]
+        recorded += [out["attrs"][k] for k in attrs]
         assert any(np.any(np.asarray(a) != 0) for a in recorded), name
 
 
@@ -90,6 +91,59 @@ def test_time_series_are_the_series_with_one_value_per_sample():
         in_time = {k for k, a in series.items() if len(a) == n}
         assert in_time == set(series) & set(observe.TIME_SERIES), out["attrs"]["engine"]
     assert "h" in outs[2]["series"]
+
+
+def test_adaptive_datasets_are_those_the_adaptive_step_adds():
+    """Dataset.adaptive (written only with h_mode adaptive) against the engine: of the
+    registry's datasets, an adaptive run writes exactly those flagged on top of what a
+    fixed-step run of the same observables writes."""
+    rng = np.random.default_rng(2)
+    base = {"N": 10, "rho": 0.5, "gamma": 0.1, "T0": 1.0, "thermostat": "stochastic"}
+    obs = observe.names("soft", observe.SERIES, observe.RUN)
+    fixed = soft.simulate({**base, "n_steps": 2000, "sample_every": 100}, obs, rng)
+    adaptive = soft.simulate({**base, "h_mode": "adaptive", "t_end": 4.0, "sample_dt": 0.2},
+                             obs, rng)
+
+    def written(out):  # the series and attributes the registry has, as it has them
+        return {k for k, d in observe.DATASETS.items()
+                if k in (out["attrs"] if d.attr else out["series"])}
+
+    flagged = {k for k, d in observe.DATASETS.items() if d.adaptive}
+    assert written(adaptive) - written(fixed) == flagged
+
+
+# Attributes that change from segment to segment and are the last segment's on purpose
+# (granular1d.engine.segments: "the last segment's attributes are the run's"): the adaptive
+# step's range and the contact radius of the first step.
+LAST_SEGMENTS = {"r_crit", "h_min_used", "h_max_used"}
+
+
+@pytest.mark.parametrize(("thermostat", "lengths", "kept"), [
+    ("stochastic", {"h_mode": "adaptive", "t_end": 20.0, "sample_dt": 0.5}, "h_final"),
+    ("wall_particle_nh", {"n_steps": 10000, "sample_every": 100}, "zeta_final")])
+def test_segments_keep_and_document_every_attribute_that_changes(thermostat, lengths, kept):
+    """A run in segments keeps each run attribute that changes from segment to segment as a
+    series segment_<name> (observe.PER_SEGMENT_ATTRS, the registry's run attributes: one
+    the engine writes without an entry would be the last segment's alone), and every series
+    it writes has its unit and description from the registry."""
+    p = {"N": 10, "rho": 0.5, "gamma": 0.1, "T0": 1.0, "thermostat": thermostat, **lengths}
+    obs = [n for n in observe.names("soft")
+           if n != "wall_v_hist" or thermostat == "wall_particle_nh"]
+    rng, part = np.random.default_rng(4), segments.split(p, 2)
+    parts, state = [], None
+    for _ in range(2):
+        t_start = 0.0 if state is None else float(state.t)
+        res = soft.simulate(part, obs, rng, state=state, return_state=True)
+        state = res.pop("state")
+        parts.append({**res, "t_span": (t_start, float(state.t))})
+    a, b = (r["attrs"] for r in parts)
+    changes = {k for k in a if a[k] != b[k]} - set(segments.TIMINGS) - LAST_SEGMENTS
+    assert kept in changes and changes <= set(observe.PER_SEGMENT_ATTRS)
+    series = segments.combine(parts, p, 2)["series"]
+    assert f"segment_{kept}" in series
+    undocumented = [k for k in series
+                    if units.dataset_attrs("soft", k)["description"] == "undocumented recording"]
+    assert undocumented == []
 
 
 def test_every_dataset_is_defined_once():
@@ -131,13 +185,32 @@ def test_thermostat_events_count_what_the_thermostat_set(engine, thermostat):
     assert c["thermostat_events"] == draws + (hits if walls.THERMOSTATS[thermostat].emits else 0)
 
 
+@pytest.mark.parametrize("name", [n for n, t in walls.THERMOSTATS.items() if t.event])
+def test_a_thermostats_event_is_a_boundary_count_of_its_runs(name):
+    """Thermostat.event (the energy per boundary event divides by it) is a soft count taken
+    over the boundary energy's steps, and under that thermostat such events happen while the
+    boundary hands energy in."""
+    event = walls.THERMOSTATS[name].event
+    assert event.startswith("boundary_") and "soft" in observe.COUNTS[event][0]
+    out = run("soft", ["boundary_energy"], thermostat=name)
+    assert out["counts"][event] > 0 and out["attrs"]["boundary_energy_abs_total"] > 0
+
+
 def test_figure_scripts_take_thermostat_labels_from_the_registry():
-    """No script retypes a thermostat's label (walls.LABELS): no dict from thermostat names to
-    text in workflow/scripts."""
-    pattern = re.compile(r"""["'](%s)["']\s*:\s*f?["']""" % "|".join(walls.THERMOSTATS))
-    scripts = sorted((ROOT / "workflow/scripts").glob("*.py"))
-    retyped = [f"{path.name}: {m.group(0)}" for path in scripts
-               for m in pattern.finditer(path.read_text())]
+    """No script or paper module retypes a thermostat's label (walls.LABELS): no dict from
+    thermostat names to text, no thermostat name paired with text holding its label (a
+    tuple), in workflow/scripts and granular1d.paper."""
+    names = "|".join(walls.THERMOSTATS)
+    as_dict = re.compile(r"""["'](%s)["']\s*:\s*f?["']""" % names)
+    as_pair = re.compile(r"""["'](%s)["']\s*,\s*f?["']([^"']*)["']""" % names)
+    files = sorted((ROOT / "workflow/scripts").glob("*.py")) \
+        + sorted((ROOT / "src/granular1d/paper").glob("*.py"))
+    retyped = []
+    for path in files:
+        text = path.read_text()
+        retyped += [f"{path.name}: {m.group(0)}" for m in as_dict.finditer(text)]
+        retyped += [f"{path.name}: {m.group(0)}" for m in as_pair.finditer(text)
+                    if walls.LABELS[m.group(1)] in m.group(2)]
     assert retyped == []
 
 

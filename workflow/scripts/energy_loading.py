@@ -25,7 +25,9 @@ import pandas as pd  # noqa: E402
 
 from granular1d.pipeline.collect import runs_by_case  # noqa: E402
 from granular1d.pipeline.outputs import run_summary, save_figure, write_table  # noqa: E402
-from granular1d.paper.steady import combine_loading_rows, loading_ratios, loading_row  # noqa: E402,E501
+from granular1d.engine.walls import LABELS  # noqa: E402
+from granular1d.paper.steady import (LOADING_PAIR, combine_loading_rows, loading_ratios,  # noqa: E402
+                                     loading_row)
 
 sm = snakemake  # noqa: F821
 runs = runs_by_case(sm.input.runs, sm.config)
@@ -39,17 +41,18 @@ table = pd.DataFrame(rows).sort_values(["gamma", "thermostat"])
 ratio_table = loading_ratios(table, sm.params.paper)
 
 fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), constrained_layout=True)
-for th, label, m in (("stochastic", "stochastic wall (per hit)", "o"),
-                     ("wall_particle_nh", "wall particle + NH (per contact step)", "s")):
+for th, m in zip(LOADING_PAIR, "os"):
     g = table[table.thermostat == th]
-    axes[0].errorbar(g.gamma, g.per_event, yerr=g.per_event_err, fmt=m + "-", label=label)
+    axes[0].errorbar(g.gamma, g.per_event, yerr=g.per_event_err, fmt=m + "-",
+                     label=f"{LABELS[th]} (per {g.event.iloc[0]})")
     axes[1].errorbar(g.gamma, g.input_per_time, yerr=g.input_per_time_err, fmt=m + "-",
-                     label=th)
+                     label=LABELS[th])
     axes[1].plot(g.gamma, g.dissipation_per_time, m, mfc="none", color="k", ms=9)
-    axes[2].errorbar(g.gamma, g.balance_z, fmt=m, label=th)
-g = table[table.thermostat == "wall_particle_nh"]
+    axes[2].errorbar(g.gamma, g.balance_z, fmt=m, label=LABELS[th])
+nh = LOADING_PAIR[1]  # the wall particle: its contacts, each many steps
+g = table[table.thermostat == nh]
 axes[0].errorbar(g.gamma, g.per_contact, yerr=g.per_contact_err, fmt="^:",
-                 label="wall particle + NH (per contact)")
+                 label=f"{LABELS[nh]} (per contact)")
 axes[0].set_ylabel("energy per boundary event")
 axes[1].set_ylabel("input per unit time (open: dissipation)")
 axes[2].axhspan(-2, 2, color="0.9")

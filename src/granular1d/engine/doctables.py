@@ -65,10 +65,11 @@ def counts_table():
 
 def thermostats_table():
     rows = [(f"`{name}`", t.law, _names(t.params) or "-", _engines(t.engines), t.label,
-             "yes" if t.emits else "no", "yes" if t.adaptive else "no")
+             "yes" if t.emits else "no", "yes" if t.adaptive else "no",
+             f"`count_{t.event}`" if t.event else "-")
             for name, t in walls.THERMOSTATS.items()]
     return _table(("name", "law", "parameters", "engines", "label", "event per wall hit",
-                   "soft: adaptive h"), rows)
+                   "soft: adaptive h", "boundary event (count)"), rows)
 
 
 # name: (file under the repository, the table from its registry)

@@ -7,7 +7,8 @@ parameter checks (`granular1d.engine.params`), the engines' lists of what needs 
 what writes the sample times (`names(engine, SERIES, ...)`), the datasets' `unit` and
 `description` attributes (`DATASETS`, spelt out per engine by `granular1d.engine.units`), the
 series that segments concatenate (`TIME_SERIES`, `granular1d.engine.segments`) or take from the
-last segment (`FINAL_STATE`) and docs/data.md's tables (`granular1d.engine.doctables`); the config
+last segment (`FINAL_STATE`), the run attributes they keep per segment (`PER_SEGMENT_ATTRS`)
+and docs/data.md's tables (`granular1d.engine.doctables`); the config
 schema's enum is checked against it (tests/test_registry.py). An engine computes only
 the recorders a scene asks for. `COUNTS` names every event count an engine returns
 (`count_<name>` attributes of a run file): one name, one meaning, one unit for both
@@ -32,6 +33,7 @@ class Dataset(NamedTuple):
     description: str  # the run file's `description` attribute
     attr: bool = False  # a run attribute, not a series (segments keep it per segment)
     engines: tuple = ()  # () : those of the observable that writes it
+    adaptive: bool = False  # written only with h_mode adaptive (soft)
 
 
 class Observable(NamedTuple):
@@ -51,7 +53,7 @@ T_EQ = "after t_eq (eq_steps)"
 GRID = {
     "t": Dataset("time", "time of each sample", engines=BOTH),
     "h": Dataset("time", "time step in use at each sample (soft, h_mode adaptive)",
-                 engines=SOFT),
+                 engines=SOFT, adaptive=True),
 }
 
 OBSERVABLES = {
@@ -96,7 +98,12 @@ OBSERVABLES = {
         "boundary_energy_abs_total": Dataset("energy", "sum of abs(energy) the boundary "
                                              "exchanged", attr=True),
         "boundary_time": Dataset("time", "time over which the boundary energy was summed",
-                                 attr=True)}),
+                                 attr=True),
+        "boundary_energy_per_time": Dataset("power", "net boundary energy per unit time "
+                                            "(h_mode adaptive)", attr=True, adaptive=True),
+        "boundary_energy_abs_per_time": Dataset("power", "abs(boundary energy) per unit time "
+                                                "(h_mode adaptive)", attr=True,
+                                                adaptive=True)}),
     "profiles": Observable(BOTH, AVERAGED, "density and temperature against X/L", {
         "profile_x": Dataset("1", "bin centres of X / L across the box (rigid [-1/2, 1/2], "
                              "soft [0, 1])"),
@@ -126,6 +133,8 @@ OBSERVABLES = {
 RUN_ATTRS = {
     "zeta_final": Dataset("1 / time", "Nose-Hoover friction of the wall particle at the end",
                           attr=True, engines=SOFT),
+    "h_final": Dataset("time", "time step at the end of the run (h_mode adaptive)", attr=True,
+                       engines=SOFT, adaptive=True),
 }
 
 # name: (engines, unit, meaning) of the counts an engine returns.
@@ -196,3 +205,5 @@ TIME_SERIES = tuple(GRID) + tuple(key for name, o in OBSERVABLES.items()
 # The state at the run's end: a run in segments keeps the last segment's.
 FINAL_STATE = tuple(key for name, o in OBSERVABLES.items()
                     if o.sampled == FINAL for key in series_of(name))
+# Run attributes that differ from segment to segment: a run in segments keeps each one's.
+PER_SEGMENT_ATTRS = tuple(key for key, d in DATASETS.items() if d.attr)

@@ -22,9 +22,10 @@ at the end of the run) is the last segment's; every other series is kept per seg
 "segment_<name>" with shape (n, ...), since averages over a chosen part of the run (a
 steady window) are sums over its segments. Counts are summed and also kept per segment as
 series "segment_count_<name>"; the attributes that change from segment to segment
-(`PER_SEGMENT_ATTRS`) as "segment_<name>" (the last segment's attributes are the run's,
-wall time summed; timings per segment go to the attributes, so the series are the same on
-every rerun); "segment_t_start" and "segment_t_end" hold each segment's time span.
+(`PER_SEGMENT_ATTRS`: the registry's run attributes) as "segment_<name>" (the last
+segment's attributes are the run's, wall time summed; timings per segment go to the
+attributes, so the series are the same on every rerun); "segment_t_start" and
+"segment_t_end" hold each segment's time span.
 """
 
 import hashlib
@@ -40,17 +41,12 @@ import numpy as np
 from .codehash import code_hash
 from ..errors import ConfigError, RunFileError
 # from the registry: series sampled in time (concatenated across segments), the state at
-# the run's end (the last segment's)
-from .observe import FINAL_STATE, TIME_SERIES
+# the run's end (the last segment's), the attributes kept per segment
+from .observe import FINAL_STATE, PER_SEGMENT_ATTRS, TIME_SERIES
 from .store import atomic_write
 
 # Attributes that time the run, not the physics: per segment in attrs, not in the series.
 TIMINGS = ("wall_time_s", "ns_per_particle_step")
-# Attributes that differ from segment to segment: kept per segment as series.
-PER_SEGMENT_ATTRS = ("boundary_energy_total", "boundary_energy_abs_total", "boundary_time",
-                     "boundary_energy_per_step", "boundary_energy_abs_per_step",
-                     "boundary_energy_per_time", "boundary_energy_abs_per_time",
-                     "zeta_final", "h_final")
 FORMAT = 1  # checkpoint layout version, part of the fingerprint
 
 

@@ -3,9 +3,11 @@
 `THERMOSTATS` is the one list of thermostats: name -> integer code (the compiled loops branch
 on it), the engines that implement it, the run parameters it reads, its label in figures,
 whether a wall hit draws the outgoing speed (`emits`: each such hit is a thermostat event),
-whether the soft engine's adaptive step can run with it, and its law. Everything else about
-thermostats comes from it: the parameter checks (`granular1d.engine.params`), the engines'
-thermostat_events counts (`EMITS`, `emits`), the figures' labels (`LABELS`) and
+whether the soft engine's adaptive step can run with it, the boundary event it hands energy
+over in (`event`: the count the energy per event divides by), and its law. Everything else
+about thermostats comes from it: the parameter checks (`granular1d.engine.params`), the
+engines' thermostat_events counts (`EMITS`, `emits`), the figures' labels (`LABELS`), the
+energy per boundary event (`granular1d.paper.steady`, `granular1d.paper.claim_errors`) and
 docs/model.md's table (`granular1d.engine.doctables`); the config schema's enum is checked against
 it (tests/test_registry.py). The right boundary is always a hard reflecting wall
 (docs/model.md, "Thermostats").
@@ -43,22 +45,30 @@ class Thermostat(NamedTuple):
     emits: bool  # a left-wall hit draws the outgoing speed: one thermostat event per hit
     adaptive: bool  # the soft engine's adaptive step can run with it (wall hits only)
     law: str
+    # the count (observe.COUNTS, boundary_*: over the boundary energy's steps) of the events
+    # it hands energy over in; "" none counted (reflecting: no energy; frequency: its draws
+    # are counted over the whole run, thermostat_events, not over those steps)
+    event: str = ""
 
 
 BOTH = ("rigid", "soft")
+WALL_HIT = "boundary_wall_hits"  # the event of a wall that draws the outgoing speed
 THERMOSTATS = {
     "reflecting": Thermostat(REFLECTING, BOTH, (), "reflecting wall", emits=False,
                              adaptive=True, law="v -> -v"),
     "gaussian": Thermostat(GAUSSIAN, BOTH, ("T_wall",), "Gaussian wall", emits=True,
                            adaptive=True,
                            law="outgoing speed |v| drawn from the Maxwell-Boltzmann density "
-                               "at T_wall (half-normal); the wall of Du, Li and Kadanoff"),
+                               "at T_wall (half-normal); the wall of Du, Li and Kadanoff",
+                           event=WALL_HIT),
     "stochastic": Thermostat(STOCHASTIC, BOTH, ("T_wall",), "stochastic wall", emits=True,
                              adaptive=True,
                              law="outgoing speed from the flux-weighted density P(v) = "
-                                 "(v / T_wall) exp(-v^2 / 2 T_wall), v > 0 (Rayleigh)"),
+                                 "(v / T_wall) exp(-v^2 / 2 T_wall), v > 0 (Rayleigh)",
+                             event=WALL_HIT),
     "constant": Thermostat(CONSTANT, BOTH, ("T_wall",), "constant-velocity wall", emits=True,
-                           adaptive=True, law="outgoing speed sqrt(T_wall) always"),
+                           adaptive=True, law="outgoing speed sqrt(T_wall) always",
+                           event=WALL_HIT),
     "frequency": Thermostat(FREQUENCY, BOTH, ("T_wall", "period", "period_steps"),
                             "frequency thermostat", emits=False, adaptive=False,
                             law="the wall reflects; at a fixed rate (rigid: every `period` "
@@ -73,7 +83,8 @@ THERMOSTATS = {
                                        "left-most particle through the WCA potential (no "
                                        "dissipation), its motion coupled to a Nose-Hoover "
                                        "thermostat: dx/dt = p, dp/dt = f - zeta p, dzeta/dt = "
-                                       "(p^2 / T_wall - 1) / tau^2, tau = `nh_tau`"),
+                                       "(p^2 / T_wall - 1) / tau^2, tau = `nh_tau`",
+                                   event="boundary_contact_steps"),
 }
 CODES = {name: t.code for name, t in THERMOSTATS.items()}
 LABELS = {name: t.label for name, t in THERMOSTATS.items()}

@@ -30,13 +30,10 @@ from ..pipeline.collect import cooling_curves
 from ..stats.convergence import (compare, cpu_seconds, error_vs_groups, fit_error_slope, fit_levels,
                                  jackknife, run_length, subwindow_errors)
 from .cooling import eq17_rate, free_law, haff_rate
+from ..engine.walls import LABELS, THERMOSTATS
 from ..stats.fit import fit_cooling_law, fit_power_law
-from .steady import steady_window
+from .steady import LOADING_PAIR, steady_window
 from .windows import slope_crossing
-
-# The engine's boundary event per thermostat (granular1d.paper.steady.EVENT) as segment counts.
-EVENT_COUNT = {"stochastic": "segment_count_boundary_wall_hits",
-               "wall_particle_nh": "segment_count_boundary_contact_steps"}
 
 
 def work_fraction(series, params, t):
@@ -185,7 +182,8 @@ def _loading_parts(reps, rule):
     for (s, _, p), w in zip(reps, wins):
         first = int(np.searchsorted(s["segment_t_start"], w["t_steady"] * (1 - 1e-12)))
         num.append(np.asarray(s["segment_boundary_energy_total"][first:], dtype=float))
-        den.append(np.asarray(s[EVENT_COUNT[p["thermostat"]]][first:], dtype=float))
+        event = THERMOSTATS[p["thermostat"]].event
+        den.append(np.asarray(s[f"segment_count_{event}"][first:], dtype=float))
         starts.append(w["t_steady"])
         dts.append(float(np.median(s["segment_t_end"] - s["segment_t_start"])))
     return num, den, starts, dts[0], all(w["steady"] for w in wins)
@@ -199,9 +197,9 @@ def energy_loading_claims(runs, rule):
         by_gamma.setdefault(reps[0][2]["gamma"], {})[reps[0][2]["thermostat"]] = reps
     out = []
     for gamma, pair in sorted(by_gamma.items()):
-        if set(pair) != set(EVENT_COUNT):
+        if set(pair) != set(LOADING_PAIR):
             continue
-        parts = {th: _loading_parts(pair[th], rule) for th in EVENT_COUNT}
+        parts = {th: _loading_parts(pair[th], rule) for th in LOADING_PAIR}
         n = min(x.size for th in parts for x in parts[th][0])
         sizes = []
         while n >= 1:
@@ -222,7 +220,7 @@ def energy_loading_claims(runs, rule):
             rows.append({"claim": "energy_loading", "measure": "ratio_per_event",
                          "case": f"gamma{gamma:g}",
                          "quantity": f"energy loading, gamma = {gamma:g}: per event, "
-                                     "stochastic / wall particle",
+                                     f"{LABELS[LOADING_PAIR[0]]} / {LABELS[LOADING_PAIR[1]]}",
                          "estimator": "sub-windows", "n_replicas": R,
                          "n_estimates": min(st["n_windows"], nh["n_windows"]),
                          "avg_time": b * dt, "avg_time_total": R * b * dt,

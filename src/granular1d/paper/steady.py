@@ -31,6 +31,7 @@ import math
 import numpy as np
 import pandas as pd
 
+from ..engine.walls import THERMOSTATS
 from ..stats.analysis import NotEquilibratedError, block_average, equilibration_index
 from .windows import t_quantile_err
 
@@ -139,6 +140,14 @@ def _ratio(num, den):
     return float(r), float(err)
 
 
+# The events boundary_rates divides the boundary energy by: the engine's count (soft,
+# boundary_*) -> (key of its columns per_<key>, n_<key>s; the event's name in
+# energy_loading.csv). A thermostat's own event is its registry entry's (walls.THERMOSTATS).
+BOUNDARY_EVENTS = {"boundary_wall_hits": ("hit", "wall hit"),
+                   "boundary_contact_steps": ("contact_step", "contact step"),
+                   "boundary_contacts": ("contact", "contact")}
+
+
 def boundary_rates(series, first):
     """Energy the boundary hands in over segments first.. of a `boundary_energy` run.
 
@@ -150,9 +159,7 @@ def boundary_rates(series, first):
     energy = series["segment_boundary_energy_total"][first:]
     out = {"n_segments": int(energy.size)}
     out["rate"], out["rate_err"] = _ratio(energy, series["segment_boundary_time"][first:])
-    for name, count in (("hit", "boundary_wall_hits"),
-                        ("contact_step", "boundary_contact_steps"),
-                        ("contact", "boundary_contacts")):
+    for count, (name, _) in BOUNDARY_EVENTS.items():
         n = series[f"segment_count_{count}"][first:]
         out[f"per_{name}"], out[f"per_{name}_err"] = _ratio(energy, n)
         out[f"n_{name}s"] = int(np.sum(n))
@@ -202,17 +209,13 @@ def energy_balance(series, first):
             "n_segments": int(starts.size - 1 - first)}
 
 
-# The boundary event each thermostat hands energy over in: (name, key of boundary_rates).
-EVENT = {"stochastic": ("wall hit", "hit"), "wall_particle_nh": ("contact step", "contact_step")}
-
-
 def loading_row(case, series, params, window):
     """energy_loading.csv's row of one run over its steady window (a fig5.csv row:
     t_steady, steady, T_mean): input per time, event and contact, the energy balance."""
     first = int(np.searchsorted(series["segment_t_start"], window["t_steady"] * (1 - 1e-12)))
     r = boundary_rates(series, first)
     b = energy_balance(series, first)
-    event, key = EVENT[params["thermostat"]]
+    key, event = BOUNDARY_EVENTS[THERMOSTATS[params["thermostat"]].event]
     return {
         "case": case, "thermostat": params["thermostat"], "gamma": params["gamma"],
         "N": params["N"], "steady": bool(window["steady"]), "t_steady": window["t_steady"],
@@ -265,14 +268,18 @@ def ratio(a, da, b, db):
     return q, abs(q) * np.hypot(da / a, db / b)
 
 
+# The energy loading's ratio (the paper's claim): numerator, denominator, each per its own
+# boundary event (walls.THERMOSTATS, event).
+LOADING_PAIR = ("stochastic", "wall_particle_nh")
+
+
 def loading_ratios(table, paper):
     """Stochastic wall / wall particle + NH at each gamma of an energy_loading table: per
     time (boundary and balance), per event, per hit against per contact; the paper's
     claim ({claim, min_ratio}) read per event."""
     out = []
     for gamma, grp in table.groupby("gamma"):
-        st = grp[grp.thermostat == "stochastic"].iloc[0]
-        nh = grp[grp.thermostat == "wall_particle_nh"].iloc[0]
+        st, nh = (grp[grp.thermostat == th].iloc[0] for th in LOADING_PAIR)
         row = {"gamma": gamma, "steady_both": bool(st.steady and nh.steady)}
         for name, col, nh_col in (("per_time", "input_per_time", "input_per_time"),
                                   ("per_time_balance", "input_per_time_balance",
