@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from granular1d import cli
-from granular1d.engine import params, soft
+from granular1d.engine import soft
 from granular1d.engine.runner import run_case
 from granular1d.engine.store import read_run
 
@@ -176,12 +176,17 @@ def test_scene_replica_is_the_pipeline_replica_of_the_config(capsys, tmp_path):
     assert code == 2 and "case: unknown 'x' of scene s; allowed: g" in err
 
 
-def test_every_parameter_has_a_units_entry():
-    from granular1d.engine.units import PARAMETERS
+def test_every_dimension_is_spelt_out_in_the_engines_units():
+    """The dimension of every parameter (its row in params.RIGID / params.SOFT) and of
+    every dataset (observe.DATASETS) is one granular1d.engine.units spells out in the
+    engine's units: one it does not know would be printed as its bare name."""
+    from granular1d.engine import observe, units
 
-    for table in (params.RIGID, params.SOFT):
-        assert set(table) - set(PARAMETERS) == set(), \
-            "add them to granular1d.engine.units.PARAMETERS"
+    for engine, table in units.PARAMETER_TABLES.items():
+        dims = {row[4] for row in table.values()}
+        dims |= {d.dimension for d in observe.DATASETS.values() if engine in d.engines}
+        unknown = [d for d in sorted(dims) if units.unit(engine, d) == d and d not in units.PLAIN]
+        assert unknown == [], engine
 
 
 def test_a_scene_in_segments_is_run_in_the_pipelines_segments(capsys, tmp_path):

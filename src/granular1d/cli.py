@@ -84,7 +84,7 @@ def params_text(engine):
     system = ", ".join(f"{dim} {unit}" for dim, unit in UNIT_SYSTEMS[engine].items())
     lines = [f"{engine} engine parameters (m = kB = 1; {system})", "",
              f"  {'name':18s} {'default':>10s}  {'range':14s} {'unit':24s} description"]
-    for key, (default, lo, hi, lo_open, text) in numeric.items():
+    for key, (default, lo, hi, lo_open, _, text) in numeric.items():
         shown = "required" if default is None else f"{default:g}"
         lines.append(f"  {key:18s} {shown:>10s}  {_range(lo, hi, lo_open):14s} "
                      f"{parameter_unit(engine, key):24s} {text}")

@@ -15,24 +15,29 @@ from . import observe, walls
 
 INF = math.inf
 
-# name: (default, lower, upper, lower_open, description); None default = required.
+# name: (default, lower, upper, lower_open, dimension, description); None default = required.
+# The dimension is spelt out per engine by granular1d.engine.units (`parameter_unit`).
 RIGID = {
-    "N": (100, 2, INF, False, "number of particles"),
-    "L": (1.0, 0.0, INF, True, "box length; the box is [-L/2, L/2]"),
-    "e": (0.0, 0.0, 0.5, False, "friction parameter e = (1 - r)/2; 0 elastic, 1/2 inelastic"),
-    "T0": (1.0, 0.0, INF, True, "initial Maxwell-Boltzmann temperature"),
-    "T_wall": (1.0, 0.0, INF, True, "thermostat temperature"),
-    "period": (0.0243, 0.0, INF, True, "frequency thermostat: time between velocity draws"),
-    "t_end": (None, 0.0, INF, True, "simulated time"),
-    "t_eq": (0.0, 0.0, INF, False, "start of the time averages"),
-    "sample_dt": (None, 0.0, INF, True, "time between samples"),
-    "tc": (0.0, 0.0, INF, False, "TC model: collisions within tc of a previous one are elastic"),
-    "collapse_tol": (1e-9, 0.0, 1e-3, True, "collapse detector: approach speed below this "
-                     "fraction of the pair's speeds"),
-    "hist_bins": (100, 1, INF, False, "bins of the velocity histogram and the profiles"),
-    "hist_vmax": (4.0, 0.0, INF, True, "histogram range [-vmax, vmax] (units of sqrt(T_wall))"),
-    "wall_record_max": (100000, 0, INF, False, "most wall-emitted speeds recorded"),
-    "samples_per_decade": (100, 1, INF, False, "sample_grid log: samples per decade of t"),
+    "N": (100, 2, INF, False, "1", "number of particles"),
+    "L": (1.0, 0.0, INF, True, "length", "box length; the box is [-L/2, L/2]"),
+    "e": (0.0, 0.0, 0.5, False, "1",
+          "friction parameter e = (1 - r)/2; 0 elastic, 1/2 inelastic"),
+    "T0": (1.0, 0.0, INF, True, "temperature", "initial Maxwell-Boltzmann temperature"),
+    "T_wall": (1.0, 0.0, INF, True, "temperature", "thermostat temperature"),
+    "period": (0.0243, 0.0, INF, True, "time",
+               "frequency thermostat: time between velocity draws"),
+    "t_end": (None, 0.0, INF, True, "time", "simulated time"),
+    "t_eq": (0.0, 0.0, INF, False, "time", "start of the time averages"),
+    "sample_dt": (None, 0.0, INF, True, "time", "time between samples"),
+    "tc": (0.0, 0.0, INF, False, "time",
+           "TC model: collisions within tc of a previous one are elastic"),
+    "collapse_tol": (1e-9, 0.0, 1e-3, True, "1", "collapse detector: approach speed below "
+                     "this fraction of the pair's speeds"),
+    "hist_bins": (100, 1, INF, False, "1", "bins of the velocity histogram and the profiles"),
+    "hist_vmax": (4.0, 0.0, INF, True, "velocity",
+                  "histogram range [-vmax, vmax] (units of sqrt(T_wall))"),
+    "wall_record_max": (100000, 0, INF, False, "1", "most wall-emitted speeds recorded"),
+    "samples_per_decade": (100, 1, INF, False, "1", "sample_grid log: samples per decade of t"),
 }
 RIGID_CHOICES = {
     "thermostat": ("stochastic", walls.names("rigid")),
@@ -42,29 +47,33 @@ RIGID_CHOICES = {
 }
 RIGID_OBSERVABLES = observe.names("rigid")
 SOFT = {
-    "N": (None, 2, 10_000_000, False, "number of particles"),
-    "rho": (None, 0.0, INF, True, "density N / L; the box is [0, L]"),
-    "gamma": (None, 0.0, INF, False, "dissipation coefficient"),
-    "dis_exponent": (0.5, 0.0, 4.0, False, "F_dis = -gamma D^p dD/dt: p (1/2, docs/model.md)"),
-    "h": (0.002, 0.0, 0.1, True, "leap-frog time step"),
-    "T0": (None, 0.0, INF, True, "initial Maxwell-Boltzmann temperature"),
-    "T_wall": (1.0, 0.0, INF, True, "thermostat temperature"),
-    "period_steps": (100, 1, INF, False, "frequency thermostat: steps between velocity draws"),
-    "nh_tau": (0.15, 0.0, INF, True, "Nose-Hoover time constant of the wall particle"),
-    "tether_k": (100.0, 0.0, INF, True, "spring constant tethering the wall particle"),
-    "n_steps": (None, 1, INF, False, "time steps"),
-    "sample_every": (100, 1, INF, False, "steps between samples"),
-    "eq_steps": (0, 0, INF, False, "steps before the time averages start"),
-    "hist_bins": (50, 1, 100_000, False, "bins of histograms and profiles"),
-    "hist_vmax": (5.0, 0.0, INF, True, "histogram range [-vmax, vmax]"),
+    "N": (None, 2, 10_000_000, False, "1", "number of particles"),
+    "rho": (None, 0.0, INF, True, "1 / length", "density N / L; the box is [0, L]"),
+    "gamma": (None, 0.0, INF, False, "gamma", "dissipation coefficient"),
+    "dis_exponent": (0.5, 0.0, 4.0, False, "1",
+                     "F_dis = -gamma D^p dD/dt: p (1/2, docs/model.md)"),
+    "h": (0.002, 0.0, 0.1, True, "time", "leap-frog time step"),
+    "T0": (None, 0.0, INF, True, "temperature", "initial Maxwell-Boltzmann temperature"),
+    "T_wall": (1.0, 0.0, INF, True, "temperature", "thermostat temperature"),
+    "period_steps": (100, 1, INF, False, "steps",
+                     "frequency thermostat: steps between velocity draws"),
+    "nh_tau": (0.15, 0.0, INF, True, "time", "Nose-Hoover time constant of the wall particle"),
+    "tether_k": (100.0, 0.0, INF, True, "energy/length^2",
+                 "spring constant tethering the wall particle"),
+    "n_steps": (None, 1, INF, False, "steps", "time steps"),
+    "sample_every": (100, 1, INF, False, "steps", "steps between samples"),
+    "eq_steps": (0, 0, INF, False, "steps", "steps before the time averages start"),
+    "hist_bins": (50, 1, 100_000, False, "1", "bins of histograms and profiles"),
+    "hist_vmax": (5.0, 0.0, INF, True, "velocity", "histogram range [-vmax, vmax]"),
     # run length / sampling in time units (0 = unset; see soft.simulate "Run length")
-    "t_end": (0.0, 0.0, INF, False, "simulated time instead of n_steps (h_mode adaptive: "
-              "required, n_steps then an optional step budget); fixed h: a multiple of h"),
-    "sample_dt": (0.0, 0.0, INF, False, "time between samples instead of sample_every "
-                  "(h_mode adaptive: required); fixed h: a multiple of h"),
-    "t_eq": (0.0, 0.0, INF, False, "time before the averages start instead of eq_steps"),
-    "h_max": (0.01, 0.0, 0.1, True, "h_mode adaptive: cap of the step, >= h (0.01: validated "
-              "at rho = 0.83, docs/validation.md)"),
+    "t_end": (0.0, 0.0, INF, False, "time", "simulated time instead of n_steps (h_mode "
+              "adaptive: required, n_steps then an optional step budget); fixed h: a "
+              "multiple of h"),
+    "sample_dt": (0.0, 0.0, INF, False, "time", "time between samples instead of "
+                  "sample_every (h_mode adaptive: required); fixed h: a multiple of h"),
+    "t_eq": (0.0, 0.0, INF, False, "time", "time before the averages start instead of eq_steps"),
+    "h_max": (0.01, 0.0, 0.1, True, "time", "h_mode adaptive: cap of the step, >= h (0.01: "
+              "validated at rho = 0.83, docs/validation.md)"),
 }
 SOFT_CHOICES = {
     "thermostat": (None, walls.names("soft")),
@@ -93,7 +102,7 @@ def check(params, numeric, choices, observables=(), allowed_observables=()):
         if key not in known:
             raise ConfigError(f"{key}: unknown parameter; allowed: {', '.join(sorted(known))}")
     out = {}
-    for key, (default, lo, hi, lo_open, _) in numeric.items():
+    for key, (default, lo, hi, lo_open, *_) in numeric.items():
         value = params.get(key, default)
         if value is None:
             raise ConfigError(f"{key}: required, allowed range {_range_text(lo, hi, lo_open)}")

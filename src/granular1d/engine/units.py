@@ -1,7 +1,7 @@
 """Units of the recorded datasets and the run parameters, spelt out per engine.
 
 Units are named by dimension (a dataset's in the observable registry, `observe.DATASETS`; a
-parameter's in `PARAMETERS`) and spelt out per engine here (docs/model.md, "Units and
+parameter's in its row of `params`) and spelt out per engine here (docs/model.md, "Units and
 observables"; m = kB = 1 in both engines): rigid lengths in the box length L, velocities in
 sqrt(kB T_wall / m) (the pipeline's L = 1 and T_wall = 1); soft in WCA units
 sigma = epsilon = m = 1. Behind the `unit` and `description` attributes of every dataset in a
@@ -9,6 +9,7 @@ run file, `granular1d params` and docs/data.md.
 """
 
 from .observe import DATASETS
+from .params import RIGID, SOFT
 
 UNIT_SYSTEMS = {
     "rigid": {
@@ -22,18 +23,7 @@ UNIT_SYSTEMS = {
 }
 # Dimensions that read the same in both engines.
 PLAIN = {"1": "1", "count": "count", "steps": "steps"}
-
-# run parameters (params.RIGID / params.SOFT): dimension
-PARAMETERS = {
-    "N": "1", "L": "length", "rho": "1 / length", "e": "1", "T0": "temperature",
-    "T_wall": "temperature", "period": "time", "t_end": "time", "t_eq": "time",
-    "sample_dt": "time", "tc": "time", "collapse_tol": "1", "hist_bins": "1",
-    "hist_vmax": "velocity",
-    "wall_record_max": "1", "samples_per_decade": "1", "gamma": "gamma", "dis_exponent": "1",
-    "h": "time", "h_max": "time", "period_steps": "steps", "nh_tau": "time",
-    "tether_k": "energy/length^2", "n_steps": "steps", "sample_every": "steps",
-    "eq_steps": "steps",
-}
+PARAMETER_TABLES = {"rigid": RIGID, "soft": SOFT}
 
 
 def unit(engine, dimension):
@@ -71,5 +61,7 @@ def dataset_attrs(engine, name):
 
 
 def parameter_unit(engine, name):
-    """Unit of a run parameter ('' for a choice such as thermostat)."""
-    return unit(engine, PARAMETERS[name]) if name in PARAMETERS else ""
+    """Unit of a run parameter of an engine, from its dimension in the engine's parameter
+    table ('' for a choice such as thermostat)."""
+    table = PARAMETER_TABLES.get(engine, {})
+    return unit(engine, table[name][4]) if name in table else ""
