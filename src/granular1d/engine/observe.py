@@ -8,9 +8,9 @@ what writes the sample times (`names(engine, SERIES, ...)`), the datasets' `unit
 `description` attributes (`DATASETS`, spelt out per engine by `granular1d.engine.units`), the
 series that segments concatenate (`TIME_SERIES`, `granular1d.engine.segments`) or take from the
 last segment (`FINAL_STATE`), the run attributes they keep per segment (`PER_SEGMENT_ATTRS`)
-and docs/data.md's tables (`granular1d.engine.doctables`); the config
-schema's enum is checked against it (tests/test_registry.py). An engine computes only
-the recorders a scene asks for. `COUNTS` names every event count an engine returns
+and docs/data.md's tables (`granular1d.engine.doctables`); the config schema's enum is
+checked against it (tests/test_registry.py). An engine computes only the recorders a scene
+asks for. `COUNTS` names every event count an engine returns
 (`count_<name>` attributes of a run file): one name, one meaning, one unit for both
 engines, so aggregation never branches on the engine.
 
