@@ -2,7 +2,7 @@
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import min_version, validate
 
-from granular1d.pipeline import configcheck, snakemake_compat
+from granular1d.pipeline import artifacts, configcheck, snakemake_compat
 from granular1d.errors import ConfigError
 
 min_version("9.0")
@@ -45,12 +45,6 @@ for _rule in workflow.rules:
         _rule.set_params(code=code_of(_rule.script))
 
 
-# The registry lists each artifact rule's outputs exactly (the README and tests read it).
-for _name, _artifact in ARTIFACTS.items():
-    if sorted(map(out, _artifact["outputs"])) != sorted(getattr(rules, _name).output):
-        raise WorkflowError(f"workflow/artifacts.yaml: {_name}.outputs differ from rule {_name}'s")
-
-
 # Scenes only the referee target runs (not in the default target).
 REFEREE_SCENES = ("cooling_referee",)
 
@@ -73,3 +67,14 @@ rule referee:
     input:
         rules.table2_peak_referee.output,
         run_files("cooling_referee"),
+
+
+# Every rule against the artifact registry (granular1d.pipeline.artifacts.check): each
+# artifact's outputs exactly, a caption for each of its figures, and no other rule writing
+# figures or tables but those only the referee target builds.
+try:
+    artifacts.check(ARTIFACTS, artifacts.rule_outputs(workflow.rules, RESULTS),
+                    exempt={r.name for r in workflow.rules
+                            if r.output and set(r.output) <= set(rules.referee.input)})
+except ConfigError as err:
+    raise WorkflowError(str(err)) from None

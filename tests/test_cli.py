@@ -3,16 +3,19 @@ one clear line, never a traceback, for a user's mistake."""
 import re
 import subprocess
 import sys
+from pathlib import Path
 
 import h5py
 import numpy as np
 import pytest
+import yaml
 
 from granular1d import cli
 from granular1d.engine import soft
 from granular1d.engine.runner import run_case
 from granular1d.engine.store import read_run
 
+ROOT = Path(__file__).resolve().parents[1]
 RIGID = ["--set", "N=20", "t_end=5", "sample_dt=0.5"]
 
 
@@ -148,6 +151,31 @@ def test_show_prints_parameters_provenance_and_recordings(capsys, tmp_path):
         f["series/T"][0] = 9.0
     code, _, err = run(capsys, "show", str(path))
     assert code == 2 and err.startswith(f"granular1d: {path}: series/T: checksum mismatch")
+
+
+def test_artifacts_lists_the_registry(capsys, monkeypatch):
+    """`granular1d artifacts` (what the README points to for the artifact list): every
+    entry of workflow/artifacts.yaml in its order, what it shows, each output once."""
+    registry = yaml.safe_load((ROOT / "workflow/artifacts.yaml").read_text())
+    monkeypatch.chdir(ROOT)  # the default registry path is the repository's
+    code, out, _ = run(capsys, "artifacts")
+    assert code == 0
+    listed, outputs = {}, None
+    for line in out.splitlines():
+        if line.startswith(" "):
+            outputs.append(line.strip())
+        else:
+            name, shows = line.split(maxsplit=1)
+            outputs = []
+            listed[name] = {"outputs": outputs, "shows": shows}
+    assert list(listed) == list(registry) and listed == registry
+
+
+def test_artifacts_without_a_registry_exits_2(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    code, out, err = run(capsys, "artifacts")
+    assert code == 2 and not out
+    assert err.startswith("granular1d: --registry workflow/artifacts.yaml: no such file")
 
 
 def test_scene_replica_is_the_pipeline_replica_of_the_config(capsys, tmp_path):

@@ -32,15 +32,6 @@ N_SIGMA = 4.0
 K_SIGMA = 4.0
 
 
-def test_readme_lists_the_artifact_registry():
-    lines = [f"- `{name}`: {a['shows']} ({', '.join(f'`{o}`' for o in a['outputs'])})"
-             for name, a in REGISTRY.items()]
-    readme = (ROOT / "README.md").read_text()
-    block = readme.split("<!-- artifacts:", 1)[1].split("-->", 1)[1]
-    block = block.split("<!-- end artifacts -->", 1)[0]
-    assert block.strip().splitlines() == lines, "README artifacts list: paste\n" + "\n".join(lines)
-
-
 @pytest.mark.pipeline
 def test_lint_is_clean_but_for_conda(workdir):
     """The only lint allowed: no conda env per rule (software comes from environment.lock)."""

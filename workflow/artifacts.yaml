@@ -1,6 +1,7 @@
 # Every artifact the pipeline makes, one entry per rule (the name is the rule's): its outputs
-# under results/{fidelity}/ and what it shows. `rule all` (Snakefile), the artifact checks of
-# tests/test_pipeline.py and the README's list are made from this table.
+# under results/{fidelity}/ and what it shows. `rule all` (Snakefile), the report's sections,
+# the artifact checks of tests/test_pipeline.py and `granular1d artifacts` are made from this
+# table; the Snakefile holds the rules to it (granular1d.pipeline.artifacts.check).
 fig1:
   outputs: [figures/fig1.png, figures/fig1.pdf, tables/fig1.csv, tables/fig1.provenance.json]
   shows: "Fig. 1: T(t) of the elastic rigid gas under the Gaussian, constant, frequency and stochastic walls"

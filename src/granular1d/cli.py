@@ -1,4 +1,5 @@
-r"""granular1d: run, list and inspect single simulations outside the pipeline.
+r"""granular1d: run, list and inspect single simulations outside the pipeline; list the
+pipeline's artifacts.
 
 Examples:
 
@@ -7,6 +8,7 @@ Examples:
   granular1d run out.h5 --scene table1_rigid --case gaussian --replica 3 --fidelity quick
   granular1d params soft
   granular1d show results/quick/runs/table1_rigid/gaussian/seed3.h5
+  granular1d artifacts
 
 `run --scene S --case C --replica K` redoes replica K of that case of the pipeline's
 config (config/config.yaml, base seed, fidelity lengths and segments included): the same
@@ -32,7 +34,7 @@ from pathlib import Path
 
 from . import __version__
 from .engine import cost, observe, progress
-from .pipeline import scenes, yamlfile
+from .pipeline import artifacts, scenes, yamlfile
 from .engine import params as param_tables
 from .engine.params import SEED_MAX
 from .errors import ConfigError, RunFileError, SimulationError
@@ -166,6 +168,14 @@ def build_parser():
                           description="Print a run file's identity, parameters, provenance, "
                           "counts and recordings (checksums verified).")
     show.add_argument("file", help="a run file (HDF5)")
+
+    arts = sub.add_parser("artifacts", help="list the pipeline's artifacts and their outputs",
+                          description="List every artifact of the pipeline (a Snakemake "
+                          "target each), what it shows and its outputs under "
+                          "results/{fidelity}/, from the artifact registry.")
+    arts.add_argument("--registry", default=artifacts.REGISTRY, metavar="PATH",
+                      help=f"the registry (default {artifacts.REGISTRY}, from the "
+                      "repository's root)")
     return parser
 
 
@@ -268,13 +278,22 @@ def show_text(path):
     return "\n".join(lines)
 
 
+def artifacts_text(path):
+    """What `granular1d artifacts` prints."""
+    if not Path(path).is_file():
+        raise ConfigError(f"--registry {path}: no such file (run from the repository's root, "
+                          "or name the file)")
+    return artifacts.text(artifacts.load(path))
+
+
 def main(argv=None):
     args = build_parser().parse_args(argv)  # usage errors: argparse exits 2, no traceback
     try:
         if args.command == "params":
             print(params_text(args.engine))
-        elif args.command == "show":
-            print(show_text(args.file))
+        elif args.command in ("show", "artifacts"):
+            print(show_text(args.file) if args.command == "show"
+                  else artifacts_text(args.registry))
             sys.stdout.flush()  # a closed pipe fails here, inside the try
         else:
             return cmd_run(args)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
 from granular1d.report import claims
-from granular1d.pipeline import configcheck, job_resources, yamlfile
+from granular1d.pipeline import artifacts, configcheck, job_resources
 from granular1d.engine import params as param_checks
 from granular1d.pipeline import scenes
 from granular1d.engine.codehash import code_hash, script_hash
@@ -22,9 +22,9 @@ def out(path):
     """Path of a generated file under the chosen fidelity's results folder."""
     return f"{RESULTS}/{path}"
 
-try:  # read strictly: a key given twice is refused (granular1d.pipeline.yamlfile)
+try:  # read strictly (granular1d.pipeline.artifacts): a key given twice is refused
     # The artifact registry: name (= rule) -> outputs, what it shows.
-    ARTIFACTS = yamlfile.load(workflow.source_path("../artifacts.yaml"))
+    ARTIFACTS = artifacts.load(workflow.source_path("../artifacts.yaml"))
 except param_checks.ConfigError as err:
     raise WorkflowError(str(err)) from None
 # The paper's numbers and claims, each once (config/paper.yaml), checked against the rules
