@@ -1,6 +1,6 @@
 """All replicas of one point of the collapse-onset space (rule onset_run): a cooling rigid
-gas per replica through runner.run_case (the pipeline's one run path: its checks, seeds
-and timing), recording whether and when the engine detects inelastic collapse. The run
+gas per replica through granular1d.engine.runner.run_case (the pipeline's one run path: its
+checks, seeds and timing), recording whether and when the engine detects inelastic collapse. The run
 files themselves are not kept (a collapsed run has none): only this point's JSON."""
 import json
 import os

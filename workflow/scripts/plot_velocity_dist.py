@@ -1,17 +1,17 @@
 """Velocity distributions at the end of cooling, soft beside rigid.
 
-v / sqrt(<v^2>) of every particle at the last time, pooled over replicas, against the
-unit Gaussian; the excess kurtosis and a bimodality coefficient quantify the shape
-(McNamara & Young predict a bimodal distribution for rigid inelastic particles; the
-paper finds none for soft ones). Sarle's coefficient passes 5/9 for a flat top too (a
-uniform sample: 0.555), so the dip between a mode either side of the mean
-(modes.two_mode_dip) is the test of two modes: of the replicas pooled in the lab frame
-(dip_depth, dip_z: as drawn), pooled in each replica's own frame (dip_depth_rest,
-dip_z_rest: each snapshot's bulk velocity removed, modes.pooled_dip) and of each replica
-alone (the smallest and the largest, replica_dip_min and _max); bulk_u_rms is the rms over
-replicas of a snapshot's mean velocity over its rms speed (the gas moving as a whole
-between the walls); dip_depth_first, dip_z_first the own-frame dip at the earliest stored
-state (t_first: the first segment's end of a run in segments, else t_final).
+v / sqrt(<v^2>) of every particle at the last time, pooled over replicas, against the unit
+Gaussian; the excess kurtosis and a bimodality coefficient quantify the shape (McNamara &
+Young predict a bimodal distribution for rigid inelastic particles; the paper finds none for
+soft ones). Sarle's coefficient passes 5/9 for a flat top too (a uniform sample: 0.555), so
+the dip between a mode either side of the mean (granular1d.stats.modes.two_mode_dip) is the
+test of two modes: of the replicas pooled in the lab frame (dip_depth, dip_z: as drawn),
+pooled in each replica's own frame (dip_depth_rest, dip_z_rest: each snapshot's bulk velocity
+removed, granular1d.stats.modes.pooled_dip) and of each replica alone (the smallest and the
+largest, replica_dip_min and _max); bulk_u_rms is the rms over replicas of a snapshot's mean
+velocity over its rms speed (the gas moving as a whole between the walls); dip_depth_first,
+dip_z_first the own-frame dip at the earliest stored state (t_first: the first segment's end
+of a run in segments, else t_final).
 """
 import sys
 

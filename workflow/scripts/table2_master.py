@@ -2,13 +2,13 @@
 -d ln T / d ln t against gamma t from every gamma together, and every gamma t at which
 it crosses each of the paper's alphas.
 
-Analysis in granular1d.paper.windows: each replica's local slope (``fit.local_slope``, the
-local_slope figure's half-decade smoothing) on a common grid of gamma t; the master curve
-(curve "all") the mean over every replica of every gamma covering a grid point, with the
-Student-t 68 % half-width of that mean as its band, and each gamma's own curve beside it
-(``master_slope``). Crossings (``crossings``): every sign change of slope - alpha, the
-error of ln gamma t by the delta method (band / steepness). When a curve never reaches an
-alpha: "never", with its largest slope and where.
+Analysis in granular1d.paper.windows: each replica's local slope
+(``granular1d.stats.fit.local_slope``, the local_slope figure's half-decade smoothing) on a
+common grid of gamma t; the master curve (curve "all") the mean over every replica of every
+gamma covering a grid point, with the Student-t 68 % half-width of that mean as its band, and
+each gamma's own curve beside it (``master_slope``). Crossings (``crossings``): every sign
+change of slope - alpha, the error of ln gamma t by the delta method (band / steepness). When
+a curve never reaches an alpha: "never", with its largest slope and where.
 
 Why no fit window reaches above the curve: the least-squares slope of ln T on ln t over any
 window is a positively weighted mean of the local slope inside it (``windows.
