@@ -86,14 +86,17 @@ NamedTuples numba compiles and caches); `simulate` is the two in one call. The t
 `_kernel` (its result: `Outcome`) calls one small inlined function per job, each given the
 step's values (`Step`): `_advance` (the particles' step: `_contacts`, the contact
 bookkeeping; `_kick`, the implicit step of the chains in contact, per chain `_sweep`
-(forces + Thomas forward sweep) and `_back_substitute`; `_drift`; or the same two passes
-over the whole line, `_sweep_all` + `_back_drift`, compiled apart rather than inlined),
+(forces + Thomas forward sweep) and `_back_substitute`; `_drift`; or the two passes over
+the whole line, `_sweep_all` + `_back_drift`, compiled apart rather than inlined),
 `_sample` + `_record` (sums and recordings at sample steps), `_resync` (adaptive step),
 `_left_boundary`, `_right_wall`. Each formula is written once: the WCA force and energy
 (`_wca_force`, `_wca_energy`, also behind `wca_force` and `wca_potential`; the start's half
 kick keeps its own vectorised force, `_forces`), a row of the implicit system
-(`_thomas_row`), the sweeps over a chain or the whole line (`_sweep`, `_back_substitute`),
-the drift x + h v (`_moved`).
+(`_thomas_row`), the back substitution over a chain or the whole line (`_back_substitute`),
+the drift x + h v (`_moved`). The forward sweep has two loops, a chain's (`_sweep`: every
+pair in contact) and the whole line's (`_sweep_all`: each pair tested), built of the same
+row, force and coupling: one loop for both, with the test behind a flag, costs the chains
+4 % more instructions per step (docs/numerics.md).
 
 Performance: pay only for contacts. A particle out of contact on both sides has the identity
 as its row of the tridiagonal system (g = 0, no force), so v(t + h/2) = v(t - h/2) and it
@@ -577,19 +580,19 @@ def _contacts(x, wall_contact, flags, words, edges, fresh):
 
 
 @numba.njit(cache=True, inline="always")
-def _sweep(x, v, w, chain, f_left, h, m, line):
-    """Pass 1 over one chain lo..hi (np.uint64, `U1`; f_left: the force on particle lo from
-    its left): the pair forces at x(t), the couplings (h/2) gamma D^p and the Thomas forward
-    sweep, fused, into w.cq, w.dp. `line`: the chain is the whole line, whose pairs out of
-    contact get no force and no coupling (a chain's pairs are all in contact). Returns
-    (status, index, value): ERR_DAMP at the first pair with h gamma D^p > DAMP_MAX, else OK
-    with the closest pair and its gap."""
+def _sweep(x, v, w, chain, now, m, closest):
+    """Pass 1 over one chain lo..hi = chain (np.uint64, `U1`), every pair in contact: the
+    pair forces at x(t), the couplings (h/2) gamma D^p and the Thomas forward sweep, fused,
+    into w.cq, w.dp; the force on particle lo from its left is now.f_w0 (the wall particle)
+    when lo = 0. closest: (gap, index) of the closest pair so far. Returns (status, index,
+    value, closest): ERR_DAMP at the first pair with h gamma D^p > DAMP_MAX, else OK."""
     lo, hi = chain
     cq, dp = w.cq, w.dp
+    h = now.h
+    f_left = now.f_w0 if lo == U0 else 0.0
     h2 = 0.5 * h
     dissip = m.gamma > 0.0
-    gmin = np.inf
-    imin = -1
+    gmin, imin = closest
     gl = 0.0
     row = (0.0, 0.0)
     v_prev = v[lo - U1] if lo > U0 else 0.0
@@ -600,25 +603,21 @@ def _sweep(x, v, w, chain, f_left, h, m, line):
         if r < gmin:
             gmin = r
             imin = np.int64(i)
-        F = 0.0
+        F = _wca_force(r)
         gr = 0.0
-        if not line or r < RC:
-            F = _wca_force(r)
-            if dissip:
-                gr = h2 * _g_of(RC - r, m.gamma, m.pmode, m.p)
-                if gr > 0.5 * DAMP_MAX:
-                    return ERR_DAMP, np.int64(i), 2.0 * gr
-        row = _thomas_row(v_i, v_prev, v_next, gl, gr, h * (f_left - F), row,
-                          line and gl == 0.0)
+        if dissip:
+            gr = h2 * _g_of(RC - r, m.gamma, m.pmode, m.p)
+            if gr > 0.5 * DAMP_MAX:
+                return ERR_DAMP, np.int64(i), 2.0 * gr, (gmin, imin)
+        row = _thomas_row(v_i, v_prev, v_next, gl, gr, h * (f_left - F), row, False)
         cq[i], dp[i] = row
         f_left = F
         gl = gr
         v_prev = v_i
         v_i = v_next
     v_next = v[hi + U1] if hi + U1 < np.uint64(x.shape[0]) else 0.0  # the last row: no contact
-    row = _thomas_row(v_i, v_prev, v_next, gl, 0.0, h * (f_left - 0.0), row, line and gl == 0.0)
-    cq[hi], dp[hi] = row
-    return OK, imin, gmin
+    cq[hi], dp[hi] = _thomas_row(v_i, v_prev, v_next, gl, 0.0, h * f_left, row, False)
+    return OK, -1, 0.0, (gmin, imin)
 
 
 @numba.njit(cache=True, inline="always")
@@ -649,17 +648,12 @@ def _kick(x, v, w, n, now, m):
     right); the particles in free flight keep their velocity (their row of the system is the
     identity). Returns (status, index, value): ERR_DAMP, or ERR_GAP at the closest pair if it
     is below now.rcrit; v is untouched on an error."""
-    gmin = np.inf
-    imin = -1
+    closest = (np.inf, np.int64(-1))
     for k in range(n):
-        chain = _chain(w.edges, k)
-        status, index, value = _sweep(x, v, w, chain, now.f_w0 if chain[0] == U0 else 0.0,
-                                      now.h, m, False)
+        status, index, value, closest = _sweep(x, v, w, _chain(w.edges, k), now, m, closest)
         if status != OK:
             return status, index, value
-        if value < gmin:
-            gmin = value
-            imin = index
+    gmin, imin = closest
     if not gmin > now.rcrit:
         return ERR_GAP, imin, gmin
     for k in range(n - 1, -1, -1):
@@ -671,15 +665,46 @@ def _kick(x, v, w, n, now, m):
 # nothing, like the loop without reference counting.
 @numba.njit(cache=True, _nrt=False, error_model="numpy")
 def _sweep_all(x, v, w, now, m):
-    """Pass 1 of a dense step (most pairs in contact): `_sweep` over the whole line, every
-    pair checked (now.f_w0: the wall particle's push on particle 0). Returns (status, index,
+    """Pass 1 of a dense step (most pairs in contact): `_sweep` over the whole line, where a
+    pair out of contact gets no force and no coupling, and its right particle's row starts
+    afresh (gl = 0: `_thomas_row`'s `first`, no wait for the row before). Every pair is
+    checked (now.f_w0: the wall particle's push on particle 0). Returns (status, index,
     value): ERR_DAMP as `_sweep`, ERR_GAP at the closest pair if it is below now.rcrit."""
-    status, index, value = _sweep(x, v, w, (U0, np.uint64(x.shape[0] - 1)),
-                                  now.f_w0, now.h, m, True)
-    if status != OK:
-        return status, index, value
-    if not value > now.rcrit:
-        return ERR_GAP, index, value
+    N = x.shape[0]
+    h = now.h
+    h2 = 0.5 * h
+    dissip = m.gamma > 0.0
+    gmin = np.inf
+    imin = -1
+    gl = 0.0
+    row = (0.0, 0.0)
+    f_left = now.f_w0
+    v_prev = 0.0
+    v_i = v[0]
+    for i in range(N):
+        v_next = 0.0
+        F = 0.0
+        gr = 0.0
+        if i < N - 1:
+            v_next = v[i + 1]
+            r = x[i + 1] - x[i]
+            if r < gmin:
+                gmin = r
+                imin = i
+            if r < RC:
+                F = _wca_force(r)
+                if dissip:
+                    gr = h2 * _g_of(RC - r, m.gamma, m.pmode, m.p)
+                    if gr > 0.5 * DAMP_MAX:
+                        return ERR_DAMP, i, 2.0 * gr
+        row = _thomas_row(v_i, v_prev, v_next, gl, gr, h * (f_left - F), row, gl == 0.0)
+        w.cq[i], w.dp[i] = row
+        f_left = F
+        gl = gr
+        v_prev = v_i
+        v_i = v_next
+    if not gmin > now.rcrit:
+        return ERR_GAP, imin, gmin
     return OK, -1, 0.0
 
 
