@@ -97,8 +97,8 @@ scenes:
       # The report's common windows in gamma t (rule table2_windows): every case fitted
       # over the same windows, so alpha's dependence on the window is visible.
       window_grid_gamma_t: [[1, 3], [3, 10], [10, 30], [30, 100], [100, 300], [300, 1000]]
-    # CI: quick-profile alphas recorded with fixed seeds (N = 500, 4 replicas, window
-    # gamma t [3, 10]; err = replica standard error); tests/test_pipeline.py
+    # CI: quick-profile alphas recorded with fixed seeds (N = 500, rho0.83_gamma0.001 N = 250;
+    # 4 replicas, window gamma t [3, 10]; err = replica standard error); tests/test_pipeline.py
     expect:
       quick:
         rho0.2_gamma0.001: {alpha: 0.13186, err: 0.00053}
@@ -126,7 +126,8 @@ scenes:
         gamma_t_end: 30.0
         per_case:
           rho0.2_gamma0.001: {gamma_t_end: 10.0}
-          rho0.83_gamma0.001: {gamma_t_end: 10.0}
+          # the quick profile's largest cost: N = 250 keeps its wall time under 3 min
+          rho0.83_gamma0.001: {N: 250, gamma_t_end: 10.0}
 
   # Table II, rho = 0.83: the local slope's peak (below the paper's strong alpha,
   # docs/validation.md) against the system size and the step bound (rule table2_peak),
