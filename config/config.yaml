@@ -104,7 +104,7 @@ scenes:
         rho0.2_gamma0.001: {alpha: 0.13186, err: 0.00053}
         rho0.2_gamma0.01: {alpha: 0.12935, err: 0.00064}
         rho0.2_gamma0.1: {alpha: 0.13120, err: 0.00130}
-        rho0.83_gamma0.001: {alpha: 1.02588, err: 0.00312}
+        rho0.83_gamma0.001: {alpha: 1.01007, err: 0.00588}
         rho0.83_gamma0.01: {alpha: 1.03550, err: 0.00148}
         rho0.83_gamma0.1: {alpha: 1.02786, err: 0.00090}
     lengths:

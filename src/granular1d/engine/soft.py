@@ -665,10 +665,10 @@ def _kick(x, v, w, n, now, m):
 # nothing, like the loop without reference counting.
 @numba.njit(cache=True, _nrt=False, error_model="numpy")
 def _sweep_all(x, v, w, now, m):
-    """Pass 1 of a dense step (most pairs in contact): `_sweep` over the whole line, where a
-    pair out of contact gets no force and no coupling, and its right particle's row starts
-    afresh (gl = 0: `_thomas_row`'s `first`, no wait for the row before). Every pair is
-    checked (now.f_w0: the wall particle's push on particle 0). Returns (status, index,
+    """Pass 1 of a dense step (most pairs in contact): the forward sweep of `_sweep` over the
+    whole line, where a pair out of contact gets no force and no coupling and the row after
+    it starts afresh (gl = 0: `_thomas_row`'s `first`, no wait for the row before). Every
+    pair is checked (now.f_w0: the wall particle's push on particle 0). Returns (status, index,
     value): ERR_DAMP as `_sweep`, ERR_GAP at the closest pair if it is below now.rcrit."""
     N = x.shape[0]
     h = now.h
