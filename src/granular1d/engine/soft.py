@@ -974,14 +974,16 @@ def _wall_particle_force(r, touching, counting, cnt):
 
 
 @numba.njit(cache=True, inline="always")
-def _left_boundary(x, v, old0, wall, now, m, rng, rec):
+def _left_boundary(x, v, old0, wall, now, m, rng, cnt, sums):
     """The left boundary after the drift: the wall particle's step (wall = x_w, p_w, zeta;
     returned updated), or the hard wall's reflection (old0: particle 0's x(t), v(t - h/2));
-    then the frequency thermostat's draw. The boundary energy's sums gain what the step
-    hands over when it counts for them (now.boundary)."""
+    then the frequency thermostat's draw. cnt: the counters; sums: the boundary energy's,
+    which gain what the step hands over (length 0 when the step does not count for them).
+    Arrays, not the `Recorders`: handing the record on to this per-step helper cost ~190
+    instructions a step (docs/numerics.md)."""
     x0_old, v0_old = old0
-    h, f_w0, step, be = now.h, now.f_w0, now.i, now.boundary
-    cnt, sums = rec.counts, rec.sums
+    h, f_w0, step = now.h, now.f_w0, now.i
+    be = sums.shape[0] > 0
     if m.kind == walls.WALL_PARTICLE_NH:
         p_new = _wall_particle_kick(wall, f_w0, h, m)
         if be:
@@ -1023,6 +1025,8 @@ def _kernel(st, m, c, rec, rng, w):
     do_sample = (rec.flags & F_SAMPLED) != 0
     do_be = (rec.flags & F_BE) != 0
     cnt = rec.counts
+    sums = rec.sums
+    no_sums = sums[:0]
     h = c.h
     rcrit = r_crit(h)
     wall = (st.x_w, st.p_w, st.zeta)
@@ -1077,7 +1081,8 @@ def _kernel(st, m, c, rec, rng, w):
                 rec.h[k - 1] = h
                 jseg = 0
                 t_seg = t_now
-        wall = _left_boundary(x, v, (x0_old, v0_old), wall, now, m, rng, rec)
+        wall = _left_boundary(x, v, (x0_old, v0_old), wall, now, m, rng, cnt,
+                              sums if boundary else no_sums)
         if x[N - 1] > m.L:
             cnt[C_RIGHT] += 1
             _right_wall(x, v, xN_old, vN_old, h, m)
