@@ -13,10 +13,12 @@ Method: valgrind's cachegrind (--cache-sim=no) counts every instruction a proces
 numba's compiled code has no symbols, so it falls in cachegrind's "???" bucket. That bucket
 for a run of 1e5 particle-steps is subtracted from the one for 2e7 (the start, the import,
 the cache load and the warm-up are the same in both), over the particle-steps in between.
-Each engine is run once before, outside valgrind, so numba's cache is warm. The case is
+Each engine runs once before under valgrind, so numba's cache is warm for the CPU valgrind
+reports (numba keeps its cache per CPU; the count is of the code compiled for that CPU, so it
+compares code, not the native machine's time). The case is
 benchmarks/bench_soft.py's (gamma = 0.001, stochastic wall, T recorded every 100 steps).
 Needs valgrind (Debian: `apt install valgrind`); about 2 min per engine and case and length
-on one core, `--jobs` of them at once.
+on one core (the warm-up runs first, the two lengths `--jobs` at a time).
 """
 
 import argparse
@@ -29,6 +31,12 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 LENGTHS = (1e5, 2e7)  # particle-steps: the start's count cancels in the difference
+
+
+def _lengths(N):
+    """Warm-up, short and long run in particle-steps: each at least 200 steps (the
+    temperature is recorded every 100)."""
+    return tuple(max(ps, 200.0 * N) for ps in (1e4,) + LENGTHS)
 
 
 def _engine(ref):
@@ -71,10 +79,12 @@ def count(ref, N, rho, particle_steps, tmp):
 
 
 def per_particle_step(ref, N, rho, pool, tmp):
-    subprocess.run([sys.executable, __file__, "--child", ref, str(N), str(rho), "1e4"],
-                   check=True)  # numba's cache warm before valgrind
-    short, long = (pool.submit(count, ref, N, rho, ps, tmp) for ps in LENGTHS)
-    return lambda: (long.result() - short.result()) / (LENGTHS[1] - LENGTHS[0])
+    # numba's cache warm first, under valgrind: it reports another CPU to numba, whose cache
+    # entries are kept per CPU, so a cache filled outside valgrind would not serve
+    warm, *lengths = _lengths(N)
+    count(ref, N, rho, warm, tmp)
+    short, long = (pool.submit(count, ref, N, rho, ps, tmp) for ps in lengths)
+    return lambda: (long.result() - short.result()) / (lengths[1] - lengths[0])
 
 
 def main():
