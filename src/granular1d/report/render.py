@@ -13,8 +13,8 @@ import base64
 from pathlib import Path
 
 import jinja2
-import yaml
 
+from ..pipeline import artifacts as artifact_registry
 from . import claims as claims_mod
 from .inputs import error_cost_exponent, load_results
 from .rows import PLURAL, counts, report_rows, summary_line
@@ -116,7 +116,7 @@ def render(doc, template):
 
 def build(folder, paper_path, tables_path, artifacts_path, meta):
     """(markdown, html) of the report on one results folder."""
-    artifacts = yaml.safe_load(Path(artifacts_path).read_text())
+    artifacts = artifact_registry.load(artifacts_path)
     claims = claims_mod.load(paper_path, tables_path, sections=set(artifacts))
     readings = claims_mod.read_tree(paper_path).get("readings", [])
     doc = document(claims, load_results(folder), meta, artifacts, readings)
