@@ -1081,6 +1081,8 @@ def _kernel(st, m, c, rec, rng, w):
                 rec.h[k - 1] = h
                 jseg = 0
                 t_seg = t_now
+        # the sums or none, not now.boundary beside them: 0.2-0.5 fewer instructions per
+        # particle-step (benchmarks/instructions.py, docs/numerics.md)
         wall = _left_boundary(x, v, (x0_old, v0_old), wall, now, m, rng, cnt,
                               sums if boundary else no_sums)
         if x[N - 1] > m.L:
