@@ -115,9 +115,6 @@ def test_adaptive_datasets_are_those_the_adaptive_step_adds():
 # Attributes that change from segment to segment and are the last segment's on purpose
 # (granular1d.engine.segments: "the last segment's attributes are the run's"): the adaptive
 # step's range and the contact radius of the first step.
-LAST_SEGMENTS = {"r_crit", "h_min_used", "h_max_used"}
-
-
 @pytest.mark.parametrize(("thermostat", "lengths", "kept"), [
     ("stochastic", {"h_mode": "adaptive", "t_end": 20.0, "sample_dt": 0.5}, "h_final"),
     ("wall_particle_nh", {"n_steps": 10000, "sample_every": 100}, "zeta_final")])
@@ -137,7 +134,8 @@ def test_segments_keep_and_document_every_attribute_that_changes(thermostat, len
         state = res.pop("state")
         parts.append({**res, "t_span": (t_start, float(state.t))})
     a, b = (r["attrs"] for r in parts)
-    changes = {k for k in a if a[k] != b[k]} - set(segments.TIMINGS) - LAST_SEGMENTS
+    changes = ({k for k in a if a[k] != b[k]} - set(segments.TIMINGS)
+               - set(segments.RUN_ATTRS_OF_SEGMENTS))
     assert kept in changes and changes <= set(observe.PER_SEGMENT_ATTRS)
     series = segments.combine(parts, p, 2)["series"]
     assert f"segment_{kept}" in series

@@ -45,6 +45,22 @@ def test_segmented_run_equals_one_long_run(thermostat, tmp_path):
         assert one["counts"]["boundary_wall_hits"] > 10
 
 
+def test_adaptive_run_in_segments_has_the_whole_runs_attributes(tmp_path):
+    """A cooling gas at an adaptive step in 3 segments: the same trajectory as in one piece,
+    and the run attributes that span the run (the step sizes' range, the first step's
+    r_crit) are the whole run's, not the last segment's (here each segment's differ)."""
+    p = {"N": 10, "rho": 0.5, "gamma": 0.1, "T0": 4.0, "thermostat": "stochastic",
+         "h_mode": "adaptive", "t_end": 30.0, "sample_dt": 0.5}
+    one = soft.simulate(p, ["temperature"], np.random.default_rng(4))
+    seg = segments.run(soft.simulate, p, ["temperature"], np.random.default_rng(4), 3,
+                       tmp_path / "ck", log=lambda *_: None)
+    np.testing.assert_array_equal(seg["series"]["T"], one["series"]["T"])
+    for name in ("h_min_used", "h_max_used", "r_crit", "h_final", "sim_time"):
+        assert seg["attrs"][name] == one["attrs"][name], name
+    last = seg["series"]["segment_h_final"]
+    assert len(set(last)) == 3  # the step changed from segment to segment
+
+
 class Interrupt(Exception):
     pass
 

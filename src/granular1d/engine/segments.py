@@ -23,9 +23,10 @@ at the end of the run) is the last segment's; every other series is kept per seg
 steady window) are sums over its segments. Counts are summed and also kept per segment as
 series "segment_count_<name>"; the attributes that change from segment to segment
 (`PER_SEGMENT_ATTRS`: the registry's run attributes) as "segment_<name>" (the last
-segment's attributes are the run's, wall time summed; timings per segment go to the
-attributes, so the series are the same on every rerun); "segment_t_start" and
-"segment_t_end" hold each segment's time span.
+segment's attributes are the run's but those of `RUN_ATTRS_OF_SEGMENTS`, which come from
+all segments: wall time and simulated time summed, the range of adaptive step sizes, the
+first step's r_crit; timings per segment go to the attributes, so the series are the same
+on every rerun); "segment_t_start" and "segment_t_end" hold each segment's time span.
 """
 
 import hashlib
@@ -199,6 +200,12 @@ def snapshot(directory):
     return combine(results, {}, done)
 
 
+# The run attributes that are the whole run's, from the segments' values (the rest are the
+# last segment's): totals, the step sizes' range, the first step's closest resolved gap.
+RUN_ATTRS_OF_SEGMENTS = {"wall_time_s": sum, "sim_time": sum, "h_min_used": min,
+                         "h_max_used": max, "r_crit": lambda values: values[0]}
+
+
 def combine(results, params, n):
     """One result from the segments' results (module docstring, "Combined result")."""
     series = {}
@@ -221,9 +228,9 @@ def combine(results, params, n):
             attrs[f"segment_{name}"] = [r["attrs"][name] for r in results]
         elif name in PER_SEGMENT_ATTRS:
             series[f"segment_{name}"] = np.array([r["attrs"][name] for r in results])
-    for name in ("wall_time_s", "sim_time"):  # the whole run's, not the last segment's
+    for name, whole in RUN_ATTRS_OF_SEGMENTS.items():
         if name in attrs:
-            attrs[name] = float(sum(r["attrs"][name] for r in results))
+            attrs[name] = float(whole([r["attrs"][name] for r in results]))
     series["segment_t_start"] = np.array([r["t_span"][0] for r in results])
     series["segment_t_end"] = np.array([r["t_span"][1] for r in results])
     attrs["segments"] = n
