@@ -50,14 +50,6 @@ TABLES = {
     "rigid": (param_tables.RIGID, param_tables.RIGID_CHOICES, param_tables.RIGID_OBSERVABLES),
     "soft": (param_tables.SOFT, param_tables.SOFT_CHOICES, param_tables.SOFT_OBSERVABLES),
 }
-CHOICE_HELP = {
-    "thermostat": "left boundary (the right wall always reflects)",
-    "collapse": "on inelastic collapse: stop with an error, or apply the TC model",
-    "init": "initial positions",
-    "sample_grid": "sample times linear in t, or log-spaced from sample_dt",
-    "wall_reflection": "hard-wall scheme: located crossing, or plain reflection",
-    "h_mode": "fixed step, or h = min(h_max, h sqrt(T0 / T))",
-}
 
 
 def parse_assignments(items):
@@ -91,9 +83,9 @@ def params_text(engine):
         lines.append(f"  {key:18s} {shown:>10s}  {_range(lo, hi, lo_open):14s} "
                      f"{parameter_unit(engine, key):24s} {text}")
     lines += ["", f"  {'choice':18s} {'default':>10s}  allowed values: description"]
-    for key, (default, allowed) in choices.items():
+    for key, (default, allowed, text) in choices.items():
         shown = "required" if default is None else default
-        lines.append(f"  {key:18s} {shown:>10s}  {', '.join(allowed)}: {CHOICE_HELP.get(key, '')}")
+        lines.append(f"  {key:18s} {shown:>10s}  {', '.join(allowed)}: {text}")
     lines += ["", "  observables (--observables; how each is sampled, and the datasets under "
               "/series or the attributes it writes):"]
     for name in observables:

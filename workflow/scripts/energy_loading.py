@@ -63,7 +63,7 @@ for ax in axes:
 for ax in axes[:2]:
     ax.set_yscale("log")
     ax.legend(fontsize=7)
-fig.suptitle(f"Energy loading, rho = 0.2, N = {table.N.iloc[0]} ({sm.params.fidelity}); "
+fig.suptitle(f"Energy loading, rho = 0.2, N = {table.N.iloc[0]:g} ({sm.params.fidelity}); "
              f"paper: {sm.params.paper['claim']}", fontsize=9)
 
 prov = {"fidelity": sm.params.fidelity, "runs": summaries,

@@ -39,11 +39,15 @@ RIGID = {
     "wall_record_max": (100000, 0, INF, False, "1", "most wall-emitted speeds recorded"),
     "samples_per_decade": (100, 1, INF, False, "1", "sample_grid log: samples per decade of t"),
 }
+# choice: (default, allowed values, description)
 RIGID_CHOICES = {
-    "thermostat": ("stochastic", walls.names("rigid")),
-    "collapse": ("error", ("error", "tc")),
-    "init": ("random", ("random", "lattice", "lattice_one_moving")),
-    "sample_grid": ("linear", ("linear", "log")),
+    "thermostat": ("stochastic", walls.names("rigid"),
+                   "left boundary (the right wall always reflects)"),
+    "collapse": ("error", ("error", "tc"),
+                 "on inelastic collapse: stop with an error, or apply the TC model"),
+    "init": ("random", ("random", "lattice", "lattice_one_moving"), "initial positions"),
+    "sample_grid": ("linear", ("linear", "log"),
+                    "sample times linear in t, or log-spaced from sample_dt"),
 }
 RIGID_OBSERVABLES = observe.names("rigid")
 SOFT = {
@@ -76,10 +80,11 @@ SOFT = {
               "validated at rho = 0.83, docs/validation.md)"),
 }
 SOFT_CHOICES = {
-    "thermostat": (None, walls.names("soft")),
-    "wall_reflection": ("located", ("located", "plain")),
-    # adaptive: h = min(h_max, h sqrt(T0 / T)) re-chosen at every sample time (soft.py)
-    "h_mode": ("fixed", ("fixed", "adaptive")),
+    "thermostat": (None, walls.names("soft"), "left boundary (the right wall always reflects)"),
+    "wall_reflection": ("located", ("located", "plain"),
+                        "hard-wall scheme: located crossing, or plain reflection"),
+    # adaptive: re-chosen at every sample time (granular1d.engine.soft)
+    "h_mode": ("fixed", ("fixed", "adaptive"), "fixed step, or h = min(h_max, h sqrt(T0 / T))"),
 }
 SOFT_OBSERVABLES = observe.names("soft")
 INTEGER_KEYS = {"N", "hist_bins", "wall_record_max", "samples_per_decade", "period_steps",
@@ -119,7 +124,7 @@ def check(params, numeric, choices, observables=(), allowed_observables=()):
                 f"{key} = {value}: outside the allowed range {_range_text(lo, hi, lo_open)}"
             )
         out[key] = int(value) if key in INTEGER_KEYS else float(value)
-    for key, (default, allowed) in choices.items():
+    for key, (default, allowed, _) in choices.items():
         value = params.get(key, default)
         if value is None:
             raise ConfigError(f"{key}: required, allowed values {', '.join(allowed)}")
