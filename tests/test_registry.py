@@ -112,9 +112,6 @@ def test_adaptive_datasets_are_those_the_adaptive_step_adds():
     assert written(adaptive) - written(fixed) == flagged
 
 
-# Attributes that change from segment to segment and are the last segment's on purpose
-# (granular1d.engine.segments: "the last segment's attributes are the run's"): the adaptive
-# step's range and the contact radius of the first step.
 @pytest.mark.parametrize(("thermostat", "lengths", "kept"), [
     ("stochastic", {"h_mode": "adaptive", "t_end": 20.0, "sample_dt": 0.5}, "h_final"),
     ("wall_particle_nh", {"n_steps": 10000, "sample_every": 100}, "zeta_final")])
@@ -122,7 +119,9 @@ def test_segments_keep_and_document_every_attribute_that_changes(thermostat, len
     """A run in segments keeps each run attribute that changes from segment to segment as a
     series segment_<name> (observe.PER_SEGMENT_ATTRS, the registry's run attributes: one
     the engine writes without an entry would be the last segment's alone), and every series
-    it writes has its unit and description from the registry."""
+    it writes has its unit and description from the registry. The attributes combined over
+    the segments instead (segments.RUN_ATTRS_OF_SEGMENTS: the adaptive step's range, the
+    first step's r_crit) keep no series."""
     p = {"N": 10, "rho": 0.5, "gamma": 0.1, "T0": 1.0, "thermostat": thermostat, **lengths}
     obs = [n for n in observe.names("soft")
            if n != "wall_v_hist" or thermostat == "wall_particle_nh"]

@@ -23,7 +23,7 @@ at the end of the run) is the last segment's; every other series is kept per seg
 steady window) are sums over its segments. Counts are summed and also kept per segment as
 series "segment_count_<name>"; the attributes that change from segment to segment
 (`PER_SEGMENT_ATTRS`: the registry's run attributes) as "segment_<name>" (the last
-segment's attributes are the run's but those of `RUN_ATTRS_OF_SEGMENTS`, which come from
+segment's attributes are the run's, except those in `RUN_ATTRS_OF_SEGMENTS`, combined over
 all segments: wall time and simulated time summed, the range of adaptive step sizes, the
 first step's r_crit; timings per segment go to the attributes, so the series are the same
 on every rerun); "segment_t_start" and "segment_t_end" hold each segment's time span.
@@ -48,6 +48,11 @@ from .store import atomic_write
 
 # Attributes that time the run, not the physics: per segment in attrs, not in the series.
 TIMINGS = ("wall_time_s", "ns_per_particle_step")
+# The run attributes that are the whole run's, combined from the segments' values (the rest
+# are the last segment's): totals, the step sizes' range, the first step's smallest
+# tolerated gap.
+RUN_ATTRS_OF_SEGMENTS = {"wall_time_s": sum, "sim_time": sum, "h_min_used": min,
+                         "h_max_used": max, "r_crit": lambda values: values[0]}
 FORMAT = 1  # checkpoint layout version, part of the fingerprint
 
 
@@ -198,12 +203,6 @@ def snapshot(directory):
     done = _unpickle(progress)["done"]
     results = [_unpickle(directory / f"segment_{k}.pkl") for k in range(done)]
     return combine(results, {}, done)
-
-
-# The run attributes that are the whole run's, from the segments' values (the rest are the
-# last segment's): totals, the step sizes' range, the first step's closest resolved gap.
-RUN_ATTRS_OF_SEGMENTS = {"wall_time_s": sum, "sim_time": sum, "h_min_used": min,
-                         "h_max_used": max, "r_crit": lambda values: values[0]}
 
 
 def combine(results, params, n):

@@ -628,7 +628,7 @@ def _back_substitute(x, v, w, chain, h, drift):
     lo, hi = chain
     cq, dp = w.cq, w.dp
     vn = v[hi + U1] if hi + U1 < np.uint64(x.shape[0]) else 0.0
-    # a signed trip count: a range over np.uint64 costs each chain ~20 instructions of length
+    # a signed trip count: a range over np.uint64 costs each chain 7-25 instructions of length
     # clamp and unrolling set-up (docs/numerics.md)
     for j in range(np.int64(hi - lo) + 1):  # i = hi, ..., lo
         i = hi - np.uint64(j)
