@@ -57,8 +57,7 @@ def test_adaptive_run_in_segments_has_the_whole_runs_attributes(tmp_path):
     np.testing.assert_array_equal(seg["series"]["T"], one["series"]["T"])
     for name in ("h_min_used", "h_max_used", "r_crit", "h_final", "sim_time"):
         assert seg["attrs"][name] == one["attrs"][name], name
-    last = seg["series"]["segment_h_final"]
-    assert len(set(last)) == 3  # the step changed from segment to segment
+    assert len(set(seg["series"]["segment_h_final"])) == 3  # each segment ends at its own h
 
 
 class Interrupt(Exception):
