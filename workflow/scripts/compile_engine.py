@@ -2,11 +2,12 @@
 it, and write the engine's code hash as this rule's output (see rule compile_engine)."""
 import sys
 import time
-from pathlib import Path
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # noqa: F821
 
 import numpy as np  # noqa: E402
+
+from granular1d.pipeline.outputs import write_text  # noqa: E402
 
 sm = snakemake  # noqa: F821
 engine = sm.wildcards.engine
@@ -22,4 +23,4 @@ else:
 
     soft.warmup()
 print(f"{engine} engine compiled in {time.perf_counter() - start:.2f} s")
-Path(sm.output[0]).write_text(f"{sm.params.code}  {engine}\n")
+write_text(f"{sm.params.code}  {engine}\n", sm.output[0])  # atomically: whole or absent
