@@ -23,22 +23,15 @@ import tempfile
 from collections import Counter
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
 MAX_CODE = 1 << 18  # bytes read from the loop's address on (to the first unmapped page)
 
 
 def child(ref, N, rho, steps, dump):
-    """Run the case, then write the time loop's code and address to dump.bin, dump.addr."""
-    import numpy as np
+    """Run the case (benchmarks/instructions.py's), then write the time loop's code and
+    address to dump.bin, dump.addr."""
+    import instructions
 
-    sys.path.insert(0, str(HERE))
-    import bench_soft
-    from instructions import _engine
-
-    engine = _engine(ref)
-    engine.simulate(bench_soft.case_params(N, rho, steps * N), ["temperature"],
-                    np.random.default_rng(0))
-    kernel = engine._kernel
+    kernel = instructions.child(ref, N, rho, steps * N)._kernel
     compiled = kernel.overloads[kernel.signatures[0]]
     addr = compiled.library.get_pointer_to_function(compiled.fndesc.llvm_func_name)
     code = bytearray()

@@ -49,7 +49,8 @@ def _engine(ref):
 
 
 def child(ref, N, rho, particle_steps):
-    """One run of the case with the engine at `ref` ("work": the working copy)."""
+    """One run of the case with the engine at `ref` ("work": the working copy); returns the
+    engine module."""
     import numpy as np
 
     sys.path.insert(0, str(HERE))
@@ -59,6 +60,7 @@ def child(ref, N, rho, particle_steps):
     engine.warmup()
     engine.simulate(bench_soft.case_params(N, rho, particle_steps), ["temperature"],
                     np.random.default_rng(0))
+    return engine
 
 
 def _unknown_bucket(out_file):
